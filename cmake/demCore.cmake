@@ -1,0 +1,28 @@
+# Imported target 'demCore': the libdemCore.so that wmake built
+# (./Allwmake). CMake never recompiles the DEM library; it only links it.
+# Needs the environment of etc/bashrc (PORODEM_DIR, PORODEM_LIBBIN).
+
+foreach(var PORODEM_DIR PORODEM_LIBBIN)
+    if(NOT DEFINED ENV{${var}})
+        message(FATAL_ERROR "${var} not set: source etc/bashrc first")
+    endif()
+endforeach()
+
+set(PORODEM_LIBBIN "$ENV{PORODEM_LIBBIN}")
+set(DEMCORE_LIBRARY "${PORODEM_LIBBIN}/libdemCore.so")
+if(NOT EXISTS "${DEMCORE_LIBRARY}")
+    message(FATAL_ERROR "${DEMCORE_LIBRARY} not found: run ./Allwmake first")
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(demCore SHARED IMPORTED)
+set_target_properties(demCore PROPERTIES
+    IMPORTED_LOCATION "${DEMCORE_LIBRARY}"
+    IMPORTED_NO_SONAME TRUE     # wmake sets no soname: link by full path
+    INTERFACE_INCLUDE_DIRECTORIES "$ENV{PORODEM_DIR}/src")
+# Eigen's imported include dir is a SYSTEM include (no warnings from it)
+target_link_libraries(demCore INTERFACE Eigen3::Eigen)
+
+# Executables find libdemCore.so without LD_LIBRARY_PATH
+set(CMAKE_BUILD_RPATH "${PORODEM_LIBBIN}")

@@ -1,0 +1,212 @@
+#include "dem/NeighbourList.hpp"
+#include "dem/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace dem
+{
+
+NeighbourList::NeighbourList(double skin, int sortInterval)
+    : skin_(0.0), sortInterval_(sortInterval)
+{
+    setSkin(skin);
+}
+
+void NeighbourList::setSkin(double skin)
+{
+    if (!(skin >= 0.0) || !std::isfinite(skin)) fail("neighbour list: skin must be >= 0, got ", skin);
+    skin_ = skin;
+    valid_ = false;
+}
+
+bool NeighbourList::update(Particles& p, const std::vector<std::unique_ptr<Wall>>& walls, bool force)
+{
+    if (!force && !needsBuild(p, walls)) return false;
+    build(p, walls);
+    return true;
+}
+
+bool NeighbourList::needsBuild(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls) const
+{
+    if (!valid_ || xRef_.size() != p.size() || wallPositionRef_.size() != walls.size()) return true;
+    double maxDisp2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double d2 = (p.x[i] - xRef_[i]).squaredNorm();
+        // written so that a NaN position triggers a build, which reports it
+        if (!(d2 <= maxDisp2)) maxDisp2 = std::isnan(d2) ? std::numeric_limits<double>::infinity() : d2;
+    }
+    double maxWall = 0.0;
+    for (std::size_t w = 0; w < walls.size(); ++w)
+        maxWall = std::max(maxWall, std::abs(walls[w]->position() - wallPositionRef_[w]));
+    const double maxDisp = std::sqrt(maxDisp2);
+    // A pair not in the list was at least `skin` apart (surface to surface);
+    // both moving towards each other close at most 2*maxDisp.
+    return 2.0*maxDisp >= skin_ || maxDisp + maxWall >= skin_ || !std::isfinite(maxWall);
+}
+
+void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>& walls)
+{
+    const std::size_t n = p.size();
+    if (n >= std::numeric_limits<Index>::max() - 1) fail("neighbour list: too many particles for 32-bit indices");
+
+    // Bounding box; a non-finite position is a blown-up run: stop and say who.
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+    Vec3 hi = -lo;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
+            fail("particle ", p.id[i], " has a non-finite position or velocity (the run became unstable;"
+                 " check the time step against the critical time step)");
+        lo = lo.cwiseMin(p.x[i]);
+        hi = hi.cwiseMax(p.x[i]);
+    }
+    if (n == 0) lo = hi = Vec3::Zero();
+
+    // Cells at least as large as the largest cut-off; coarser if the particles
+    // are so spread out that the grid would be much larger than N.
+    double h = std::max(2.0*p.maxRadius() + skin_, 1e-12);
+    const double maxCells = 4.0*static_cast<double>(n) + 64.0;
+    auto cellsAlong = [&](int d) { return static_cast<long>(std::floor((hi[d] - lo[d])/h)) + 1; };
+    while (static_cast<double>(cellsAlong(0))*cellsAlong(1)*cellsAlong(2) > maxCells) h *= 1.25;
+    gridOrigin_ = lo;
+    cellSize_ = h;
+    nx_ = cellsAlong(0); ny_ = cellsAlong(1); nz_ = cellsAlong(2);
+    const std::size_t nCells = static_cast<std::size_t>(nx_*ny_*nz_);
+
+    auto cellIndexOf = [&](const Vec3& x) {
+        const long ix = std::min(nx_ - 1, static_cast<long>((x.x() - lo.x())/h));
+        const long iy = std::min(ny_ - 1, static_cast<long>((x.y() - lo.y())/h));
+        const long iz = std::min(nz_ - 1, static_cast<long>((x.z() - lo.z())/h));
+        return static_cast<std::size_t>(ix + nx_*(iy + ny_*iz));
+    };
+
+    // Counting sort of particles into cells.
+    std::vector<std::size_t> cellOf(n);
+    std::vector<Index> cellStart(nCells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) { cellOf[i] = cellIndexOf(p.x[i]); ++cellStart[cellOf[i] + 1]; }
+    for (std::size_t c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
+    std::vector<Index> cellParticles(n);
+    {
+        std::vector<Index> fill(cellStart.begin(), cellStart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) cellParticles[fill[cellOf[i]]++] = static_cast<Index>(i);
+    }
+
+    // Keep the previous list for the history carry-over. Particles may have
+    // been appended since (then they have no old row); any other change of the
+    // particle set drops the history.
+    const std::size_t oldN = oldId_.size();
+    const bool carry = n >= oldN && rowStart.size() == oldN + 1;
+    oldRowStart_.swap(rowStart);
+    oldPartner_.swap(partner);
+    oldHistory_.swap(history);
+    oldId_ = p.id;
+
+    // Spatial sort: new index k holds old particle order[k].
+    std::vector<std::size_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = k;
+    if (sortInterval_ > 0 && builds_ % static_cast<std::size_t>(sortInterval_) == 0)
+    {
+        order.assign(cellParticles.begin(), cellParticles.end());
+        p.reorder(order);
+        std::vector<std::size_t> sortedCellOf(n);
+        for (std::size_t k = 0; k < n; ++k) { sortedCellOf[k] = cellOf[order[k]]; cellParticles[k] = static_cast<Index>(k); }
+        cellOf.swap(sortedCellOf);
+    }
+
+    buildPairs(p, cellOf, cellStart, cellParticles, carry ? &order : nullptr);
+    buildWallContacts(p, walls, carry && wallPositionRef_.size() == walls.size());
+
+    xRef_ = p.x;
+    wallPositionRef_.resize(walls.size());
+    for (std::size_t w = 0; w < walls.size(); ++w) wallPositionRef_[w] = walls[w]->position();
+    valid_ = true;
+    ++builds_;
+}
+
+}
+
+namespace dem
+{
+
+void NeighbourList::buildPairs(const Particles& p, const std::vector<std::size_t>& cellOf,
+                               const std::vector<Index>& cellStart, const std::vector<Index>& cellParticles,
+                               const std::vector<std::size_t>* oldIndexOf)
+{
+    const std::size_t n = p.size();
+    rowStart.assign(n + 1, 0);
+    partner.clear();
+    partner.reserve(oldPartner_.size() + n);
+    history.clear();
+    history.reserve(oldPartner_.size() + n);
+    const std::size_t oldN = oldRowStart_.empty() ? 0 : oldRowStart_.size() - 1;
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const long c = static_cast<long>(cellOf[i]);
+        const long ix = c % nx_, iy = (c/nx_) % ny_, iz = c/(nx_*ny_);
+        const Vec3& xi = p.x[i];
+        const double ri = p.radius[i] + skin_;
+        const ParticleId idi = p.id[i];
+        for (long z = std::max(0L, iz - 1); z <= std::min(nz_ - 1, iz + 1); ++z)
+            for (long y = std::max(0L, iy - 1); y <= std::min(ny_ - 1, iy + 1); ++y)
+                for (long x = std::max(0L, ix - 1); x <= std::min(nx_ - 1, ix + 1); ++x)
+                {
+                    const std::size_t nc = static_cast<std::size_t>(x + nx_*(y + ny_*z));
+                    for (Index k = cellStart[nc]; k < cellStart[nc + 1]; ++k)
+                    {
+                        const Index j = cellParticles[k];
+                        if (p.id[j] <= idi) continue;
+                        const double cut = ri + p.radius[j];
+                        if ((p.x[j] - xi).squaredNorm() < cut*cut)
+                        {
+                            partner.push_back(j);
+                            history.emplace_back();
+                        }
+                    }
+                }
+        rowStart[i + 1] = static_cast<Index>(partner.size());
+
+        // Carry over the history of pairs that were touching at the last build.
+        if (!oldIndexOf) continue;
+        const std::size_t oi = (*oldIndexOf)[i];
+        if (oi >= oldN) continue;
+        for (Index ko = oldRowStart_[oi]; ko < oldRowStart_[oi + 1]; ++ko)
+        {
+            if (oldHistory_[ko].isZero()) continue;
+            const ParticleId idj = oldId_[oldPartner_[ko]];
+            for (Index kn = rowStart[i]; kn < rowStart[i + 1]; ++kn)
+                if (p.id[partner[kn]] == idj) { history[kn] = oldHistory_[ko]; break; }
+        }
+    }
+}
+
+void NeighbourList::buildWallContacts(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls,
+                                      bool carry)
+{
+    // History of touching particle-wall pairs, keyed by (particle id, wall).
+    const std::size_t nWalls = walls.size();
+    std::unordered_map<ParticleId, ContactHistory> old;
+    if (carry)
+        for (const auto& wc : wallContacts)
+            if (!wc.history.isZero()) old.emplace(oldId_[wc.particle]*static_cast<ParticleId>(nWalls) + wc.wall, wc.history);
+
+    wallContacts.clear();
+    for (std::size_t w = 0; w < nWalls; ++w)
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (walls[w]->closestPoint(p.x[i]).distance - p.radius[i] >= skin_) continue;
+            WallContact wc{static_cast<Index>(i), static_cast<Index>(w), {}};
+            if (!old.empty())
+            {
+                const auto it = old.find(p.id[i]*static_cast<ParticleId>(nWalls) + static_cast<ParticleId>(w));
+                if (it != old.end()) wc.history = it->second;
+            }
+            wallContacts.push_back(wc);
+        }
+}
+
+}

@@ -1,0 +1,86 @@
+// Verlet neighbour list built from linked cells, with a skin: O(N) per build,
+// rebuilt only when some particle (or wall) has moved far enough that a pair
+// outside the list could touch.
+//
+// Pairs are stored once, in the row of the particle with the smaller global
+// id (compressed rows, partner = local index). Because a pair's orientation
+// depends on ids only, its contact history survives rebuilds and particle
+// reordering unchanged; at each build the history is carried over by matching
+// (id, id) pairs and (id, wall) pairs. Every `sortInterval` builds the
+// particles are reordered by cell for memory locality.
+#pragma once
+
+#include "dem/ContactHistory.hpp"
+#include "dem/Particles.hpp"
+#include "dem/Walls.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace dem
+{
+using Index = std::uint32_t;
+
+struct WallContact
+{
+    Index particle;
+    Index wall;
+    ContactHistory history;
+};
+
+class NeighbourList
+{
+public:
+    explicit NeighbourList(double skin = 0.0, int sortInterval = 0);
+
+    void setSkin(double skin);
+    double skin() const { return skin_; }
+    // Reorder particles by cell every n builds; 0 = never reorder.
+    void setSortInterval(int n) { sortInterval_ = n; }
+
+    // Rebuild if needed (or if `force`); returns true if it rebuilt. May
+    // reorder `particles` (see setSortInterval): hold ids, not indices.
+    bool update(Particles& particles, const std::vector<std::unique_ptr<Wall>>& walls, bool force = false);
+
+    // Call after changing radii or teleporting particles or walls.
+    void invalidate() { valid_ = false; }
+
+    std::size_t builds() const { return builds_; }
+    std::size_t pairCount() const { return partner.size(); }
+
+    // Candidate pairs: row i spans [rowStart[i], rowStart[i+1]) of partner/history.
+    std::vector<Index> rowStart;
+    std::vector<Index> partner;
+    std::vector<ContactHistory> history;
+    // Candidate particle-wall contacts, grouped by wall.
+    std::vector<WallContact> wallContacts;
+
+private:
+    bool needsBuild(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls) const;
+    void build(Particles& p, const std::vector<std::unique_ptr<Wall>>& walls);
+    void buildPairs(const Particles& p, const std::vector<std::size_t>& cellOf,
+                    const std::vector<Index>& cellStart, const std::vector<Index>& cellParticles,
+                    const std::vector<std::size_t>* oldIndexOf);
+    void buildWallContacts(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls, bool carry);
+
+    double skin_;
+    int sortInterval_;
+    bool valid_ = false;
+    std::size_t builds_ = 0;
+
+    // State at the last build, for the rebuild criterion.
+    std::vector<Vec3> xRef_;
+    std::vector<double> wallPositionRef_;
+
+    // Grid of the last build.
+    Vec3 gridOrigin_ = Vec3::Zero();
+    double cellSize_ = 0.0;
+    long nx_ = 0, ny_ = 0, nz_ = 0;
+
+    // Previous list, kept for carrying history over.
+    std::vector<Index> oldRowStart_, oldPartner_;
+    std::vector<ContactHistory> oldHistory_;
+    std::vector<ParticleId> oldId_;
+};
+}

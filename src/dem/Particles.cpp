@@ -1,0 +1,80 @@
+#include "dem/Particles.hpp"
+#include "dem/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem
+{
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+template<class T>
+void permute(std::vector<T>& a, const std::vector<std::size_t>& order)
+{
+    std::vector<T> b(a.size());
+    for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+    a.swap(b);
+}
+}
+
+std::size_t Particles::add(const Vec3& position, double r, double rho,
+                           const Vec3& velocity, const Vec3& angularVelocity)
+{
+    if (!(r > 0.0) || !std::isfinite(r))
+        fail("particle ", nextId_, ": radius must be positive and finite, got ", r);
+    if (!(rho > 0.0) || !std::isfinite(rho))
+        fail("particle ", nextId_, ": density must be positive and finite, got ", rho);
+    if (!position.allFinite())
+        fail("particle ", nextId_, ": position is not finite");
+
+    x.push_back(position);
+    v.push_back(velocity);
+    omega.push_back(angularVelocity);
+    force.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    radius.push_back(r);
+    density.push_back(rho);
+    mass.push_back(0.0);
+    invMass.push_back(0.0);
+    inertia.push_back(0.0);
+    invInertia.push_back(0.0);
+    id.push_back(nextId_++);
+    setRadius(size() - 1, r);
+    return size() - 1;
+}
+
+void Particles::setRadius(std::size_t i, double r)
+{
+    if (!(r > 0.0)) fail("particle ", id[i], ": radius must be positive, got ", r);
+    const bool translationFixed = invMass[i] == 0.0 && mass[i] > 0.0;
+    const bool rotationFixed = invInertia[i] == 0.0 && inertia[i] > 0.0;
+    radius[i] = r;
+    mass[i] = density[i]*4.0/3.0*pi*r*r*r;
+    inertia[i] = 0.4*mass[i]*r*r;
+    invMass[i] = translationFixed ? 0.0 : 1.0/mass[i];
+    invInertia[i] = rotationFixed ? 0.0 : 1.0/inertia[i];
+}
+
+void Particles::reorder(const std::vector<std::size_t>& order)
+{
+    if (order.size() != size()) fail("Particles::reorder: permutation has wrong size");
+    permute(x, order); permute(v, order); permute(omega, order);
+    permute(force, order); permute(torque, order);
+    permute(radius, order); permute(density, order);
+    permute(mass, order); permute(invMass, order);
+    permute(inertia, order); permute(invInertia, order);
+    permute(id, order);
+}
+
+double Particles::maxRadius() const
+{
+    return radius.empty() ? 0.0 : *std::max_element(radius.begin(), radius.end());
+}
+
+double Particles::minMass() const
+{
+    return mass.empty() ? 0.0 : *std::min_element(mass.begin(), mass.end());
+}
+}

@@ -1,0 +1,116 @@
+// The DEM scene and its time step. One step is the explicit sequence in
+// World::step(), readable top to bottom:
+//
+//   find neighbours -> reset forces, gravity -> particle contacts ->
+//   wall contacts -> external forces (fluid coupling) -> wall controllers ->
+//   leapfrog integration of particles and walls -> advance time
+//
+// The World owns particles, walls and contact history; it knows nothing of
+// OpenFOAM. Coupling layers add forces through ForceContributor.
+#pragma once
+
+#include "dem/ContactKernel.hpp"
+#include "dem/NeighbourList.hpp"
+#include "dem/Particles.hpp"
+#include "dem/Walls.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace dem
+{
+class World;
+
+// Adds forces to particles and walls each step (pore pressure, drag, ...).
+class ForceContributor
+{
+public:
+    virtual ~ForceContributor() = default;
+    virtual void addForces(World& world) = 0;
+};
+
+struct Energies
+{
+    double translational = 0.0;  // from half-step velocities
+    double rotational = 0.0;
+    double elastic = 0.0;        // stored in normal, tangential and rolling springs
+    double gravitational = 0.0;  // -m g.x, zero at the origin
+    double total() const { return translational + rotational + elastic + gravitational; }
+};
+
+// One touching contact, for measurements (stress, coordination, tests).
+struct ContactRecord
+{
+    std::size_t a;        // particle index
+    std::size_t b;        // particle index, or wall index if `wall`
+    bool wall;
+    Vec3 contactPoint;
+    Vec3 normal;          // from a towards b
+    Vec3 force;           // on a
+    double overlap;
+};
+
+class World
+{
+public:
+    // Safety factor on sqrt(m_min/k_max): a requested time step above
+    // maxTimeStepFactor*criticalTimeStep() is refused unless forced.
+    static constexpr double maxTimeStepFactor = 0.5;
+
+    World();
+
+    Particles particles;
+    std::vector<std::unique_ptr<Wall>> walls;
+    ContactModel particleContact;
+    Vec3 gravity = Vec3::Zero();
+
+    template<class W, class... Args>
+    W& addWall(Args&&... args)
+    {
+        walls.push_back(std::make_unique<W>(std::forward<Args>(args)...));
+        neighbours_.invalidate();
+        return static_cast<W&>(*walls.back());
+    }
+    void addForceContributor(std::shared_ptr<ForceContributor> c) { contributors_.push_back(std::move(c)); }
+
+    // sqrt(m/k) over the smallest mass and the stiffest spring of any axis
+    // (normal, tangential with the rotational coupling, rolling).
+    double criticalTimeStep() const;
+    void setTimeStep(double dt, bool force = false);
+    double timeStep() const { return dt_; }
+
+    NeighbourList& neighbours() { return neighbours_; }
+    const NeighbourList& neighbours() const { return neighbours_; }
+
+    void step();
+    void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
+
+    double time() const { return time_; }
+    std::uint64_t stepCount() const { return steps_; }
+    void setTime(double t) { time_ = t; }
+
+    // Read-only measurements at the current state (positions at t, velocities
+    // at t - dt/2). They do not change the contact history.
+    Energies energies() const;
+    void forEachContact(const std::function<void(const ContactRecord&)>& visit) const;
+
+    // Stop with a clear message if particles overlap each other or a wall by
+    // more than `relativeTolerance` of the smaller radius, or lie on the wrong
+    // side of a wall.
+    void checkInitialState(double relativeTolerance = 0.01) const;
+
+private:
+    template<bool Tangential, bool Rolling> void particleContacts();
+    template<bool Tangential, bool Rolling> void wallContacts(std::size_t w, std::size_t& k);
+    void allWallContacts();
+    void integrate();
+
+    NeighbourList neighbours_;
+    std::vector<std::shared_ptr<ForceContributor>> contributors_;
+    double dt_ = 0.0;
+    double time_ = 0.0;
+    std::uint64_t steps_ = 0;
+};
+}

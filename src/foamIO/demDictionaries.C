@@ -1,0 +1,270 @@
+#include "demDictionaries.H"
+#include "IOstreams.H"
+
+#include "dem/Error.hpp"
+#include "dem/PackingIO.hpp"
+
+#include <random>
+
+namespace Foam
+{
+namespace demIO
+{
+
+namespace
+{
+wordList toWordList(const std::vector<std::string>& names)
+{
+    wordList w(names.size());
+    forAll(w, i) w[i] = names[i];
+    return w;
+}
+
+// Run f; a dem::Error from the DEM core becomes a FatalIOError on dict.
+template<class F>
+auto guarded(const dictionary& dict, F f) -> decltype(f())
+{
+    try
+    {
+        return f();
+    }
+    catch (const dem::Error& e)
+    {
+        FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
+        throw;  // not reached
+    }
+}
+
+const dictionary& coeffs(const dictionary& dict, const word& model, const wordList& coeffKeys)
+{
+    const dictionary& c = dict.subDict(model + "Coeffs");
+    checkEntries(c, coeffKeys);
+    return c;
+}
+}
+
+
+void checkEntries(const dictionary& dict, const wordList& allowed)
+{
+    for (const entry& e : dict)
+    {
+        if (!allowed.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in dictionary "
+                << dict.name() << nl << "Valid entries are " << allowed
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+word readModelName(const dictionary& dict, const word& key, const wordList& valid)
+{
+    const word name = dict.get<word>(key);
+    if (!valid.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown " << key << " model '" << name << "' in " << dict.name()
+            << nl << "Valid " << key << " models are " << valid
+            << exit(FatalIOError);
+    }
+    return name;
+}
+
+
+dem::ContactModel readContactModel(const dictionary& dict)
+{
+    checkEntries(dict, {"normal", "linearCoeffs", "damping", "dampingRatioCoeffs",
+        "coefficientsCoeffs", "massProportionalCoeffs", "tangential",
+        "linearCoulombCoeffs", "rolling", "linearSpringCoeffs"});
+
+    dem::ContactModel m;
+    const word normal = readModelName(dict, "normal", toWordList(dem::normalTypeNames()));
+    m.normal = dem::normalTypeFromName(normal);
+    if (m.normal == dem::NormalType::linear)
+        m.kn = coeffs(dict, normal, {"kn"}).get<scalar>("kn");
+
+    const word tangential = readModelName(dict, "tangential", toWordList(dem::tangentialTypeNames()));
+    m.tangential = dem::tangentialTypeFromName(tangential);
+    if (m.tangential == dem::TangentialType::linearCoulomb)
+    {
+        const dictionary& c = coeffs(dict, tangential, {"ks", "mu"});
+        m.ks = c.get<scalar>("ks");
+        m.mu = c.get<scalar>("mu");
+    }
+
+    const word rolling = readModelName(dict, "rolling", toWordList(dem::rollingTypeNames()));
+    m.rolling = dem::rollingTypeFromName(rolling);
+    if (m.rolling == dem::RollingType::linearSpring)
+    {
+        const dictionary& c = coeffs(dict, rolling, {"kr", "etaR", "rollingLimit"});
+        m.kr = c.get<scalar>("kr");
+        m.etaR = c.get<scalar>("etaR");
+        m.rollingLimit = c.getOrDefault<scalar>("rollingLimit", 0);
+    }
+
+    const word damping = readModelName(dict, "damping", toWordList(dem::dampingTypeNames()));
+    switch (dem::dampingTypeFromName(damping))
+    {
+        case dem::DampingType::none:
+            m.setNoDamping();
+            break;
+        case dem::DampingType::dampingRatio:
+            m.setDampingRatio(coeffs(dict, damping, {"zeta"}).get<scalar>("zeta"));
+            break;
+        case dem::DampingType::coefficients:
+        {
+            const dictionary& c = coeffs(dict, damping, {"etaN", "etaS"});
+            m.setDampingCoefficients(c.get<scalar>("etaN"), c.getOrDefault<scalar>("etaS", 0));
+            break;
+        }
+        case dem::DampingType::massProportional:
+        {
+            const dictionary& c = coeffs(dict, damping, {"gammaN", "gammaS"});
+            m.setMassProportionalDamping(c.get<scalar>("gammaN"), c.getOrDefault<scalar>("gammaS", 0));
+            break;
+        }
+    }
+    guarded(dict, [&] { m.validate(dict.name()); });
+    return m;
+}
+
+
+void readParticles(const dictionary& dict, const Time& runTime, dem::World& world)
+{
+    checkEntries(dict, {"type", "density", "fileCoeffs", "latticeCoeffs"});
+    const word type = readModelName(dict, "type", {"file", "lattice"});
+    const scalar density = dict.get<scalar>("density");
+
+    if (type == "file")
+    {
+        const dictionary& c = coeffs(dict, type, {"file"});
+        fileName path = c.get<fileName>("file");
+        path.expand();
+        if (!path.isAbsolute()) path = runTime.path()/path;
+        guarded(c, [&] { return dem::addPacking(world.particles, dem::readPacking(path), density); });
+    }
+    else
+    {
+        // A regular lattice with random jitter: a quick loose packing for demos.
+        const dictionary& c = coeffs(dict, type, {"origin", "n", "spacing", "radius", "jitter", "seed"});
+        const vector origin = c.get<vector>("origin");
+        const Vector<label> n = c.get<Vector<label>>("n");
+        const scalar spacing = c.get<scalar>("spacing");
+        const scalar radius = c.get<scalar>("radius");
+        const scalar jitter = c.getOrDefault<scalar>("jitter", 0);
+        // Radii vary by +-jitter; centres move at most half the remaining gap,
+        // so neighbours never overlap.
+        const scalar rMax = radius*(1 + jitter);
+        if (jitter < 0 || jitter >= 1 || spacing < 2*rMax)
+        {
+            FatalIOErrorInFunction(c)
+                << "spacing " << spacing << " is too small for radius " << radius
+                << " and jitter " << jitter << ": spheres would overlap"
+                << exit(FatalIOError);
+        }
+        std::mt19937_64 rng(c.getOrDefault<label>("seed", 1));
+        std::uniform_real_distribution<double> u(-1, 1);
+        const scalar amplitude = 0.5*(spacing - 2*rMax);
+        guarded(c, [&] {
+            for (label k = 0; k < n.z(); ++k)
+                for (label j = 0; j < n.y(); ++j)
+                    for (label i = 0; i < n.x(); ++i)
+                    {
+                        const dem::Vec3 x = toVec3(origin) + spacing*dem::Vec3(i + 0.5, j + 0.5, k + 0.5);
+                        const dem::Vec3 d(u(rng), u(rng), u(rng));
+                        world.particles.add(x + amplitude*d/std::sqrt(3.0), radius*(1 + jitter*u(rng)), density);
+                    }
+        });
+    }
+}
+
+
+void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact, dem::World& world)
+{
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << e.keyword() << "' in " << dict.name()
+                << " must be a wall sub-dictionary" << exit(FatalIOError);
+        }
+        const dictionary& w = e.dict();
+        const word name = e.keyword();
+        const word type = readModelName(w, "type", {"plane", "cylinder"});
+        const dem::ContactModel contact =
+            w.found("contact") ? readContactModel(w.subDict("contact")) : defaultContact;
+
+        dem::Wall* wall = nullptr;
+        if (type == "plane")
+        {
+            checkEntries(w, {"type", "origin", "normal", "contact", "motion"});
+            const vector origin = w.get<vector>("origin");
+            const vector normal = w.get<vector>("normal");
+            wall = guarded(w, [&] {
+                return &world.addWall<dem::PlaneWall>(name, toVec3(origin), toVec3(normal), contact);
+            });
+        }
+        else
+        {
+            checkEntries(w, {"type", "axisPoint", "axis", "radius", "side", "contact", "motion"});
+            const vector axisPoint = w.get<vector>("axisPoint");
+            const vector axis = w.get<vector>("axis");
+            const scalar radius = w.get<scalar>("radius");
+            const word side = readModelName(w, "side", {"inside", "outside"});
+            wall = guarded(w, [&] {
+                return &world.addWall<dem::CylinderWall>(name, toVec3(axisPoint), toVec3(axis), radius,
+                    side == "inside" ? dem::CylinderWall::Side::inside : dem::CylinderWall::Side::outside,
+                    contact);
+            });
+        }
+
+        if (const dictionary* motion = w.findDict("motion"))
+        {
+            checkEntries(*motion, {"type", "rate"});
+            const word mtype = readModelName(*motion, "type", {"fixed", "constantRate"});
+            if (mtype == "constantRate")
+                wall->setController(std::make_shared<dem::ConstantRate>(motion->get<scalar>("rate")));
+        }
+    }
+}
+
+
+void buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world)
+{
+    checkEntries(demProperties, {"FoamFile", "gravity", "neighbourSearch", "particles",
+        "contact", "wallContact", "walls", "forceTimeStep", "checkInitialOverlap", "progressInterval"});
+
+    world.gravity = toVec3(demProperties.getOrDefault<vector>("gravity", Zero));
+
+    const dictionary& ns = demProperties.subDict("neighbourSearch");
+    checkEntries(ns, {"skin", "sortInterval"});
+    guarded(ns, [&] {
+        world.neighbours().setSkin(ns.get<scalar>("skin"));
+        world.neighbours().setSortInterval(ns.getOrDefault<label>("sortInterval", 20));
+    });
+
+    world.particleContact = readContactModel(demProperties.subDict("contact"));
+    readParticles(demProperties.subDict("particles"), runTime, world);
+    const dem::ContactModel wallContact = demProperties.found("wallContact")
+        ? readContactModel(demProperties.subDict("wallContact")) : world.particleContact;
+    readWalls(demProperties.subDict("walls"), wallContact, world);
+
+    const scalar tolerance = demProperties.getOrDefault<scalar>("checkInitialOverlap", 0.01);
+    guarded(demProperties, [&] { world.checkInitialState(tolerance); });
+}
+
+
+void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world)
+{
+    const bool force = demProperties.getOrDefault<bool>("forceTimeStep", false);
+    guarded(demProperties, [&] { world.setTimeStep(runTime.deltaTValue(), force); });
+    Info<< "DEM time step " << world.timeStep() << " s = "
+        << world.timeStep()/world.criticalTimeStep() << " x sqrt(m_min/k_max)"
+        << (force ? " (forced)" : "") << nl;
+}
+
+} // End namespace demIO
+} // End namespace Foam

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::demIO
+
+Description
+    Turns constant/demProperties into a dem::World: particles (from a packing
+    file or a lattice), the particle contact law (one selectable model per
+    axis with <model>Coeffs sub-dictionaries), gravity, neighbour search and
+    walls. Missing entries, misspelt entries and unknown model names stop with
+    a FatalIOError that names the dictionary and lists the valid choices.
+
+    Example:
+    \verbatim
+    gravity (0 0 -9.81);
+    neighbourSearch { skin 0.0015; sortInterval 20; }
+    particles
+    {
+        type        file;            // file | lattice
+        density     2650;
+        fileCoeffs  { file "<constant>/packing.xyzr"; }
+    }
+    contact
+    {
+        normal      linear;          // none | linear
+        linearCoeffs        { kn 5e6; }
+        damping     dampingRatio;    // none | dampingRatio | coefficients | massProportional
+        dampingRatioCoeffs  { zeta 0.3; }
+        tangential  linearCoulomb;   // none | linearCoulomb
+        linearCoulombCoeffs { ks 1.25e6; mu 0.6; }
+        rolling     none;            // none | linearSpring
+    }
+    walls
+    {
+        bottom { type plane; origin (0 0 0); normal (0 0 1); }
+        cell   { type cylinder; axisPoint (0 0 0); axis (0 0 1); radius 0.05;
+                 side inside; contact { ... } motion { type constantRate; rate 0; } }
+    }
+    \endverbatim
+
+SourceFiles
+    demDictionaries.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demDictionaries_H
+#define demDictionaries_H
+
+#include "dictionary.H"
+#include "Time.H"
+#include "wordList.H"
+
+#include "dem/World.hpp"
+
+namespace Foam
+{
+namespace demIO
+{
+
+//- Stop with a FatalIOError if dict holds an entry not in `allowed`
+//  (catches misspelt optional entries, which would otherwise be ignored).
+void checkEntries(const dictionary& dict, const wordList& allowed);
+
+//- Read a selectable name and check it against the valid ones.
+word readModelName(const dictionary& dict, const word& key, const wordList& valid);
+
+//- The contact law of one dictionary (particle-particle or one wall's).
+dem::ContactModel readContactModel(const dictionary& dict);
+
+//- Add the particles described by dict to world.
+void readParticles(const dictionary& dict, const Time& runTime, dem::World& world);
+
+//- Add the walls described by dict (one sub-dictionary per wall).
+void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact, dem::World& world);
+
+//- Everything in demProperties.
+void buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world);
+
+//- Set the DEM time step from controlDict's deltaT, checking the stability
+//  limit (demProperties: forceTimeStep yes overrides the check).
+void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world);
+
+inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
+inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
+
+} // End namespace demIO
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::demIO::demOutput
+
+Description
+    Writes a DEM run the OpenFOAM way:
+    - at write times, the particles as a lagrangian cloud (positions, d, U,
+      omega, F, origId) that paraFoam/ParaView opens, when the case has a mesh;
+    - at write times, the full particle state as text in <time>/uniform/
+      (demParticles.dat: `id x y z radius v omega f`, for restarts and scripts);
+    - every call of writeLog(), one row of postProcessing/dem/<startTime>/dem.dat
+      (time, kinetic energy, contacts, max speed, wall normal forces), flushed
+      so the data stay readable if a run stops early;
+    - progress lines (step, time, percentage, ETA, key quantities).
+
+SourceFiles
+    demOutput.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demOutput_H
+#define demOutput_H
+
+#include "OFstream.H"
+#include "Time.H"
+#include "autoPtr.H"
+#include "clockTime.H"
+#include "polyMesh.H"
+
+#include "dem/World.hpp"
+
+namespace Foam
+{
+namespace demIO
+{
+
+class demOutput
+{
+    const Time& runTime_;
+    const dem::World& world_;
+    const polyMesh* mesh_;
+    word cloudName_;
+    autoPtr<OFstream> log_;
+    clockTime clock_;
+    label progressInterval_;
+    label stepsAtStart_;
+
+public:
+
+    //- mesh may be nullptr (no cloud output then).
+    demOutput(const Time& runTime, const dem::World& world, const polyMesh* mesh,
+              label progressInterval, const word& cloudName = "demCloud");
+
+    //- Write particle state files for the current time.
+    void writeFields() const;
+
+    //- Append one row to postProcessing/dem/<t0>/dem.dat.
+    void writeLog();
+
+    //- Print progress every progressInterval steps (and at the end).
+    void progress(bool force = false) const;
+};
+
+} // End namespace demIO
+} // End namespace Foam
+
+#endif

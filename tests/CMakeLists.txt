@@ -1,0 +1,34 @@
+# Unit tests of the DEM core: one GoogleTest executable per tests/dem/*.cpp,
+# linked against the wmake-built libdemCore.so.  Driven by ../Alltest:
+#   cmake -S tests -B build/tests && cmake --build build/tests
+#   ctest --test-dir build/tests
+cmake_minimum_required(VERSION 3.16)
+project(poroDEMTests LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/demCore.cmake)
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+enable_testing()
+
+file(GLOB demTests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp)
+foreach(src IN LISTS demTests)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
+    target_link_libraries(${name} PRIVATE demCore GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# OpenFOAM applications: does the solver start with the runtime environment
+# (WM_PROJECT_DIR for etc/controlDict, LD_LIBRARY_PATH for libdemCore)?
+set(poroDemFoam "$ENV{PORODEM_APPBIN}/poroDemFoam")
+if(EXISTS "${poroDemFoam}")
+    add_test(NAME app.poroDemFoam.help COMMAND "${poroDemFoam}" -help)
+    set_tests_properties(app.poroDemFoam.help PROPERTIES
+        PASS_REGULAR_EXPRESSION "Usage: poroDemFoam")
+endif()

@@ -1,0 +1,64 @@
+// Small shared helpers of the DEM unit tests: a platform-independent random
+// number source and the analytic linear spring-dashpot impact.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace demTest
+{
+constexpr double pi = 3.14159265358979323846;
+
+// Uniform numbers in [lo, hi) from std::mt19937_64 with a fixed seed. The
+// engine's output sequence is fixed by the standard; the mapping to doubles is
+// our own (std::uniform_real_distribution is implementation-defined), so the
+// tests see the same numbers on every platform.
+class Random
+{
+public:
+    explicit Random(std::uint64_t seed) : engine_(seed) {}
+    double uniform(double lo = 0.0, double hi = 1.0)
+    {
+        const double u = static_cast<double>(engine_() >> 11)*0x1.0p-53;  // [0, 1)
+        return lo + (hi - lo)*u;
+    }
+
+private:
+    std::mt19937_64 engine_;
+};
+
+// Linear spring-dashpot head-on impact, m d'' + eta d' + k d = 0 with d the
+// overlap, d(0) = 0, d'(0) = v0, zeta = eta/(2 sqrt(m k)) < 1/sqrt(2).
+//
+// The textbook result e = exp(-pi zeta/sqrt(1 - zeta^2)), contact time
+// pi/omega_d, holds if the contact ends at d = 0, i.e. if the dashpot may pull
+// (tension) at the end of the contact. With fn = max(0, k d + eta d') the
+// force vanishes earlier, at t* where k d + eta d' = 0; the bodies then fly
+// apart freely at the speed they have at t* (Schwager & Poeschel, Phys. Rev.
+// E 75, 051304, 2007). These functions give both versions.
+struct Impact
+{
+    double restitution;  // |d'(end)|/v0
+    double duration;     // time during which d > 0
+};
+
+inline Impact impactWithTension(double zeta, double omega0)
+{
+    const double s = std::sqrt(1.0 - zeta*zeta);
+    return {std::exp(-pi*zeta/s), pi/(omega0*s)};
+}
+
+inline Impact impactNoTension(double zeta, double omega0)
+{
+    const double s = std::sqrt(1.0 - zeta*zeta);
+    const double omegaD = omega0*s, gamma = zeta*omega0;
+    // k d + eta d' = 0  <=>  tan(omegaD t) = -2 zeta s/(1 - 2 zeta^2)
+    const double phase = pi - std::atan2(2.0*zeta*s, 1.0 - 2.0*zeta*zeta);
+    const double tStar = phase/omegaD;
+    const double decay = std::exp(-gamma*tStar);
+    const double d = decay*std::sin(phase)/omegaD;                             // d(t*)/v0
+    const double dDot = decay*(std::cos(phase) - zeta/s*std::sin(phase));     // d'(t*)/v0 < 0
+    return {-dDot, tStar + d/(-dDot)};
+}
+}
