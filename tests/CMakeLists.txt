@@ -32,3 +32,17 @@ if(EXISTS "${poroDemFoam}")
     set_tests_properties(app.poroDemFoam.help PROPERTIES
         PASS_REGULAR_EXPRESSION "Usage: poroDemFoam")
 endif()
+
+# Tutorials with their regression checks, run in scratch copies.
+set(tutorials "$ENV{PORODEM_DIR}/tutorials")
+set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+foreach(tutorial dem/settlingBox)
+    string(REPLACE "/" "." testName "tutorial.${tutorial}")
+    add_test(NAME ${testName}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/${tutorial}" "${scratch}/${tutorial}")
+    set_tests_properties(${testName} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Bad input stops poroDemFoam with a message naming the problem.
+add_test(NAME app.poroDemFoam.badInput
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${scratch}/badInput")

@@ -115,11 +115,20 @@ try
     const double density = 2650.0;
     const std::vector<dem::SphereSpec> bed = dem::readPacking(o.packing);
 
+    // Tiles alternate with their mirror images, so that across every seam a
+    // wall layer faces its own reflection (particles face particles, voids
+    // face voids) and the seam holds like the wall it replaces; plain copies
+    // would let the particles of one wall layer drop into the voids of the
+    // other and the bed would resettle.
     dem::World world;
     for (int i = 0; i < o.nx; ++i)
         for (int j = 0; j < o.ny; ++j)
             for (const auto& s : bed)
-                world.particles.add(s.x + dem::Vec3(i*o.lx, j*o.ly, 0.0), s.radius, density);
+            {
+                const double x = i % 2 ? o.lx - s.x.x() : s.x.x();
+                const double y = j % 2 ? o.ly - s.x.y() : s.x.y();
+                world.particles.add(dem::Vec3(i*o.lx + x, j*o.ly + y, s.x.z()), s.radius, density);
+            }
     const double lx = o.nx*o.lx, ly = o.ny*o.ly;
 
     world.particleContact = benchContact();

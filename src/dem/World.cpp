@@ -226,6 +226,20 @@ void World::integrate()
 
 // ---------------------------------------------------------------- measurements
 
+namespace
+{
+// The force of the current state (dt = 0: no new increment), with the same
+// active axes as the step, so a disabled axis contributes nothing here either.
+ContactResult currentContactForce(const ContactModel& m, const ContactState& c, ContactHistory h)
+{
+    const bool t = m.hasTangential(), r = m.hasRolling();
+    if (t && r) return evaluateContact<true, true>(m, c, h, 0.0);
+    if (t) return evaluateContact<true, false>(m, c, h, 0.0);
+    if (r) return evaluateContact<false, true>(m, c, h, 0.0);
+    return evaluateContact<false, false>(m, c, h, 0.0);
+}
+}
+
 void World::forEachContact(const std::function<void(const ContactRecord&)>& visit) const
 {
     const Particles& p = particles;
@@ -250,9 +264,7 @@ void World::forEachContact(const std::function<void(const ContactRecord&)>& visi
             c.spinNormal = 0.0;
             c.mEff = p.mass[i]*p.mass[j]/(p.mass[i] + p.mass[j]);
             c.rEff = p.radius[i]*p.radius[j]/rsum;
-            ContactHistory h = nl.history[k];
-            // dt = 0: the force of the current state, without a new increment
-            const ContactResult r = evaluateContact<true, true>(m, c, h, 0.0);
+            const ContactResult r = currentContactForce(m, c, nl.history[k]);
             visit({i, j, false, p.x[i] + la*c.n, c.n, r.force, c.overlap});
         }
 
@@ -273,8 +285,7 @@ void World::forEachContact(const std::function<void(const ContactRecord&)>& visi
         c.spinNormal = 0.0;
         c.mEff = p.mass[i];
         c.rEff = p.radius[i];
-        ContactHistory h = wc.history;
-        const ContactResult r = evaluateContact<true, true>(wall.contact(), c, h, 0.0);
+        const ContactResult r = currentContactForce(wall.contact(), c, wc.history);
         visit({i, wc.wall, true, p.x[i] + la*c.n, c.n, r.force, overlap});
     }
 }

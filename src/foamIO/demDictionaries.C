@@ -260,7 +260,8 @@ void buildWorld(const dictionary& demProperties, const Time& runTime, dem::World
 void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world)
 {
     const bool force = demProperties.getOrDefault<bool>("forceTimeStep", false);
-    guarded(demProperties, [&] { world.setTimeStep(runTime.deltaTValue(), force); });
+    // The offending entry is controlDict's deltaT: report it there.
+    guarded(runTime.controlDict(), [&] { world.setTimeStep(runTime.deltaTValue(), force); });
     Info<< "DEM time step " << world.timeStep() << " s = "
         << world.timeStep()/world.criticalTimeStep() << " x sqrt(m_min/k_max)"
         << (force ? " (forced)" : "") << nl;

@@ -106,7 +106,7 @@ GasResult runGas(long steps, double stepsPerContact, bool polydisperse, std::uin
 // dt = T/50, 5e-7 at T/200); oblique collisions, where the normal turns during
 // the contact, only about linearly in dt (1e-4 at T/50, 2e-5 at T/200, for
 // overlaps ~1 % of the radius). The errors have random signs, so the total
-// energy makes a random walk, not a drift. At dt = T/50 the gas reaches
+// energy makes a random walk, not a drift. At dt = T/50 the gas (0.1 m/s) reached
 // 2e-4..4e-4 after 1e5 steps, at T/200 (T = pi sqrt(mEff/kn), the contact
 // time) 2e-6..1.7e-5 over 10 tried seeds: we run at T/200 with a 1e-4
 // tolerance. Several hundred collisions happen (about 40 % of the steps have

@@ -32,7 +32,7 @@ using Pair = std::pair<ParticleId, ParticleId>;
 
 constexpr double meanRadius = 1.0;
 constexpr double skin = 0.3;
-constexpr double L = 26.5;  // box side: 2000 spheres at a solid fraction of 0.47
+constexpr double L = 26.5;  // box side: 2000 spheres at a solid fraction of ~0.4
 
 Pair ordered(ParticleId a, ParticleId b) { return a < b ? Pair(a, b) : Pair(b, a); }
 
@@ -238,6 +238,13 @@ TEST_F(DensePacking, ListMatchesBruteForce)
     EXPECT_EQ(world.neighbours().builds(), 2u);
     expectExactCandidates(world, "moved 1.5 skin, rebuilt");
     expectExactTouching(world, "moved 1.5 skin, rebuilt");
+
+    // Moves up to 0.7 skin: two spheres may close 1.4 skin > skin, so this
+    // must rebuild too (the criterion is 2 max|dx| >= skin, not max|dx| >= skin).
+    moveRandomly(world, rng, 0.7*skin);
+    EXPECT_TRUE(update());
+    EXPECT_EQ(world.neighbours().builds(), 3u);
+    expectExactTouching(world, "moved 0.7 skin, rebuilt");
 }
 
 TEST_F(DensePacking, ListStaysExactWhenReorderingEveryBuild)
@@ -273,8 +280,9 @@ TEST_F(DensePacking, CandidatesPerParticleAreBounded)
     const int maxCount = *std::max_element(count.begin(), count.end());
     const double mean = 2.0*static_cast<double>(nl.pairCount())/static_cast<double>(world.particles.size());
     std::printf("  candidates per particle: mean %.2f, max %d\n", mean, maxCount);
-    // Centres within 2 r_max + skin = 2.7 of a sphere, at 0.35 solid fraction:
-    // ~ 0.35 (2.7^3 - 1)/1.04 ~ 6 on average; 30 bounds any particle.
+    // Partners have centres within r_i + r_j + skin <= 2.7 r of a sphere: at 0.11
+    // spheres per r^3 that is ~ 4/3 pi 2.3^3 0.11 ~ 5 on average; 30 bounds any
+    // particle unless the list degenerates (a cell list gone wrong grows with N).
     EXPECT_LT(maxCount, 30);
     EXPECT_LT(mean, 12.0);
 }
@@ -372,9 +380,15 @@ TEST(ContactHistory, SurvivesRebuildWithReordering)
     std::printf("  stored histories: %zu pairs, %zu wall contacts\n", h0.size(), w0.size());
     ASSERT_GE(h0.size(), 20u);  // the cluster has its 33 lattice contacts, most still loaded
     ASSERT_GE(w0.size(), 5u);
+    // Most particle contacts are stuck: |Ft| below the Coulomb limit mu |Fn|.
     std::size_t stuck = 0;
-    for (const auto& [key, h] : h0) stuck += h.shear.norm() > 0.0;
-    EXPECT_GT(stuck, 10u);
+    reference->forEachContact([&](const dem::ContactRecord& c) {
+        const double fn = c.force.dot(c.normal);
+        const double ft = (c.force - fn*c.normal).norm();
+        if (!c.wall && ft > 0.0 && ft < 0.99*reference->particleContact.mu*std::abs(fn)) ++stuck;
+    });
+    std::printf("  stuck particle contacts: %zu\n", stuck);
+    EXPECT_GE(stuck, 10u);
 
     // Rebuild with the list's own sort: new order, same history per (id, id).
     const std::vector<ParticleId> idsBefore = sorted->particles.id;

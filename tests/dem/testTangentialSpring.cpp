@@ -250,3 +250,30 @@ TEST(TangentialSpring, coulombLimitOnAWall)
     EXPECT_NEAR((floor.force + f).norm()/fn, 0.0, 1e-12);
     EXPECT_NEAR(floor.normalForce/fn, 1.0, 1e-12);
 }
+
+// With the tangential axis switched off there is no friction, even if mu, ks
+// and a tangential dashpot are set: neither the step nor the measurement
+// interface (forEachContact) may apply or report a tangential force. A sphere
+// slides on a plane at constant overlap: the force is kn overlap along the
+// wall normal, exactly (round-off 1e-12).
+TEST(TangentialSpring, disabledAxisGivesNoFriction)
+{
+    ContactModel model = tangentialModel(0.5, 0.0);
+    model.tangential = TangentialType::none;
+    model.setDampingCoefficients(0.0, 1e-3);  // a tangential dashpot only
+    World w;
+    w.particleContact = model;
+    w.addWall<PlaneWall>("floor", Vec3::Zero(), Vec3::UnitZ(), model);
+    w.particles.add(Vec3(0.0, 0.0, radius - overlap), radius, density, Vec3(0.05, 0.0, 0.0));
+    w.particles.fixTranslation(0);
+    w.setTimeStep(dt);
+    w.run(10);
+    const Vec3 expected(0.0, 0.0, kn*overlap);
+    EXPECT_NEAR((w.particles.force[0] - expected).norm()/expected.norm(), 0.0, 1e-12);
+    int contacts = 0;
+    w.forEachContact([&](const ContactRecord& c) {
+        ++contacts;
+        EXPECT_NEAR((c.force - expected).norm()/expected.norm(), 0.0, 1e-12);
+    });
+    EXPECT_EQ(contacts, 1);
+}

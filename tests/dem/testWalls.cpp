@@ -93,11 +93,12 @@ TEST(Walls, SphereInsideCylinderRestsOnIt)
     // 1e-3 of the overlap (~1e-9 m): static equilibrium after 300 periods.
     EXPECT_NEAR(fromAxis, R - radius + overlap, 1.0e-3*overlap);
     EXPECT_LT(x.x(), 0.0);
-    // 1e-6 relative, as asked: the residue of the transient is far smaller.
-    EXPECT_NEAR(cyl.normalForce, s.mass*g, 1.0e-6*s.mass*g);
+    // 1e-9 relative (tighter than the 1e-6 asked): the transient's residue is
+    // ~e^-150 and round-off ~1e-16, so anything above is a wrong force.
+    EXPECT_NEAR(cyl.normalForce, s.mass*g, 1.0e-9*s.mass*g);
     // The sphere pushes the wall along gravity: force = m g_vec = (-m g, 0, 0).
-    EXPECT_NEAR((cyl.force - s.mass*s.world.gravity).norm(), 0.0, 1.0e-6*s.mass*g);
-    EXPECT_NEAR(cyl.force.x(), -s.mass*g, 1.0e-6*s.mass*g);
+    EXPECT_NEAR((cyl.force - s.mass*s.world.gravity).norm(), 0.0, 1.0e-9*s.mass*g);
+    EXPECT_NEAR(cyl.force.x(), -s.mass*g, 1.0e-9*s.mass*g);
 }
 
 TEST(Walls, SphereOutsideCylinderRestsOnIt)
@@ -117,8 +118,8 @@ TEST(Walls, SphereOutsideCylinderRestsOnIt)
     report("normalForce [N]", cyl.normalForce, s.mass*g);
     EXPECT_NEAR(fromAxis, R + radius - overlap, 1.0e-3*overlap);  // as above
     EXPECT_GT(x.x(), 0.0);
-    EXPECT_NEAR(cyl.normalForce, s.mass*g, 1.0e-6*s.mass*g);
-    EXPECT_NEAR((cyl.force - s.mass*s.world.gravity).norm(), 0.0, 1.0e-6*s.mass*g);
+    EXPECT_NEAR(cyl.normalForce, s.mass*g, 1.0e-9*s.mass*g);  // 1e-9 as above
+    EXPECT_NEAR((cyl.force - s.mass*s.world.gravity).norm(), 0.0, 1.0e-9*s.mass*g);
 }
 
 TEST(Walls, SphereRestingOnPlaneLoadsItWithItsWeight)
@@ -132,11 +133,11 @@ TEST(Walls, SphereRestingOnPlaneLoadsItWithItsWeight)
 
     report("normalForce [N]", floor.normalForce, s.mass*g);
     report("force.z [N]", floor.force.z(), -s.mass*g);
-    // 1e-6 relative after damping (transient ~ e^-150).
-    EXPECT_NEAR(floor.normalForce, s.mass*g, 1.0e-6*s.mass*g);
-    EXPECT_NEAR(floor.force.z(), -s.mass*g, 1.0e-6*s.mass*g);
-    EXPECT_NEAR(floor.force.x(), 0.0, 1.0e-6*s.mass*g);
-    EXPECT_NEAR(floor.force.y(), 0.0, 1.0e-6*s.mass*g);
+    // 1e-9 relative after damping (transient ~ e^-150; the brief's 1e-6 is loose).
+    EXPECT_NEAR(floor.normalForce, s.mass*g, 1.0e-9*s.mass*g);
+    EXPECT_NEAR(floor.force.z(), -s.mass*g, 1.0e-9*s.mass*g);
+    EXPECT_NEAR(floor.force.x(), 0.0, 1.0e-9*s.mass*g);
+    EXPECT_NEAR(floor.force.y(), 0.0, 1.0e-9*s.mass*g);
     EXPECT_NEAR(s.world.particles.x[0].z(), radius - s.mass*g/kn, 1.0e-3*s.mass*g/kn);
 }
 
@@ -159,15 +160,16 @@ TEST(Walls, ElasticRadialBounceInsideCylinder)
     EXPECT_NEAR(v.z(), 0.0, 1.0e-12);
 }
 
-// A plane at z = 0 moving up at V onto a sphere at rest 1 mm above it.
+// A plane at z = 0 moving up at V onto a sphere at rest 2 mm (two skins) above
+// it: only the wall's own motion can trigger the list rebuild that finds the contact.
 double launchSpeed(double zeta)
 {
     const double V = 0.2;  // m/s
-    Scene s(Vec3(0.0, 0.0, radius + 1.0e-3));
+    Scene s(Vec3(0.0, 0.0, radius + 2.0e-3));
     auto& plane = s.world.addWall<dem::PlaneWall>("piston", Vec3::Zero(), Vec3::UnitZ(), wallModel(zeta, 0.3));
     plane.setRate(V);
     s.setTimeStep();
-    // Contact after 5 ms, lasts ~1 ms; then the sphere outruns the plane.
+    // Contact after 10 ms, lasts ~1 ms; then the sphere outruns the plane.
     s.world.run(s.stepsFor(0.02));
     EXPECT_GT(s.world.particles.x[0].z() - radius, plane.position());  // apart again
     EXPECT_NEAR(plane.position(), V*s.world.time(), 1.0e-12);          // the plane kept its rate
