@@ -1,5 +1,6 @@
-# Imported target 'demCore': the libdemCore.so that wmake built
-# (./Allwmake). CMake never recompiles the DEM library; it only links it.
+# Imported targets 'demCore' and 'triaxialLab': the libdemCore.so and
+# libtriaxialLab.so that wmake built (./Allwmake). CMake never recompiles
+# these libraries; it only links them.
 # Needs the environment of etc/bashrc (PORODEM_DIR, PORODEM_LIBBIN).
 
 foreach(var PORODEM_DIR PORODEM_LIBBIN)
@@ -24,5 +25,17 @@ set_target_properties(demCore PROPERTIES
 # Eigen's imported include dir is a SYSTEM include (no warnings from it)
 target_link_libraries(demCore INTERFACE Eigen3::Eigen)
 
-# Executables find libdemCore.so without LD_LIBRARY_PATH
+# The triaxial laboratory (src/laboratory), built on libdemCore
+set(TRIAXIALLAB_LIBRARY "${PORODEM_LIBBIN}/libtriaxialLab.so")
+if(NOT EXISTS "${TRIAXIALLAB_LIBRARY}")
+    message(FATAL_ERROR "${TRIAXIALLAB_LIBRARY} not found: run ./Allwmake first")
+endif()
+
+add_library(triaxialLab SHARED IMPORTED)
+set_target_properties(triaxialLab PROPERTIES
+    IMPORTED_LOCATION "${TRIAXIALLAB_LIBRARY}"
+    IMPORTED_NO_SONAME TRUE)
+target_link_libraries(triaxialLab INTERFACE demCore)
+
+# Executables find libdemCore.so and libtriaxialLab.so without LD_LIBRARY_PATH
 set(CMAKE_BUILD_RPATH "${PORODEM_LIBBIN}")

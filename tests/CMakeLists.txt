@@ -1,5 +1,5 @@
 # Unit tests of the DEM core: one GoogleTest executable per tests/dem/*.cpp,
-# linked against the wmake-built libdemCore.so.  Driven by ../Alltest:
+# linked against the wmake-built libdemCore.so (laboratory tests below).  Driven by ../Alltest:
 #   cmake -S tests -B build/tests && cmake --build build/tests
 #   ctest --test-dir build/tests
 cmake_minimum_required(VERSION 3.16)
@@ -24,6 +24,18 @@ foreach(src IN LISTS demTests)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# Unit and behaviour tests of the triaxial laboratory: one GoogleTest
+# executable per tests/laboratory/*.cpp, linked against the wmake-built
+# libtriaxialLab.so (and, through it, libdemCore.so).
+file(GLOB laboratoryTests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/laboratory/*.cpp)
+foreach(src IN LISTS laboratoryTests)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
+    target_link_libraries(${name} PRIVATE triaxialLab demCore GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
 # OpenFOAM applications: does the solver start with the runtime environment
 # (WM_PROJECT_DIR for etc/controlDict, LD_LIBRARY_PATH for libdemCore)?
 set(poroDemFoam "$ENV{PORODEM_APPBIN}/poroDemFoam")
@@ -36,7 +48,7 @@ endif()
 # Tutorials with their regression checks, run in scratch copies.
 set(tutorials "$ENV{PORODEM_DIR}/tutorials")
 set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")
-foreach(tutorial dem/settlingBox)
+foreach(tutorial dem/settlingBox triaxialDrained triaxialConstantVolume)
     string(REPLACE "/" "." testName "tutorial.${tutorial}")
     add_test(NAME ${testName}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/${tutorial}" "${scratch}/${tutorial}")
@@ -46,3 +58,6 @@ endforeach()
 # Bad input stops poroDemFoam with a message naming the problem.
 add_test(NAME app.poroDemFoam.badInput
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${scratch}/badInput")
+
+# The triaxial plotting utility (synthetic data, PNGs checked).
+add_test(NAME tools.plotTriaxial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/testPlotTriaxial)

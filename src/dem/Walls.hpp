@@ -66,9 +66,11 @@ public:
 
     // What the particles exerted on the wall during the last force evaluation:
     // the total force and the sum of the compressive normal components.
+    // `contacts` counts the touching particles (servo gains use it).
     Vec3 force = Vec3::Zero();
     double normalForce = 0.0;
-    void resetForces() { force.setZero(); normalForce = 0.0; }
+    std::size_t contacts = 0;
+    void resetForces() { force.setZero(); normalForce = 0.0; contacts = 0; }
 
 protected:
     double position_ = 0.0;

@@ -20,14 +20,20 @@ double World::criticalTimeStep() const
     if (particles.empty()) return std::numeric_limits<double>::infinity();
     double mMin = particles.minMass();
     double iMin = *std::min_element(particles.inertia.begin(), particles.inertia.end());
-    double kn = 0.0, ks = 0.0, kr = 0.0;
-    auto consider = [&](const ContactModel& m) {
-        if (m.normal != NormalType::none) kn = std::max(kn, m.kn);
+    double kn = 0.0, ks = 0.0, kr = 0.0, zeta = 0.0;
+    // Normal damping ratio of a contact of effective mass mEff.
+    auto dampingRatio = [](const ContactModel& m, double mEff) {
+        return dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
+    };
+    auto consider = [&](const ContactModel& m, double mEff) {
+        if (m.normal == NormalType::none) return;
+        kn = std::max(kn, m.kn);
+        zeta = std::max(zeta, dampingRatio(m, mEff));
         if (m.hasTangential()) ks = std::max(ks, m.ks);
         if (m.hasRolling()) kr = std::max(kr, m.kr);
     };
-    consider(particleContact);
-    for (const auto& w : walls) consider(w->contact());
+    consider(particleContact, 0.5*mMin);
+    for (const auto& w : walls) consider(w->contact(), mMin);
 
     double dt = std::numeric_limits<double>::infinity();
     if (kn > 0.0) dt = std::min(dt, std::sqrt(mMin/kn));
@@ -35,7 +41,9 @@ double World::criticalTimeStep() const
     // 1/m + r^2/I = 3.5/m for a solid sphere.
     if (ks > 0.0) dt = std::min(dt, std::sqrt(mMin/(3.5*ks)));
     if (kr > 0.0) dt = std::min(dt, std::sqrt(iMin/kr));
-    return dt;
+    // An explicit dashpot shrinks the stable step of a damped oscillator by
+    // sqrt(1 + zeta^2) - zeta (0.41 at critical damping).
+    return dt*(std::sqrt(1.0 + zeta*zeta) - zeta);
 }
 
 void World::setTimeStep(double dt, bool force)
@@ -207,6 +215,7 @@ void World::wallContacts(std::size_t w, std::size_t& k)
         p.force[i] += r.force;
         wall.force -= r.force;
         wall.normalForce += r.normalForce;
+        ++wall.contacts;
         if constexpr (Tangential) p.torque[i] += la*c.n.cross(r.tangent);
         if constexpr (Rolling) p.torque[i] += r.moment;
     }

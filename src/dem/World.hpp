@@ -76,7 +76,8 @@ public:
     void addForceContributor(std::shared_ptr<ForceContributor> c) { contributors_.push_back(std::move(c)); }
 
     // sqrt(m/k) over the smallest mass and the stiffest spring of any axis
-    // (normal, tangential with the rotational coupling, rolling).
+    // (normal, tangential with the rotational coupling, rolling), times
+    // sqrt(1 + zeta^2) - zeta for the largest normal damping ratio zeta.
     double criticalTimeStep() const;
     void setTimeStep(double dt, bool force = false);
     double timeStep() const { return dt_; }

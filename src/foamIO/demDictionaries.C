@@ -2,7 +2,9 @@
 #include "IOstreams.H"
 
 #include "dem/Error.hpp"
+#include "demGuard.H"
 #include "dem/PackingIO.hpp"
+#include "triaxialIO.H"
 
 #include <random>
 
@@ -11,30 +13,9 @@ namespace Foam
 namespace demIO
 {
 
+
 namespace
 {
-wordList toWordList(const std::vector<std::string>& names)
-{
-    wordList w(names.size());
-    forAll(w, i) w[i] = names[i];
-    return w;
-}
-
-// Run f; a dem::Error from the DEM core becomes a FatalIOError on dict.
-template<class F>
-auto guarded(const dictionary& dict, F f) -> decltype(f())
-{
-    try
-    {
-        return f();
-    }
-    catch (const dem::Error& e)
-    {
-        FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
-        throw;  // not reached
-    }
-}
-
 const dictionary& coeffs(const dictionary& dict, const word& model, const wordList& coeffKeys)
 {
     const dictionary& c = dict.subDict(model + "Coeffs");
@@ -133,8 +114,8 @@ dem::ContactModel readContactModel(const dictionary& dict)
 
 void readParticles(const dictionary& dict, const Time& runTime, dem::World& world)
 {
-    checkEntries(dict, {"type", "density", "fileCoeffs", "latticeCoeffs"});
-    const word type = readModelName(dict, "type", {"file", "lattice"});
+    checkEntries(dict, {"type", "density", "fileCoeffs", "latticeCoeffs", "specimenCoeffs"});
+    const word type = readModelName(dict, "type", {"file", "lattice", "specimen"});
     const scalar density = dict.get<scalar>("density");
 
     if (type == "file")
@@ -181,7 +162,8 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
 }
 
 
-void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact, dem::World& world)
+void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact,
+               dem::World& world, demScene& scene)
 {
     for (const entry& e : dict)
     {
@@ -193,12 +175,22 @@ void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact, 
         }
         const dictionary& w = e.dict();
         const word name = e.keyword();
-        const word type = readModelName(w, "type", {"plane", "cylinder"});
+        const word type = readModelName(w, "type", {"plane", "cylinder", "triaxialCell"});
         const dem::ContactModel contact =
             w.found("contact") ? readContactModel(w.subDict("contact")) : defaultContact;
 
         dem::Wall* wall = nullptr;
-        if (type == "plane")
+        if (type == "triaxialCell")
+        {
+            if (scene.cell)
+            {
+                FatalIOErrorInFunction(w) << "Only one triaxialCell is allowed" << exit(FatalIOError);
+            }
+            const lab::CellGeometry g = readCellGeometry(w);
+            scene.cell.reset(new lab::TriaxialCell(world, g, contact));
+            continue;
+        }
+        else if (type == "plane")
         {
             checkEntries(w, {"type", "origin", "normal", "contact", "motion"});
             const vector origin = w.get<vector>("origin");
@@ -232,8 +224,9 @@ void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact, 
 }
 
 
-void buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world)
+demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world)
 {
+    demScene scene;
     checkEntries(demProperties, {"FoamFile", "gravity", "neighbourSearch", "particles",
         "contact", "wallContact", "walls", "forceTimeStep", "checkInitialOverlap", "progressInterval"});
 
@@ -247,13 +240,40 @@ void buildWorld(const dictionary& demProperties, const Time& runTime, dem::World
     });
 
     world.particleContact = readContactModel(demProperties.subDict("contact"));
-    readParticles(demProperties.subDict("particles"), runTime, world);
     const dem::ContactModel wallContact = demProperties.found("wallContact")
         ? readContactModel(demProperties.subDict("wallContact")) : world.particleContact;
-    readWalls(demProperties.subDict("walls"), wallContact, world);
+    readWalls(demProperties.subDict("walls"), wallContact, world, scene);
+
+    const dictionary& particles = demProperties.subDict("particles");
+    if (particles.get<word>("type") == "specimen")
+    {
+        if (!scene.cell)
+        {
+            FatalIOErrorInFunction(particles)
+                << "particles of type specimen need a wall of type triaxialCell"
+                << exit(FatalIOError);
+        }
+        checkEntries(particles, {"type", "density", "specimenCoeffs"});
+        lab::SpecimenSpec spec = readSpecimenSpec(particles);
+        spec.forceTimeStep = demProperties.getOrDefault<bool>("forceTimeStep", false);
+        setTimeStep(demProperties, runTime, world);
+        Info<< "Generating the specimen ..." << endl;
+        scene.generation = guarded(particles, [&] { return lab::generateSpecimen(*scene.cell, spec); });
+        scene.generated = true;
+        Info<< "Specimen: " << label(scene.generation.nParticles) << " balls, packed void ratio "
+            << scene.generation.packedVoidRatio << ", relaxed in " << label(scene.generation.relaxSteps)
+            << " steps to unbalanced-force ratio " << scene.generation.unbalancedForceRatio << nl;
+    }
+    else
+    {
+        readParticles(particles, runTime, world);
+    }
 
     const scalar tolerance = demProperties.getOrDefault<scalar>("checkInitialOverlap", 0.01);
-    guarded(demProperties, [&] { world.checkInitialState(tolerance); });
+    // A generated specimen is the result of DEM dynamics: its overlaps are
+    // contact deformations, not input errors.
+    if (!scene.generated) guarded(demProperties, [&] { world.checkInitialState(tolerance); });
+    return scene;
 }
 
 

@@ -50,11 +50,24 @@ SourceFiles
 #include "wordList.H"
 
 #include "dem/World.hpp"
+#include "laboratory/Specimen.hpp"
+
+#include <memory>
 
 namespace Foam
 {
 namespace demIO
 {
+
+//- What buildWorld made besides the world itself.
+struct demScene
+{
+    //- The triaxial cell, if a wall entry has `type triaxialCell`
+    std::unique_ptr<lab::TriaxialCell> cell;
+    //- Set if the particles were generated as a specimen
+    bool generated = false;
+    lab::GenerationReport generation;
+};
 
 //- Stop with a FatalIOError if dict holds an entry not in `allowed`
 //  (catches misspelt optional entries, which would otherwise be ignored).
@@ -66,14 +79,20 @@ word readModelName(const dictionary& dict, const word& key, const wordList& vali
 //- The contact law of one dictionary (particle-particle or one wall's).
 dem::ContactModel readContactModel(const dictionary& dict);
 
-//- Add the particles described by dict to world.
+//- Add the particles described by dict to world (types file, lattice;
+//  specimen is handled by buildWorld).
 void readParticles(const dictionary& dict, const Time& runTime, dem::World& world);
 
-//- Add the walls described by dict (one sub-dictionary per wall).
-void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact, dem::World& world);
+//- Add the walls described by dict (one sub-dictionary per wall; a
+//  `type triaxialCell` entry adds the three walls of scene.cell).
+void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact,
+               dem::World& world, demScene& scene);
 
-//- Everything in demProperties.
-void buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world);
+
+//- Everything in demProperties. The time step is set (and checked) from
+//  controlDict's deltaT before a specimen is generated and checked again
+//  with the final particles.
+demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world);
 
 //- Set the DEM time step from controlDict's deltaT, checking the stability
 //  limit (demProperties: forceTimeStep yes overrides the check).

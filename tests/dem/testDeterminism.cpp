@@ -1,6 +1,6 @@
 // Two runs of the same granular column (300 polydisperse spheres falling into a
 // cylinder with a floor: gravity, friction, rolling resistance, spatial sorting)
-// must agree bit for bit after 2000 steps. The second run also calls the
+// must agree bit for bit after 3000 steps. The second run also calls the
 // read-only measurements (checkInitialState, energies, forEachContact) on the
 // way, which must not change anything.
 // Tolerance: zero. Same input, same binary, one thread: any difference is a
@@ -59,7 +59,7 @@ std::unique_ptr<dem::World> makeColumn()
             }
     world->neighbours().setSkin(0.2*rMean);
     world->neighbours().setSortInterval(5);
-    world->setTimeStep(0.4*world->criticalTimeStep());
+    world->setTimeStep(0.5*world->criticalTimeStep());
     return world;
 }
 
@@ -76,10 +76,10 @@ TEST(Determinism, TwoRunsAreBitIdentical)
     ASSERT_EQ(a->particles.size(), 300u);
     b->checkInitialState();
 
-    a->run(2000);
+    a->run(3000);
     double energySum = 0.0;
     std::size_t contacts = 0;
-    for (int k = 0; k < 2000; ++k)
+    for (int k = 0; k < 3000; ++k)
     {
         b->step();
         if (k % 10 == 9)

@@ -3,14 +3,20 @@ Application
     poroDemFoam
 
 Description
-    DEM solver for saturated granular soils. At this stage: the DEM scene of
-    constant/demProperties (particles, contact law, walls, gravity) advanced
-    with the controlDict's deltaT, written as lagrangian clouds and text
-    states at write times, with a per-step log under postProcessing/dem.
-    Pore-pressure couplings (constant/couplingProperties) plug in as
-    dem::ForceContributor objects in later versions.
+    DEM solver for saturated granular soils (poroDEM).
 
-    One DEM step is World::step() in src/dem/World.cpp.
+    constant/demProperties      particles (file, lattice or a generated
+                                triaxial specimen), contact law, walls
+    constant/couplingProperties pore-pressure coupling: none (dry/drained) |
+                                constantVolume (undrained, Ng & Dobry)
+    constant/loadingProperties  optional: the stages of a triaxial test
+                                (isotropicConsolidation, triaxialShear);
+                                without it the scene runs to endTime
+
+    One DEM step is World::step() (src/dem/World.cpp); a stage decides when
+    it is finished. Output: lagrangian cloud + text state at write times and
+    at the end of every stage, postProcessing/dem/0/dem.dat,
+    postProcessing/triaxial/0/triaxial.dat and postProcessing/triaxial/summary.
 
 Usage
     poroDemFoam [-case dir]
@@ -21,9 +27,11 @@ Usage
 #include "Time.H"
 #include "IOdictionary.H"
 #include "polyMesh.H"
+#include "clockTime.H"
 
 #include "demDictionaries.H"
 #include "demOutput.H"
+#include "triaxialIO.H"
 
 #include "dem/Error.hpp"
 
@@ -34,54 +42,28 @@ int main(int argc, char *argv[])
     argList::addNote("DEM solver for saturated granular soils (poroDEM)");
     #include "setRootCase.H"
     #include "createTime.H"
-
-    IOdictionary demProperties
-    (
-        IOobject("demProperties", runTime.constant(), runTime,
-                 IOobject::MUST_READ, IOobject::NO_WRITE)
-    );
-
-    // A mesh is optional: with one, particles are also written as a cloud.
-    autoPtr<polyMesh> meshPtr;
-    if (isDir(runTime.path()/runTime.constant()/polyMesh::meshSubDir))
-    {
-        meshPtr.reset
-        (
-            new polyMesh(IOobject(polyMesh::defaultRegion, runTime.timeName(),
-                                  runTime, IOobject::MUST_READ))
-        );
-    }
-    else
-    {
-        Info<< "No mesh in constant/polyMesh: particles are written as text only" << nl;
-    }
-
-    dem::World world;
-    demIO::buildWorld(demProperties, runTime, world);
-    demIO::setTimeStep(demProperties, runTime, world);
-    world.setTime(runTime.value());
-    Info<< "DEM scene: " << label(world.particles.size()) << " particles, "
-        << label(world.walls.size()) << " walls" << nl << endl;
-
-    demIO::demOutput output
-    (
-        runTime, world, meshPtr.get(),
-        demProperties.getOrDefault<label>("progressInterval", 1000)
-    );
-    output.writeFields();
+    #include "createScene.H"
 
     try
     {
-        while (runTime.run())
+        if (stages.empty())
         {
-            ++runTime;
-            world.step();
-            output.progress();
-            if (runTime.writeTime())
+            // Free run of the scene to endTime
+            while (runTime.run())
             {
-                output.writeLog();
-                output.writeFields();
+                ++runTime;
+                world.step();
+                output.progress();
+                if (runTime.writeTime())
+                {
+                    output.writeLog();
+                    output.writeFields();
+                }
             }
+        }
+        for (std::size_t k = 0; k < stages.size(); ++k)
+        {
+            #include "runStage.H"
         }
     }
     catch (const dem::Error& e)
@@ -92,7 +74,20 @@ int main(int argc, char *argv[])
             << " s: " << e.what() << exit(FatalError);
     }
 
-    output.progress(true);
+    if (stages.empty()) output.progress(true);
+    if (triaxial)
+    {
+        triaxial->writeSummary
+        (
+            label(world.particles.size()),
+            scene.generated ? scene.generation.packedVoidRatio : -1,
+            voidRatioInitial,
+            coupling->type(),
+            wallClockConsolidation,
+            wallClockShear
+        );
+        Info<< "Summary written to postProcessing/triaxial/summary" << nl;
+    }
     Info<< nl << "End" << nl << endl;
     return 0;
 }

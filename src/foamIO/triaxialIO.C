@@ -1,0 +1,191 @@
+#include "triaxialIO.H"
+#include "demDictionaries.H"
+#include "IOdictionary.H"
+#include "OSspecific.H"
+#include "mathematicalConstants.H"
+
+#include "dem/Error.hpp"
+#include "demGuard.H"
+
+namespace Foam
+{
+namespace demIO
+{
+
+
+lab::CellGeometry readCellGeometry(const dictionary& dict)
+{
+    checkEntries(dict, {"type", "diameter", "height", "contact"});
+    lab::CellGeometry g;
+    g.diameter = dict.get<scalar>("diameter");
+    g.height = dict.get<scalar>("height");
+    if (!(g.diameter > 0) || !(g.height > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "diameter and height must be positive" << exit(FatalIOError);
+    }
+    return g;
+}
+
+
+lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
+{
+    const dictionary& c = particles.subDict("specimenCoeffs");
+    checkEntries(c, {"ballDiameter", "packedVoidRatio", "nParticles", "radiusFactor",
+        "seed", "growthSteps", "maxRelaxSteps", "relaxTolerance", "velocityResetInterval",
+        "generationFriction", "generationRolling"});
+    lab::SpecimenSpec s;
+    s.density = particles.get<scalar>("density");
+    s.ballDiameter = c.get<scalar>("ballDiameter");
+    s.nParticles = c.getOrDefault<label>("nParticles", 0);
+    if (s.nParticles == 0) s.packedVoidRatio = c.get<scalar>("packedVoidRatio");
+    s.radiusFactor = c.getOrDefault<scalar>("radiusFactor", s.radiusFactor);
+    s.seed = c.getOrDefault<label>("seed", 1);
+    s.growthSteps = c.getOrDefault<label>("growthSteps", label(s.growthSteps));
+    s.maxRelaxSteps = c.getOrDefault<label>("maxRelaxSteps", label(s.maxRelaxSteps));
+    s.relaxTolerance = c.getOrDefault<scalar>("relaxTolerance", s.relaxTolerance);
+    s.velocityResetInterval = c.getOrDefault<label>("velocityResetInterval", label(s.velocityResetInterval));
+    s.generationFriction = c.getOrDefault<scalar>("generationFriction", s.generationFriction);
+    s.generationRolling = c.getOrDefault<bool>("generationRolling", s.generationRolling);
+    return s;
+}
+
+
+std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime)
+{
+    IOobject io("couplingProperties", runTime.constant(), runTime,
+                IOobject::READ_IF_PRESENT, IOobject::NO_WRITE);
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        Info<< "No constant/couplingProperties: couplingModel none (dry/drained)" << nl;
+        return lab::makeCoupling("none");
+    }
+    IOdictionary dict(io);
+    const word name = readModelName(dict, "couplingModel", toWordList(lab::couplingModelNames()));
+    Info<< "Pore-pressure coupling: " << name << nl;
+    return guarded(dict, [&] { return lab::makeCoupling(name); });
+}
+
+
+std::vector<std::unique_ptr<lab::Stage>> readStages
+(
+    const dictionary& loading,
+    lab::TriaxialCell& cell,
+    lab::PorePressureCoupling& coupling
+)
+{
+    std::vector<std::unique_ptr<lab::Stage>> stages;
+    const dictionary& dict = loading.subDict("stages");
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Stage '" << e.keyword() << "' must be a sub-dictionary"
+                << exit(FatalIOError);
+        }
+        const dictionary& s = e.dict();
+        const word type = readModelName(s, "type", {"isotropicConsolidation", "triaxialShear"});
+        if (type == "isotropicConsolidation")
+        {
+            checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
+                "servoAlpha", "maxWallRate"});
+            lab::ConsolidationSpec c;
+            c.stress = s.get<scalar>("stress");
+            c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
+            c.unbalancedForceRatio = s.getOrDefault<scalar>("unbalancedForceRatio", c.unbalancedForceRatio);
+            c.maxTime = s.getOrDefault<scalar>("maxTime", c.maxTime);
+            c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
+            c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
+            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c); }));
+        }
+        else
+        {
+            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress"});
+            lab::ShearSpec c;
+            c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
+            c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
+            c.confiningStress = s.get<scalar>("confiningStress");
+            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ShearStage>(cell, c, coupling); }));
+        }
+    }
+    if (stages.empty())
+    {
+        FatalIOErrorInFunction(dict) << "No stages given" << exit(FatalIOError);
+    }
+    return stages;
+}
+
+
+triaxialOutput::triaxialOutput(const Time& runTime)
+:
+    runTime_(runTime),
+    dir_(runTime.path()/"postProcessing"/"triaxial")
+{
+    mkDir(dir_/"0");
+    table_.reset(new OFstream(dir_/"0"/"triaxial.dat"));
+    *table_
+        << "# time axialStrain volumetricStrain voidRatio sigma1 sigma3 sigma1Eff"
+        << " sigma3Eff porePressure sEff t pEff q coordination" << nl
+        << "# stresses [Pa] compression positive; strains from the start of shearing,"
+        << " compression positive; MIT s'=(s1'+s3')/2, t=(s1'-s3')/2;"
+        << " Cambridge p'=(s1'+2s3')/3, q=s1'-s3'" << endl;
+}
+
+
+void triaxialOutput::write(const lab::TriaxialState& s)
+{
+    history_.push_back(s);
+    OFstream& os = *table_;
+    os  << s.time << ' ' << s.axialStrain << ' ' << s.volumetricStrain << ' '
+        << s.voidRatio << ' ' << s.sigma1 << ' ' << s.sigma3 << ' '
+        << s.sigma1Eff << ' ' << s.sigma3Eff << ' ' << s.porePressure << ' '
+        << s.sEff << ' ' << s.t << ' ' << s.pEff << ' ' << s.q << ' '
+        << s.coordination << endl;  // flushed: readable while running
+}
+
+
+void triaxialOutput::writeSummary
+(
+    label nParticles,
+    scalar voidRatioPacked,
+    scalar voidRatioInitial,
+    const word& couplingModel,
+    scalar wallClockConsolidation,
+    scalar wallClockShear
+) const
+{
+    OFstream os(dir_/"summary");
+    os  << "// poroDEM triaxial test summary (stresses in Pa, angles in degrees;"
+        << " MIT measures s' and t)" << nl;
+    os.writeEntry("couplingModel", couplingModel);
+    os.writeEntry("nParticles", nParticles);
+    os.writeEntry("voidRatioPacked", voidRatioPacked);
+    os.writeEntry("voidRatioInitial", voidRatioInitial);
+
+    if (!history_.empty())
+    {
+        scalar peakSin = 0, uPeak = -GREAT;
+        for (const auto& s : history_)
+        {
+            if (s.sEff > SMALL) peakSin = max(peakSin, s.t/s.sEff);
+            uPeak = max(uPeak, s.porePressure);
+        }
+        const lab::TriaxialState& first = history_.front();
+        const lab::TriaxialState& last = history_.back();
+        os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/constant::mathematical::pi);
+        os.writeEntry("steadyStateDeviator", last.t);
+        os.writeEntry("pEffFinalOverInitial", first.pEff > SMALL ? last.pEff/first.pEff : 0);
+        os.writeEntry("porePressurePeak", uPeak);
+        os.writeEntry("porePressureFinal", last.porePressure);
+        os.writeEntry("volumetricStrainFinal", last.volumetricStrain);
+        os.writeEntry("axialStrainFinal", last.axialStrain);
+        os.writeEntry("behaviour", word(lab::nameOf(lab::classify(history_))));
+    }
+    os.writeEntry("wallClockConsolidation", wallClockConsolidation);
+    os.writeEntry("wallClockShear", wallClockShear);
+    os.writeEntry("wallClockTotal", runTime_.elapsedClockTime());
+}
+
+} // End namespace demIO
+} // End namespace Foam

@@ -1,0 +1,84 @@
+#include "laboratory/Coupling.hpp"
+#include "laboratory/Servo.hpp"
+#include "dem/Error.hpp"
+
+#include <sstream>
+
+namespace lab
+{
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+// Dry or drained: no fluid; the cylinder holds the radial stress.
+class DrainedCoupling : public PorePressureCoupling
+{
+public:
+    const char* type() const override { return "none"; }
+
+    void startShearing(TriaxialCell&, double) override {}
+
+    std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override
+    {
+        const TriaxialCell* c = &cell;
+        auto servo = std::make_shared<StressServo>(
+            [c] { return c->radialStress(); },
+            [c] { return 2.0*pi*c->radius()*c->height(); },
+            -1.0, confiningStress, servoAlpha, servoMaxRate);
+        servo->setContactMass(maxParticleMass(cell.world()));
+        servo->setIntegralSteps(servoIntegralSteps);
+        return servo;
+    }
+
+    double porePressure(const TriaxialCell&) const override { return 0.0; }
+};
+
+// Undrained by constant volume (Ng & Dobry 1994): u = sigma3 - sigma3'.
+class ConstantVolumeCoupling : public PorePressureCoupling
+{
+public:
+    const char* type() const override { return "constantVolume"; }
+
+    void startShearing(TriaxialCell&, double confiningStress) override
+    {
+        confiningStress_ = confiningStress;
+        started_ = true;
+    }
+
+    std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override
+    {
+        confiningStress_ = confiningStress;
+        started_ = true;
+        return std::make_shared<ConstantVolumeRadius>(cell);
+    }
+
+    // Before shearing starts there is no excess pore pressure.
+    double porePressure(const TriaxialCell& cell) const override
+    {
+        return started_ ? confiningStress_ - cell.radialStress() : 0.0;
+    }
+
+    bool wallStressesAreTotal() const override { return false; }
+
+private:
+    double confiningStress_ = 0.0;
+    bool started_ = false;
+};
+}
+
+const std::vector<std::string>& couplingModelNames()
+{
+    static const std::vector<std::string> names{"none", "constantVolume"};
+    return names;
+}
+
+std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name)
+{
+    if (name == "none") return std::make_unique<DrainedCoupling>();
+    if (name == "constantVolume") return std::make_unique<ConstantVolumeCoupling>();
+    std::ostringstream os;
+    os << "unknown couplingModel '" << name << "'; valid couplingModel names are:";
+    for (const auto& n : couplingModelNames()) os << ' ' << n;
+    throw dem::Error(os.str());
+}
+}

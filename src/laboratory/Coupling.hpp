@@ -1,0 +1,59 @@
+// The pore-pressure coupling of a triaxial test, selected at run time by
+// `couplingModel` in constant/couplingProperties:
+//   none            dry / drained: no fluid, u = 0, the cylinder servo holds
+//                   the radial stress at the confining stress
+//   constantVolume  undrained by constant volume (Ng & Dobry 1994): the
+//                   cylinder follows the axial compression so that the volume
+//                   stays constant, u = sigma3_total - sigma3' with
+//                   sigma3_total = the confining stress
+// The measurement-sphere and mesh-Darcy couplings derive from the same class
+// (they also add forces to particles and walls through addForces) and plug
+// in without changes to the solver's loop.
+#pragma once
+
+#include "laboratory/TriaxialCell.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lab
+{
+class PorePressureCoupling : public dem::ForceContributor
+{
+public:
+    virtual const char* type() const = 0;
+
+    // Called when shearing starts (the consolidated state).
+    virtual void startShearing(TriaxialCell& cell, double confiningStress) = 0;
+
+    // The controller of the cylinder's radius during shearing.
+    virtual std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) = 0;
+
+    // Excess pore pressure of the specimen now [Pa].
+    virtual double porePressure(const TriaxialCell& cell) const = 0;
+
+    // Fluid forces on particles and walls (none for these two models).
+    void addForces(dem::World&) override {}
+
+    // True if the walls receive the pore-pressure force (couplings that add
+    // fluid forces to the walls): wall stresses are then total stresses and
+    // effective = wall - u. False for constantVolume, whose walls feel the
+    // contacts only: wall stresses are effective and total = wall + u.
+    virtual bool wallStressesAreTotal() const { return true; }
+
+    // Gains of a stress servo on the cylinder (drained: the StressServo that
+    // holds the confining stress), see Servo.hpp. The defaults hold sigma3
+    // of the paper's specimens (~500 balls, 0.01 m/s) to a mean error of
+    // ~0.5 % (95 % of the steps within ~2 %); pure proportional control
+    // (integralSteps 0, alpha 0.5) lags a dilating specimen by ~8 %.
+    double servoAlpha = 0.8;
+    double servoMaxRate = 0.05;        // [m/s]
+    double servoIntegralSteps = 500.0; // integral action (StressServo::setIntegralSteps), 0 = off
+};
+
+const std::vector<std::string>& couplingModelNames();  // "none", "constantVolume"
+
+// Throws dem::Error listing the valid names for an unknown one.
+std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name);
+}

@@ -1,0 +1,311 @@
+// Specimen generation (Specimen.hpp).
+//
+// 1. Insertion: random sequential addition of N centres, uniform in the part
+//    of the cylinder that keeps a sphere of the reduced radius rr =
+//    radiusFactor*r inside every wall, rejecting any overlap (checked on a
+//    grid of cells of side 2 rr: O(1) per attempt). The random numbers come
+//    from std::mt19937_64 (its sequence is fixed by the standard) mapped to
+//    doubles here, and the disc is sampled by rejection from its square (no
+//    trigonometric functions), so a seed gives the same specimen everywhere.
+// 2. Growth: over growthSteps DEM steps the radii grow linearly from rr to r,
+//    walls fixed. During growth the density is scaled so that every ball
+//    keeps its final mass (the time step chosen for the full-size balls is
+//    stable throughout, the small balls are not lighter); at the end the
+//    density is the specified one exactly. Velocities and spins are zeroed
+//    every velocityResetInterval growth steps and at the end of growth (a
+//    quench: the kinetic energy that the growth pumps into the packing is
+//    removed instead of waiting for the contact dashpots).
+//    The neighbour list's own rebuild criterion (2 max displacement >= skin)
+//    does not know about growth, so the list is invalidated here as soon as
+//    2 (growth + max displacement) since the last build reaches the skin:
+//    a pair's gap shrinks by at most that much, so no contact is missed.
+// 3. Relaxation: DEM steps until the unbalanced-force ratio is below
+//    relaxTolerance (checked every few steps) or maxRelaxSteps. A specimen
+//    that is not jammed at full size (few contacts, balls drifting: the
+//    ratio stays near 1) relaxes for maxRelaxSteps.
+// During 2 and 3 the ball-ball friction may be replaced (generationFriction)
+// and the rolling resistance is off unless generationRolling: elastic,
+// unlimited rolling springs wound up by the large rearrangements of growth
+// lock the packing at MPa stresses, and Table 2 gives identical e0 for the
+// tests with and without rolling restraint (our reading: the packing was made
+// without it). The world's contact law is restored at the end (rolling
+// moments start from zero).
+// Gravity is whatever the caller set (the paper has none).
+#include "laboratory/Specimen.hpp"
+#include "laboratory/Measurements.hpp"
+#include "dem/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace lab
+{
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+// Consecutive failed attempts after which a ball is declared impossible to place.
+constexpr std::size_t maxAttemptsPerBall = 200000;
+// Relaxation: steps between two evaluations of the unbalanced-force ratio.
+constexpr std::size_t relaxCheckInterval = 20;
+
+double ballVolume(double d) { return pi*d*d*d/6.0; }
+
+void checkDiameter(double d)
+{
+    if (!(d > 0.0) || !std::isfinite(d)) dem::fail("specimen: ball diameter must be positive and finite, got ", d);
+}
+
+void checkGeometry(const CellGeometry& cell)
+{
+    if (!(cell.diameter > 0.0) || !std::isfinite(cell.diameter) || !(cell.height > 0.0) || !std::isfinite(cell.height))
+        dem::fail("specimen: cell diameter and height must be positive, got ", cell.diameter, " and ", cell.height);
+}
+
+// Uniform doubles in [0, 1) with our own mapping of the engine's output.
+class Uniform
+{
+public:
+    explicit Uniform(std::uint64_t seed) : engine_(seed) {}
+    double operator()() { return static_cast<double>(engine_() >> 11)*0x1.0p-53; }
+
+private:
+    std::mt19937_64 engine_;
+};
+
+// Cells of side >= 2 rr over the insertion box: a new centre can only overlap
+// centres in its own and the 26 neighbouring cells.
+class InsertionGrid
+{
+public:
+    InsertionGrid(const dem::Vec3& lo, const dem::Vec3& hi, double minDistance)
+        : lo_(lo), d2_(minDistance*minDistance)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            n_[k] = std::max(1L, static_cast<long>(std::floor((hi[k] - lo[k])/minDistance)));
+            h_[k] = (hi[k] - lo[k])/static_cast<double>(n_[k]);
+            if (!(h_[k] >= minDistance)) h_[k] = minDistance;  // degenerate (zero-width) boxes
+        }
+        cells_.resize(static_cast<std::size_t>(n_[0]*n_[1]*n_[2]));
+    }
+
+    bool free(const dem::Vec3& x) const
+    {
+        long c[3];
+        cellOf(x, c);
+        for (long z = std::max(0L, c[2] - 1); z <= std::min(n_[2] - 1, c[2] + 1); ++z)
+            for (long y = std::max(0L, c[1] - 1); y <= std::min(n_[1] - 1, c[1] + 1); ++y)
+                for (long xx = std::max(0L, c[0] - 1); xx <= std::min(n_[0] - 1, c[0] + 1); ++xx)
+                    for (const std::size_t j : cells_[index(xx, y, z)])
+                        if ((centres_[j] - x).squaredNorm() < d2_) return false;
+        return true;
+    }
+
+    void insert(const dem::Vec3& x)
+    {
+        long c[3];
+        cellOf(x, c);
+        cells_[index(c[0], c[1], c[2])].push_back(centres_.size());
+        centres_.push_back(x);
+    }
+
+    const std::vector<dem::Vec3>& centres() const { return centres_; }
+
+private:
+    void cellOf(const dem::Vec3& x, long c[3]) const
+    {
+        for (int k = 0; k < 3; ++k)
+            c[k] = std::clamp(static_cast<long>(std::floor((x[k] - lo_[k])/h_[k])), 0L, n_[k] - 1);
+    }
+    std::size_t index(long x, long y, long z) const { return static_cast<std::size_t>(x + n_[0]*(y + n_[1]*z)); }
+
+    dem::Vec3 lo_;
+    double d2_;
+    long n_[3];
+    double h_[3];
+    std::vector<std::vector<std::size_t>> cells_;
+    std::vector<dem::Vec3> centres_;
+};
+
+void validate(const SpecimenSpec& s)
+{
+    checkDiameter(s.ballDiameter);
+    if (!(s.density > 0.0) || !std::isfinite(s.density))
+        dem::fail("specimen: density must be positive and finite, got ", s.density);
+    if (s.nParticles == 0 && (!(s.packedVoidRatio > 0.0) || !std::isfinite(s.packedVoidRatio)))
+        dem::fail("specimen: packed void ratio must be positive, got ", s.packedVoidRatio);
+    if (!(s.radiusFactor > 0.0 && s.radiusFactor <= 1.0))
+        dem::fail("specimen: radiusFactor (reduced insertion radius / radius) must be in (0, 1], got ",
+                  s.radiusFactor);
+    if (s.radiusFactor < 1.0 && s.growthSteps == 0)
+        dem::fail("specimen: growthSteps must be at least 1 when radiusFactor < 1 (got 0)");
+    if (!(s.relaxTolerance >= 0.0)) dem::fail("specimen: relaxTolerance must be >= 0, got ", s.relaxTolerance);
+    if (!std::isfinite(s.generationFriction))
+        dem::fail("specimen: generationFriction must be finite (< 0 for the contact law's), got ", s.generationFriction);
+}
+}
+
+std::size_t ballNumber(const CellGeometry& cell, double ballDiameter, double voidRatio)
+{
+    checkGeometry(cell);
+    checkDiameter(ballDiameter);
+    if (!(voidRatio > 0.0) || !std::isfinite(voidRatio))
+        dem::fail("specimen: void ratio must be positive, got ", voidRatio);
+    const double v = 0.25*pi*cell.diameter*cell.diameter*cell.height;
+    // Rounded down (Table 2); the relative 1e-12 keeps an exact integer ratio
+    // from falling to the integer below through rounding errors.
+    const double n = v/(ballVolume(ballDiameter)*(1.0 + voidRatio));
+    return static_cast<std::size_t>(std::floor(n*(1.0 + 1e-12)));
+}
+
+double voidRatioOf(const CellGeometry& cell, double ballDiameter, std::size_t n)
+{
+    checkGeometry(cell);
+    checkDiameter(ballDiameter);
+    if (n == 0) dem::fail("specimen: the void ratio of 0 balls is undefined");
+    const double v = 0.25*pi*cell.diameter*cell.diameter*cell.height;
+    return v/(static_cast<double>(n)*ballVolume(ballDiameter)) - 1.0;
+}
+
+GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec)
+{
+    validate(spec);
+    dem::World& world = cell.world();
+    dem::Particles& p = world.particles;
+    if (!p.empty()) dem::fail("specimen: the world already holds ", p.size(), " particles; generate into an empty world");
+    if (!(world.timeStep() > 0.0)) dem::fail("specimen: set the world's time step before generating the specimen");
+    for (const dem::Wall* w : {static_cast<dem::Wall*>(&cell.bottom()), static_cast<dem::Wall*>(&cell.top()),
+                               static_cast<dem::Wall*>(&cell.cylinder())})
+    {
+        if (w->controller())
+            dem::fail("specimen: wall ", w->name(), " has a controller; the walls must stay fixed during generation");
+        if (w->rate() != 0.0)
+            dem::fail("specimen: wall ", w->name(), " moves (rate ", w->rate(), "); the walls must stay fixed");
+    }
+
+    const double r = 0.5*spec.ballDiameter;
+    const double rr = spec.radiusFactor*r;
+    const double R = cell.radius(), zBottom = cell.bottomZ(), zTop = cell.topZ();
+    const CellGeometry geometry{2.0*R, zTop - zBottom};
+    const std::size_t n = spec.nParticles > 0 ? spec.nParticles : ballNumber(geometry, spec.ballDiameter, spec.packedVoidRatio);
+
+    GenerationReport report;
+    report.nParticles = n;
+    report.packedVoidRatio = voidRatioOf(geometry, spec.ballDiameter, n);
+
+    // 1. Random sequential insertion at the reduced radius.
+    const double rIn = R - rr, zLo = zBottom + rr, zHi = zTop - rr;
+    if (!(rIn > 0.0) || !(zHi >= zLo))
+        dem::fail("specimen: a ball of reduced radius ", rr, " m does not fit into the cell (radius ", R,
+                  " m, height ", zTop - zBottom, " m)");
+    InsertionGrid grid(dem::Vec3(-rIn, -rIn, zLo), dem::Vec3(rIn, rIn, zHi), 2.0*rr);
+    Uniform uniform(spec.seed);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        std::size_t attempts = 0;
+        for (;;)
+        {
+            if (attempts == maxAttemptsPerBall)
+                dem::fail("specimen: cannot place ball ", k + 1, " of ", n, " at reduced radius ", rr, " m (",
+                          spec.radiusFactor, " x ", r, " m) after ", attempts,
+                          " random attempts; the cell is too small for N or radiusFactor too large");
+            ++attempts;
+            const double x = rIn*(2.0*uniform() - 1.0), y = rIn*(2.0*uniform() - 1.0);
+            const double z = zLo + (zHi - zLo)*uniform();
+            if (x*x + y*y > rIn*rIn) continue;
+            const dem::Vec3 c(x, y, z);
+            if (!grid.free(c)) continue;
+            grid.insert(c);
+            break;
+        }
+        report.insertionAttempts += attempts;
+    }
+
+    // The time step must suit the full-size balls (the caller may have set it
+    // while the world was empty, when nothing could be checked).
+    for (const dem::Vec3& c : grid.centres()) p.add(c, r, spec.density);
+    try
+    {
+        world.setTimeStep(world.timeStep(), spec.forceTimeStep);
+    }
+    catch (const dem::Error& e)
+    {
+        dem::fail("specimen: ", e.what(), " (for balls of diameter ", spec.ballDiameter, " m; or set forceTimeStep)");
+    }
+
+    // Same mass at every radius during growth (see the top of the file).
+    auto setRadiusKeepingMass = [&](std::size_t i, double radius) {
+        const double s = r/radius;
+        p.density[i] = spec.density*s*s*s;
+        p.setRadius(i, radius);
+    };
+    for (std::size_t i = 0; i < n; ++i) setRadiusKeepingMass(i, rr);
+    for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
+
+    // The contact law during generation (restored on every exit).
+    struct RestoreLaw
+    {
+        dem::World& world;
+        dem::ContactModel law;
+        ~RestoreLaw() { world.particleContact = law; }
+    } restore{world, world.particleContact};
+    if (spec.generationFriction >= 0.0) world.particleContact.mu = spec.generationFriction;
+    if (!spec.generationRolling) world.particleContact.rolling = dem::RollingType::none;
+
+    // 2. Growth. Reference positions for the list criterion, by id (the list
+    // may reorder the particles).
+    dem::NeighbourList& list = world.neighbours();
+    const double skin = list.skin();
+    const dem::ParticleId firstId = p.id.empty() ? 0 : *std::min_element(p.id.begin(), p.id.end());
+    std::vector<dem::Vec3> xRef(n);
+    double growthSinceBuild = 0.0;
+    auto markBuild = [&]() {
+        list.invalidate();
+        for (std::size_t i = 0; i < n; ++i) xRef[static_cast<std::size_t>(p.id[i] - firstId)] = p.x[i];
+        growthSinceBuild = 0.0;
+    };
+    markBuild();
+
+    double radiusNow = rr;
+    const std::size_t growthSteps = spec.radiusFactor < 1.0 ? spec.growthSteps : 0;
+    for (std::size_t k = 1; k <= growthSteps; ++k)
+    {
+        const double radiusNext = k == growthSteps
+            ? r : rr + (r - rr)*static_cast<double>(k)/static_cast<double>(growthSteps);
+        if (k == growthSteps)
+            for (std::size_t i = 0; i < n; ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
+        else
+            for (std::size_t i = 0; i < n; ++i) setRadiusKeepingMass(i, radiusNext);
+        growthSinceBuild += radiusNext - radiusNow;
+        radiusNow = radiusNext;
+
+        double maxDisp2 = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            maxDisp2 = std::max(maxDisp2, (p.x[i] - xRef[static_cast<std::size_t>(p.id[i] - firstId)]).squaredNorm());
+        if (2.0*(growthSinceBuild + std::sqrt(maxDisp2)) >= skin) markBuild();
+
+        world.step();
+        if ((spec.velocityResetInterval > 0 && k % spec.velocityResetInterval == 0) || k == growthSteps)
+            for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
+    }
+    // From here the radii are fixed and the list's own criterion is exact.
+    if (growthSteps == 0)
+        for (std::size_t i = 0; i < n; ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
+    list.invalidate();
+
+    // 3. Relaxation, walls fixed. The ratio needs the forces of one step.
+    if (growthSteps == 0) { world.step(); ++report.relaxSteps; }
+    report.unbalancedForceRatio = unbalancedForceRatio(world);
+    while (report.unbalancedForceRatio >= spec.relaxTolerance && report.relaxSteps < spec.maxRelaxSteps)
+    {
+        const std::size_t steps = std::min(relaxCheckInterval, spec.maxRelaxSteps - report.relaxSteps);
+        world.run(steps);
+        report.relaxSteps += steps;
+        report.unbalancedForceRatio = unbalancedForceRatio(world);
+    }
+    return report;
+}
+}

@@ -1,0 +1,67 @@
+// Specimen generation as in the paper: N balls from the requested packed void
+// ratio of the full cylinder (N = floor(V / (V_b (1 + e))): truncation, not
+// rounding, reproduces all of Table 2's ball numbers), random
+// non-overlapping positions at a reduced radius, then radius growth back to
+// full size with relaxation, walls fixed. Seeded: a case is reproducible.
+#pragma once
+
+#include "laboratory/TriaxialCell.hpp"
+
+#include <cstdint>
+
+namespace lab
+{
+struct SpecimenSpec
+{
+    double ballDiameter = 0.015;   // [m]
+    double density = 2650.0;       // [kg/m3] (quartz; NOTES.md)
+    double packedVoidRatio = 0.753;
+    std::size_t nParticles = 0;    // 0: from packedVoidRatio
+    double radiusFactor = 0.625;   // reduced radius for the random insertion
+    std::uint64_t seed = 1;
+    std::size_t growthSteps = 4000;     // steps over which radii grow back
+    std::size_t maxRelaxSteps = 20000;  // relaxation after growth (at most)
+    double relaxTolerance = 1e-2;       // stop relaxing below this unbalanced-force ratio
+    // Growth quench: velocities and spins are zeroed every this many growth
+    // steps and once at the end of growth (0: only at the end).
+    std::size_t velocityResetInterval = 100;
+    // The world's time step is checked against World::maxTimeStepFactor x the
+    // critical step of the full-size balls unless this is set (as
+    // World::setTimeStep(dt, force)).
+    bool forceTimeStep = false;
+    // Ball-ball friction coefficient during growth and relaxation; < 0: the
+    // world's contact law's mu. The law's mu is restored at the end.
+    double generationFriction = -1.0;
+    // Rolling resistance during generation. Off by default (our reading of
+    // Table 2: tests with and without rolling restraint start from identical
+    // void ratios, so the packing was made without it). When off, the rolling
+    // axis is restored at the end with all rolling moments zero.
+    bool generationRolling = false;
+};
+
+// Number of balls that give void ratio e in the whole cell (rounded down, so
+// the void ratio of the specimen is e or slightly above).
+std::size_t ballNumber(const CellGeometry& cell, double ballDiameter, double voidRatio);
+// Void ratio of n balls filling the whole cell.
+double voidRatioOf(const CellGeometry& cell, double ballDiameter, std::size_t n);
+
+struct GenerationReport
+{
+    std::size_t nParticles = 0;
+    double packedVoidRatio = 0.0;
+    std::size_t insertionAttempts = 0;
+    std::size_t relaxSteps = 0;
+    double unbalancedForceRatio = 0.0;
+};
+
+// Inserts the balls into `cell` (whose world must be empty of particles and
+// have its contact law, neighbour skin and time step set; walls without
+// controllers, at rest) and grows them to full size (details and our
+// readings in Specimen.cpp). Throws dem::Error if the balls cannot be placed
+// (N too large for the cell at the reduced radius), a parameter is invalid
+// or the time step exceeds World::maxTimeStepFactor x the critical step of
+// the full-size balls (unless forceTimeStep). After an error the world's
+// particles are unspecified. A specimen that is not jammed at full size
+// (loose: few contacts) relaxes for maxRelaxSteps and reports a ratio near 1.
+GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec);
+}

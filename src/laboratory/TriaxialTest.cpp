@@ -1,0 +1,323 @@
+#include "laboratory/TriaxialTest.hpp"
+#include "dem/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace lab
+{
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+std::string format(const char* fmt, double a, double b, double c, double d, double e, double f, double g)
+{
+    char buf[512];
+    std::snprintf(buf, sizeof buf, fmt, a, b, c, d, e, f, g);
+    return buf;
+}
+}
+
+// ---------------------------------------------------------------- consolidation
+
+ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec)
+    : cell_(cell), spec_(spec)
+{
+    if (!(spec_.stress > 0.0)) dem::fail("isotropicConsolidation: stress must be positive, got ", spec_.stress);
+    if (!(spec_.tolerance > 0.0 && spec_.tolerance < 1.0))
+        dem::fail("isotropicConsolidation: tolerance must be in (0, 1), got ", spec_.tolerance);
+    if (!(spec_.unbalancedForceRatio > 0.0))
+        dem::fail("isotropicConsolidation: unbalancedForceRatio must be positive, got ", spec_.unbalancedForceRatio);
+    if (!(spec_.maxTime > 0.0)) dem::fail("isotropicConsolidation: maxTime must be positive, got ", spec_.maxTime);
+    if (spec_.checkInterval == 0) dem::fail("isotropicConsolidation: checkInterval must be at least 1");
+}
+
+void ConsolidationStage::start()
+{
+    const TriaxialCell* c = &cell_;
+    auto plateArea = [c] { return pi*c->radius()*c->radius(); };
+    auto plateStress = [c, plateArea](const dem::Wall* w) { return [w, plateArea] { return w->normalForce/plateArea(); }; };
+    const dem::Wall* bottom = &cell_.bottom();
+    const dem::Wall* top = &cell_.top();
+
+    bottomServo_ = std::make_shared<StressServo>(plateStress(bottom), plateArea, 1.0, spec_.stress,
+                                                 spec_.servoAlpha, spec_.maxWallRate);
+    topServo_ = std::make_shared<StressServo>(plateStress(top), plateArea, 1.0, spec_.stress,
+                                              spec_.servoAlpha, spec_.maxWallRate);
+    radialServo_ = std::make_shared<StressServo>(
+        [c] { return c->radialStress(); }, [c] { return 2.0*pi*c->radius()*c->height(); }, -1.0,
+        spec_.stress, spec_.servoAlpha, spec_.maxWallRate);
+    const double m = maxParticleMass(cell_.world());
+    for (auto* servo : {bottomServo_.get(), topServo_.get(), radialServo_.get()}) servo->setContactMass(m);
+    cell_.bottom().setController(bottomServo_);
+    cell_.top().setController(topServo_);
+    cell_.cylinder().setController(radialServo_);
+
+    startTime_ = cell_.world().time();
+    steps_ = 0;
+    maxError_ = 1.0;
+    ufr_ = 1.0;
+    done_ = false;
+}
+
+double ConsolidationStage::maxError() const
+{
+    return std::max({std::abs(bottomServo_->error()), std::abs(topServo_->error()),
+                     std::abs(radialServo_->error())});
+}
+
+bool ConsolidationStage::step()
+{
+    if (!bottomServo_) dem::fail("isotropicConsolidation: step() before start()");
+    if (done_) return true;
+    dem::World& world = cell_.world();
+    world.step();
+    ++steps_;
+    maxError_ = maxError();
+
+    // The unbalanced-force ratio is O(N): evaluate it every checkInterval steps.
+    if (steps_ % spec_.checkInterval == 0)
+    {
+        ufr_ = lab::unbalancedForceRatio(world);
+        if (maxError_ < spec_.tolerance && ufr_ < spec_.unbalancedForceRatio)
+        {
+            done_ = true;
+            return true;
+        }
+    }
+    const double elapsed = world.time() - startTime_;
+    if (elapsed > spec_.maxTime)
+    {
+        std::ostringstream os;
+        os << "consolidation did not converge in " << spec_.maxTime << " s: errors bottom "
+           << bottomServo_->error() << ", top " << topServo_->error() << ", radial " << radialServo_->error()
+           << " (tolerance " << spec_.tolerance << "), unbalanced force ratio " << ufr_ << " (limit "
+           << spec_.unbalancedForceRatio << ")";
+        throw dem::Error(os.str());
+    }
+    return false;
+}
+
+double ConsolidationStage::bottomStress() const
+{
+    return cell_.bottom().normalForce/(pi*cell_.radius()*cell_.radius());
+}
+
+double ConsolidationStage::topStress() const
+{
+    return cell_.top().normalForce/(pi*cell_.radius()*cell_.radius());
+}
+
+std::string ConsolidationStage::status() const
+{
+    if (!bottomServo_) return "isotropicConsolidation: not started";
+    return format("t = %.5g s  sigma bottom %.5g top %.5g radial %.5g Pa  max error %.3g  ufr %.3g  e %.5g",
+                  cell_.world().time() - startTime_, bottomStress(), topStress(), cell_.radialStress(), maxError_,
+                  ufr_, voidRatio());
+}
+
+double ConsolidationStage::progress() const
+{
+    if (done_) return 1.0;
+    // Stress error on a log scale from 100 % down to the tolerance; held
+    // below 1 while the unbalanced force is still too high.
+    const double e = std::clamp(maxError_, spec_.tolerance, 1.0);
+    const double p = std::log(e)/std::log(spec_.tolerance);
+    return std::clamp(ufr_ < spec_.unbalancedForceRatio ? p : std::min(p, 0.95), 0.0, 1.0);
+}
+
+double ConsolidationStage::voidRatio() const
+{
+    return cell_.volume()/solidVolume(cell_.world()) - 1.0;
+}
+
+// ---------------------------------------------------------------- shearing
+
+ShearStage::ShearStage(TriaxialCell& cell, const ShearSpec& spec, PorePressureCoupling& coupling)
+    : cell_(cell), spec_(spec), coupling_(coupling)
+{
+    if (!(spec_.axialRate > 0.0)) dem::fail("triaxialShear: axialRate must be positive, got ", spec_.axialRate);
+    if (!(spec_.maxAxialStrain > 0.0 && spec_.maxAxialStrain < 1.0))
+        dem::fail("triaxialShear: maxAxialStrain must be in (0, 1), got ", spec_.maxAxialStrain);
+    if (!(spec_.confiningStress > 0.0))
+        dem::fail("triaxialShear: confiningStress must be positive, got ", spec_.confiningStress);
+}
+
+void ShearStage::start()
+{
+    dem::PlaneWall& bottom = cell_.bottom();
+    dem::PlaneWall& top = cell_.top();
+    bottom.setController(std::make_shared<dem::ConstantRate>(0.0));
+    bottom.setRate(0.0);
+    // The top plate's normal points down: a positive rate moves it down.
+    top.setController(std::make_shared<dem::ConstantRate>(spec_.axialRate));
+    top.setRate(spec_.axialRate);
+    // The reference state before the coupling's controller (which may record
+    // the volume) is attached.
+    measurement_.setReference(cell_);
+    h0_ = cell_.height();
+    coupling_.startShearing(cell_, spec_.confiningStress);
+    cell_.cylinder().setController(coupling_.radialController(cell_, spec_.confiningStress));
+    started_ = true;
+}
+
+double ShearStage::axialStrain() const
+{
+    return started_ ? (h0_ - cell_.height())/h0_ : 0.0;
+}
+
+bool ShearStage::step()
+{
+    if (!started_) dem::fail("triaxialShear: step() before start()");
+    if (axialStrain() >= spec_.maxAxialStrain) return true;
+    cell_.world().step();
+    return axialStrain() >= spec_.maxAxialStrain;
+}
+
+TriaxialState ShearStage::state() const
+{
+    const double u = coupling_.porePressure(cell_);
+    if (coupling_.wallStressesAreTotal()) return measurement_.measure(cell_, u);
+    // The walls feel the contacts only: their stresses are effective.
+    TriaxialState s = measurement_.measure(cell_, 0.0);
+    s.porePressure = u;
+    s.sigma1 = s.sigma1Eff + u;
+    s.sigma3 = s.sigma3Eff + u;
+    return s;
+}
+
+std::string ShearStage::status() const
+{
+    if (!started_) return "triaxialShear: not started";
+    const TriaxialState s = state();
+    return format("axial strain %.4g %%  vol. strain %.4g %%  sigma3 %.5g Pa  q %.5g Pa  p' %.5g Pa  u %.5g Pa"
+                  "  e %.5g",
+                  100.0*s.axialStrain, 100.0*s.volumetricStrain, s.sigma3, s.q, s.pEff, s.porePressure, s.voidRatio);
+}
+
+double ShearStage::progress() const
+{
+    return std::clamp(axialStrain()/spec_.maxAxialStrain, 0.0, 1.0);
+}
+
+// ---------------------------------------------------------------- behaviour
+
+const char* nameOf(Behaviour b)
+{
+    switch (b)
+    {
+        case Behaviour::loose: return "loose";
+        case Behaviour::medium: return "medium";
+        case Behaviour::dense: return "dense";
+    }
+    return "unknown";
+}
+
+namespace
+{
+// The rule shared by both measures; `m` is u (undrained) or eps_v (drained).
+struct Series
+{
+    std::vector<double> strain, m;
+};
+
+void checkHistory(const std::vector<TriaxialState>& h, const char* who)
+{
+    if (h.size() < 3) dem::fail(who, ": a history of at least 3 states is needed, got ", h.size());
+    for (std::size_t k = 1; k < h.size(); ++k)
+        if (!(h[k].axialStrain >= h[k - 1].axialStrain))
+            dem::fail(who, ": the axial strain must not decrease along the history (state ", k, ")");
+    if (!(h.back().axialStrain > h.front().axialStrain))
+        dem::fail(who, ": the history spans no axial strain");
+}
+
+// Index of the maximum (the first one if several).
+std::size_t argMax(const std::vector<double>& v)
+{
+    return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+}
+
+// The mean of v over the states in the last finalFraction of the strain
+// range (at least the last state): a final value that a single noisy sample
+// of a small specimen does not decide.
+double finalValue(const std::vector<double>& strain, const std::vector<double>& v)
+{
+    const double from = strain.back() - classification::finalFraction*(strain.back() - strain.front());
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t k = v.size(); k-- > 0 && (strain[k] >= from || n == 0);)
+    {
+        sum += v[k];
+        ++n;
+    }
+    return sum/static_cast<double>(n);
+}
+
+// "Rises to its maximum near the end": the peak lies in the last
+// lateFraction of the strain range, or the final value keeps keptFraction of it.
+bool risesToEnd(const Series& s, double noise)
+{
+    const std::size_t k = argMax(s.m);
+    const double mMax = s.m[k], mFinal = finalValue(s.strain, s.m);
+    if (!(mMax > noise)) return false;
+    const double e0 = s.strain.front(), e1 = s.strain.back();
+    return s.strain[k] >= e0 + (1.0 - classification::lateFraction)*(e1 - e0)
+        || mFinal >= classification::keptFraction*mMax;
+}
+
+// The largest strain at which m exceeds the noise level (-inf if never).
+double lastPositiveStrain(const Series& s, double noise)
+{
+    double last = -1.0;
+    for (std::size_t k = 0; k < s.m.size(); ++k)
+        if (s.m[k] > noise) last = s.strain[k];
+    return last;
+}
+}
+
+Behaviour classify(const std::vector<TriaxialState>& history)
+{
+    checkHistory(history, "classify");
+    bool anyU = false;
+    for (const auto& s : history) anyU = anyU || s.porePressure != 0.0;
+    if (!anyU) return classifyDrained(history);
+
+    const double p0 = history.front().pEff;
+    if (!(p0 > 0.0)) dem::fail("classify: the initial effective mean stress must be positive, got ", p0);
+    const double noise = classification::noiseFraction*p0;
+    Series s;
+    for (const auto& st : history)
+    {
+        s.strain.push_back(st.axialStrain - history.front().axialStrain);
+        s.m.push_back(st.porePressure);
+    }
+    std::vector<double> pEff;
+    for (const auto& st : history) pEff.push_back(st.pEff);
+    const double pFinal = finalValue(s.strain, pEff);
+    if (risesToEnd(s, noise) && pFinal < classification::liquefiedFraction*p0) return Behaviour::loose;
+    if (finalValue(s.strain, s.m) < 0.0 && lastPositiveStrain(s, noise) <= classification::denseStrain)
+        return Behaviour::dense;
+    return Behaviour::medium;
+}
+
+Behaviour classifyDrained(const std::vector<TriaxialState>& history)
+{
+    checkHistory(history, "classifyDrained");
+    Series s;
+    double scale = 0.0;
+    for (const auto& st : history)
+    {
+        s.strain.push_back(st.axialStrain - history.front().axialStrain);
+        s.m.push_back(st.volumetricStrain - history.front().volumetricStrain);
+        scale = std::max(scale, std::abs(s.m.back()));
+    }
+    // Contraction that ends near its maximum: the drained image of a
+    // monotonic pore-pressure rise.
+    const double noise = classification::noiseFraction*scale;
+    if (risesToEnd(s, noise)) return Behaviour::loose;
+    if (finalValue(s.strain, s.m) < 0.0) return Behaviour::dense;
+    return Behaviour::medium;
+}
+}

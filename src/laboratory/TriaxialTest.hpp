@@ -1,0 +1,164 @@
+// The stages of a triaxial test, each advanced one DEM step at a time by the
+// application (which writes output between steps):
+//   Consolidation  isotropic: both plates and the cylinder servo-controlled to
+//                  the target stress; done when all three wall stresses are
+//                  within `tolerance` of the target and the unbalanced-force
+//                  ratio is below `unbalancedForceRatio`
+//   Shearing       the top plate moves down at axialRate, the bottom plate is
+//                  fixed, the coupling's controller drives the cylinder;
+//                  done at maxAxialStrain
+#pragma once
+
+#include "laboratory/Coupling.hpp"
+#include "laboratory/Measurements.hpp"
+#include "laboratory/Servo.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lab
+{
+class Stage
+{
+public:
+    virtual ~Stage() = default;
+    virtual const char* type() const = 0;
+    virtual void start() = 0;
+    // Advance one DEM step; true when the stage is finished.
+    virtual bool step() = 0;
+    // One line of progress figures for logs.
+    virtual std::string status() const = 0;
+    // Fraction done in [0, 1] (an estimate for consolidation), for ETAs.
+    virtual double progress() const = 0;
+};
+
+struct ConsolidationSpec
+{
+    double stress = 20e3;              // [Pa]
+    double tolerance = 0.01;           // relative, on each wall stress
+    double unbalancedForceRatio = 0.01;
+    double maxTime = 5.0;              // [s] of simulated time; error if exceeded
+    double servoAlpha = 0.5;
+    double maxWallRate = 0.05;         // [m/s]
+    std::size_t checkInterval = 50;    // steps between unbalanced-force checks (O(N) each)
+};
+
+class ConsolidationStage : public Stage
+{
+public:
+    ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec);
+    const char* type() const override { return "isotropicConsolidation"; }
+    void start() override;
+    bool step() override;
+    std::string status() const override;
+    double progress() const override;
+
+    double voidRatio() const;  // e0 when finished
+
+    // Plate stresses (each plate's normal force over pi R^2) [Pa].
+    double bottomStress() const;
+    double topStress() const;
+    // Largest |relative stress error| of the three servos at the last step.
+    double maxError() const;
+    // Unbalanced-force ratio at the last check (every checkInterval steps).
+    double unbalancedForceRatio() const { return ufr_; }
+    // The servos (after start()).
+    const StressServo& bottomServo() const { return *bottomServo_; }
+    const StressServo& topServo() const { return *topServo_; }
+    const StressServo& radialServo() const { return *radialServo_; }
+
+private:
+    TriaxialCell& cell_;
+    ConsolidationSpec spec_;
+    double startTime_ = 0.0;
+    double maxError_ = 1.0;
+    double ufr_ = 1.0;
+    std::size_t steps_ = 0;
+    bool done_ = false;
+    std::shared_ptr<StressServo> bottomServo_, topServo_, radialServo_;
+};
+
+struct ShearSpec
+{
+    double axialRate = 0.01;        // [m/s], top plate moving down
+    double maxAxialStrain = 0.10;
+    double confiningStress = 20e3;  // [Pa], total radial stress
+};
+
+class ShearStage : public Stage
+{
+public:
+    ShearStage(TriaxialCell& cell, const ShearSpec& spec, PorePressureCoupling& coupling);
+    const char* type() const override { return "triaxialShear"; }
+    void start() override;
+    bool step() override;
+    std::string status() const override;
+    double progress() const override;
+
+    // The state now (strains from the start of this stage). For a coupling
+    // whose walls feel the contacts only (constantVolume) the wall stresses
+    // are the effective ones and total = effective + u.
+    TriaxialState state() const;
+    // (H0 - H)/H0, O(1) (state() is O(N)).
+    double axialStrain() const;
+
+private:
+    TriaxialCell& cell_;
+    ShearSpec spec_;
+    PorePressureCoupling& coupling_;
+    TriaxialMeasurement measurement_;
+    double h0_ = 0.0;
+    bool started_ = false;
+};
+
+// Behaviour class after NOTES.md (Table 2, paper Figs 5, 7, 8).
+//
+// Undrained, classify(): from the pore-pressure history u at increasing axial
+// strain eps (measured from the first state), p'_0 = the first state's pEff
+// (Cambridge), noise = noiseFraction*p'_0 (u at or below it counts as zero).
+// A "final" value is the mean over the states in the last finalFraction (10 %)
+// of the strain range (a ~500-ball specimen is noisy); u_max is the largest u.
+//   loose   u rises to its maximum near the end -- the peak of u lies in the
+//           last lateFraction (20 %) of the strain range, or
+//           u_final >= keptFraction (0.8) * u_max, with u_max > noise -- and
+//           p'_final < liquefiedFraction (0.25) * p'_0 (quasi-liquefaction)
+//   dense   u_final < 0 and u > noise at no strain beyond denseStrain (1 %:
+//           the paper's dense tests are positive only up to ~0.25 %, with a
+//           margin for the noise of a ~500-ball specimen)
+//   medium  otherwise: u rises, peaks, then falls by more than 20 % (phase
+//           transformation), or any history that is neither of the above
+//
+// Drained, classifyDrained(): the volumetric strain eps_v (compression
+// positive, from the first state) is the proxy of u -- a drained specimen
+// contracts where an undrained one builds up positive pore pressure.
+// noise = noiseFraction * max|eps_v|:
+//   loose   eps_v rises to its maximum near the end (same test as for u;
+//           no p' condition: p' grows in a drained test)
+//   dense   eps_v_final < 0 (net dilation; usually after a small contraction)
+//   medium  otherwise (contracts, then dilates but stays net contractive)
+//
+// classify() falls back to classifyDrained() when u is exactly zero in every
+// state (a dry or drained history, coupling "none"), so it can be called on
+// any history. Both throw dem::Error for fewer than 3 states, a decreasing
+// axial strain or (undrained) p'_0 <= 0.
+enum class Behaviour { loose, medium, dense };
+const char* nameOf(Behaviour b);
+
+namespace classification
+{
+constexpr double noiseFraction = 0.02;
+constexpr double lateFraction = 0.2;
+constexpr double keptFraction = 0.8;
+constexpr double finalFraction = 0.1;
+constexpr double liquefiedFraction = 0.25;
+constexpr double denseStrain = 0.01;
+}
+}
+
+namespace lab
+{
+// Classify a shearing history (states at increasing axial strain).
+Behaviour classify(const std::vector<TriaxialState>& history);
+Behaviour classifyDrained(const std::vector<TriaxialState>& history);
+}
