@@ -45,7 +45,10 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     s.maxRelaxSteps = c.getOrDefault<label>("maxRelaxSteps", label(s.maxRelaxSteps));
     s.relaxTolerance = c.getOrDefault<scalar>("relaxTolerance", s.relaxTolerance);
     s.velocityResetInterval = c.getOrDefault<label>("velocityResetInterval", label(s.velocityResetInterval));
-    s.generationFriction = c.getOrDefault<scalar>("generationFriction", s.generationFriction);
+    // Low friction while the balls grow (0.05 unless given) lets them
+    // rearrange before they jam, so consolidation starts from a state near
+    // the packed void ratio instead of a MPa-stressed frame (Table 2's e0).
+    s.generationFriction = c.getOrDefault<scalar>("generationFriction", 0.05);
     s.generationRolling = c.getOrDefault<bool>("generationRolling", s.generationRolling);
     return s;
 }
@@ -165,13 +168,15 @@ void triaxialOutput::writeSummary
 
     if (!history_.empty())
     {
+        // sin(phi') = t/s' is meaningless where s' has (almost) vanished, as
+        // in a liquefied specimen: the peak is taken over s' >= 5 % of s'0.
+        const lab::TriaxialState& first = history_.front();
         scalar peakSin = 0, uPeak = -GREAT;
         for (const auto& s : history_)
         {
-            if (s.sEff > SMALL) peakSin = max(peakSin, s.t/s.sEff);
+            if (s.sEff >= 0.05*first.sEff && s.sEff > SMALL) peakSin = max(peakSin, s.t/s.sEff);
             uPeak = max(uPeak, s.porePressure);
         }
-        const lab::TriaxialState& first = history_.front();
         const lab::TriaxialState& last = history_.back();
         os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/constant::mathematical::pi);
         os.writeEntry("steadyStateDeviator", last.t);
@@ -180,7 +185,17 @@ void triaxialOutput::writeSummary
         os.writeEntry("porePressureFinal", last.porePressure);
         os.writeEntry("volumetricStrainFinal", last.volumetricStrain);
         os.writeEntry("axialStrainFinal", last.axialStrain);
-        os.writeEntry("behaviour", word(lab::nameOf(lab::classify(history_))));
+        // Too short a history (or one with p'0 <= 0) cannot be classified.
+        word behaviour("undetermined");
+        try
+        {
+            if (history_.size() >= 3) behaviour = lab::nameOf(lab::classify(history_));
+        }
+        catch (const dem::Error& e)
+        {
+            WarningInFunction << "behaviour not classified: " << e.what() << endl;
+        }
+        os.writeEntry("behaviour", behaviour);
     }
     os.writeEntry("wallClockConsolidation", wallClockConsolidation);
     os.writeEntry("wallClockShear", wallClockShear);

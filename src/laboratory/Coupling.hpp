@@ -45,11 +45,11 @@ public:
     // Gains of a stress servo on the cylinder (drained: the StressServo that
     // holds the confining stress), see Servo.hpp. The defaults hold sigma3
     // of the paper's specimens (~500 balls, 0.01 m/s) to a mean error of
-    // ~0.5 % (95 % of the steps within ~2 %); pure proportional control
+    // ~0.3 % (95 % of the steps within ~1 %); pure proportional control
     // (integralSteps 0, alpha 0.5) lags a dilating specimen by ~8 %.
     double servoAlpha = 0.8;
-    double servoMaxRate = 0.05;        // [m/s]
-    double servoIntegralSteps = 500.0; // integral action (StressServo::setIntegralSteps), 0 = off
+    double servoMaxRate = 0.05;       // [m/s]
+    double servoIntegralSteps = 50.0; // integral action (StressServo::setIntegralSteps), 0 = off
 };
 
 const std::vector<std::string>& couplingModelNames();  // "none", "constantVolume"

@@ -71,23 +71,22 @@ void StressServo::update(dem::Wall& wall, double, double dt)
     const double error = measured - target_;
     lastError_ = error/target_;
 
-    // Compressive displacement of this step (> 0 compresses the specimen).
-    double compression;
     if (wall.contacts == 0 && error < 0.0)
     {
-        // Nothing touches the wall: approach the specimen gently.
-        compression = approachRate_*dt;
+        // Nothing touches the wall: approach the specimen gently (the
+        // integral action holds its value meanwhile).
+        wall.setRate(inward_*approachRate_);
+        return;
     }
-    else
-    {
-        // The wall's contacts as parallel springs: a displacement
-        // error*A/(n k) would remove the error; move by the fraction alpha.
-        const double k = contactStiffness(wall, dt);
-        const double n = static_cast<double>(std::max<std::size_t>(wall.contacts, 1));
-        if (!(wall.contact().kn > 0.0))
-            dem::fail("StressServo on wall ", wall.name(), ": the wall contact stiffness kn is zero");
-        compression = -alpha_*error*area_()/(n*k);
-    }
+    if (!(wall.contact().kn > 0.0))
+        dem::fail("StressServo on wall ", wall.name(), ": the wall contact stiffness kn is zero");
+
+    // Compressive displacement of this step (> 0 compresses the specimen):
+    // the wall's contacts as parallel springs, a displacement error*A/(n k)
+    // would remove the error; move by the fraction alpha of it.
+    const double k = contactStiffness(wall, dt);
+    const double n = static_cast<double>(std::max<std::size_t>(wall.contacts, 1));
+    const double compression = -alpha_*error*area_()/(n*k);
     const double pRate = inward_*compression/dt;
     // Integral action: a base rate that follows the proportional rate with a
     // time constant of integralSteps steps (removes the steady tracking

@@ -60,11 +60,12 @@ public:
     double contactStiffness(const dem::Wall& wall, double dt) const;
     // Integral action (0 = off, the default): the rate is base + the
     // proportional rate above, and base += proportional rate/integralSteps
-    // each step (clamped at +-maxRate), so a wall that must keep moving at a
-    // rate v (a specimen that dilates under constant confining stress) does
-    // so at zero steady error instead of at the error v*dt*n*k/(alpha*A).
-    // Keep integralSteps well above the steps a stress wave needs to cross
-    // the specimen (~ hundreds), or the loop oscillates.
+    // each step (clamped at +-maxRate; held while the wall touches nothing),
+    // so a wall that must keep moving at a rate v (a specimen that dilates
+    // under constant confining stress) does so at zero steady error instead
+    // of at the error v*dt*n*k/(alpha*A). On the stiff one-step model above
+    // (fixed particles, b = 5 kn) the loop is stable for integralSteps >= 2
+    // at alpha = 0.8; the paper's specimens shear smoothly with 10 or more.
     void setIntegralSteps(double steps);
     double integralSteps() const { return integralSteps_; }
 

@@ -1,12 +1,28 @@
 // The stages of a triaxial test, each advanced one DEM step at a time by the
 // application (which writes output between steps):
 //   Consolidation  isotropic: both plates and the cylinder servo-controlled to
-//                  the target stress; done when all three wall stresses are
-//                  within `tolerance` of the target and the unbalanced-force
-//                  ratio is below `unbalancedForceRatio`
-//   Shearing       the top plate moves down at axialRate, the bottom plate is
-//                  fixed, the coupling's controller drives the cylinder;
-//                  done at maxAxialStrain
+//                  the target stress (StressServo, Servo.hpp: plates on their
+//                  own normal force over pi R^2, the cylinder on
+//                  TriaxialCell::radialStress()); done when all three wall
+//                  stresses are within `tolerance` of the target and the
+//                  unbalanced-force ratio (checked every checkInterval steps,
+//                  it is O(N)) is below `unbalancedForceRatio`; throws
+//                  dem::Error after maxTime of simulated time
+//   Shearing       the top plate moves down at axialRate (ConstantRate), the
+//                  bottom plate is fixed (ConstantRate(0)), the coupling's
+//                  controller drives the cylinder; done at maxAxialStrain
+// Once finished, step() returns true without stepping the world again.
+// A coupling that adds fluid forces must be registered with the world
+// (World::addForceContributor) by the application: the stage only uses it
+// for the cylinder's controller and the pore pressure.
+//
+// Specimen note (tests/laboratory/triaxialTestHelpers.hpp): grown with the
+// ball friction (mu 0.6), a packed-e 0.75 specimen in the paper's cell is
+// left at ~7 MPa (13 MPa with rolling springs during growth); releasing that
+// blows it apart in consolidation and it re-forms as a loose frame (e 0.75 ->
+// 0.96; 1.04 from 13 MPa). Grown frictionless (SpecimenSpec::generationFriction = 0) the specimens
+// consolidate to e0 close to Table 2's (0.753 -> 0.752-0.754 for seeds 1-3,
+// paper 0.766; 1.00 -> 0.915-0.943, paper 0.914).
 #pragma once
 
 #include "laboratory/Coupling.hpp"

@@ -45,7 +45,7 @@ void checkConsolidated(Lab& L, const Lab::Consolidation& c, const lab::Consolida
 
 TEST(Consolidation, DenseSpecimenReachesTwentyKilopascals)
 {
-    Lab L(0.753, 1);
+    Lab L(0.753, labTest::seed);
     ASSERT_EQ(L.generation.nParticles, 507u);
     const lab::ConsolidationSpec spec;  // 20 kPa, 1 %, ufr 0.01
     const Lab::Consolidation c = L.consolidate(spec);
@@ -58,7 +58,7 @@ TEST(Consolidation, DenseSpecimenReachesTwentyKilopascals)
 
 TEST(Consolidation, LooseSpecimenIsCompressed)
 {
-    Lab L(1.0, 1);
+    Lab L(1.0, labTest::seed);
     ASSERT_EQ(L.generation.nParticles, 444u);
     const lab::ConsolidationSpec spec;
     const Lab::Consolidation c = L.consolidate(spec);
@@ -70,7 +70,7 @@ TEST(Consolidation, LooseSpecimenIsCompressed)
 
 TEST(Consolidation, ThrowsWhenNotConvergedInMaxTime)
 {
-    Lab L(1.0, 1);
+    Lab L(1.0, labTest::seed);
     lab::ConsolidationSpec spec;
     spec.maxTime = 0.002;  // far too short for the loose specimen
     lab::ConsolidationStage stage(*L.cell, spec);

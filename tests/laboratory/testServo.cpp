@@ -10,6 +10,8 @@
 //               touches and reaches the target stress; the final overlap per
 //               contact is sigma A/(n kn). Without wall damping the force is
 //               exactly n kn delta, so the error falls by (1 - alpha) per step
+//   integral    on spheres that recede at a constant speed the proportional
+//               servo lags by v dt n k/(alpha A); integral action removes it
 //   cylinder    a cylinder servo-controlled onto a ring of fixed spheres
 //   volume      ConstantVolumeRadius keeps pi R^2 H constant to 1e-10 while the
 //               plates move (constant and time-varying rates), no particles
@@ -202,6 +204,31 @@ TEST(StressServo, ErrorDecaysGeometricallyOnALinearSpring)
         e = eNext;
     }
     std::printf("  error after 21 steps %.3e (expected %.3e)\n", e, -0.1*std::pow(1.0 - alpha, 20));
+}
+
+TEST(StressServo, IntegralActionFollowsAMovingSpecimen)
+{
+    // The fixed spheres move down at v (invMass = 0 keeps their velocity):
+    // to hold the stress the plate must move at v too. Proportional control
+    // alone does so at the steady error v dt n k/(alpha A); with integral
+    // action the error vanishes.
+    const double v = 0.001, alpha = 0.5;
+    for (const double integralSteps : {0.0, 50.0})
+    {
+        PlateOnSpheres s(3, 1.0e-6, alpha, wallModel());
+        for (std::size_t i = 0; i < s.world.particles.size(); ++i) s.world.particles.v[i] = Vec3(0, 0, -v);
+        s.servo->setIntegralSteps(integralSteps);
+        s.world.run(20000);  // 0.12 s: the spheres move 0.12 mm
+        const double dt = s.world.timeStep();
+        const double k = s.servo->contactStiffness(*s.top, dt);
+        const double expected = integralSteps > 0.0 ? 0.0
+            : -v*dt*static_cast<double>(s.n)*k/(alpha*s.area)/target;
+        std::printf("  integralSteps %4.0f: plate rate %.6e m/s, relative error %.4e (expected %.4e)\n", integralSteps,
+                    s.top->rate(), s.servo->error(), expected);
+        EXPECT_EQ(s.top->contacts, s.n);
+        EXPECT_NEAR(s.top->rate(), v, 1e-6*v);
+        EXPECT_NEAR(s.servo->error(), expected, 1e-6 + 1e-4*std::abs(expected));
+    }
 }
 
 TEST(StressServo, CylinderReachesTargetOnARingOfSpheres)

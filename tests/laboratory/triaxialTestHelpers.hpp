@@ -11,8 +11,15 @@
 #include <memory>
 #include <vector>
 
+// The specimens' seed (override with -DLAB_TEST_SEED=n to check that the
+// physics expectations do not hang on one random packing).
+#ifndef LAB_TEST_SEED
+#define LAB_TEST_SEED 1
+#endif
+
 namespace labTest
 {
+constexpr std::uint64_t seed = LAB_TEST_SEED;
 constexpr double pi = 3.14159265358979323846;
 constexpr double ballDiameter = 0.015;  // m
 constexpr double density = 2650.0;      // kg/m3
@@ -29,12 +36,13 @@ struct Options
     double dampingRatio = 0.5;    // eq 35 with a damping ratio (our reading)
     double timeStepFactor = 0.2;  // dt = factor * sqrt(m/kn)
     double skinFactor = 0.2;      // skin = factor * r
-    // Ball-ball friction during radius growth. With mu = 0.6 (and rolling
-    // springs) the growth of lab::generateSpecimen locks the balls into a
-    // frame that it then compresses elastically: 5-13 MPa on the walls for
-    // packed e = 1.0-0.75, which consolidation releases explosively (e 0.75
-    // -> 1.04). Frictionless growth, friction restored before consolidation,
-    // gives the paper's e0 (0.75 -> 0.753, 1.00 -> 0.911; Table 2: 0.766, 0.914).
+    // Ball-ball friction during radius growth. With mu = 0.6 the growth of
+    // lab::generateSpecimen locks the balls of a packed-e 0.75 specimen into
+    // a frame that it then compresses elastically: ~7 MPa on the walls (13 MPa
+    // if rolling springs act during growth too), which consolidation releases
+    // explosively (e 0.75 -> 0.96; 1.04 from 13 MPa). Frictionless growth,
+    // the friction restored before consolidation, gives e0 close to the paper's (0.75 ->
+    // 0.752-0.754, 1.00 -> 0.915-0.943 for seeds 1-3; Table 2: 0.766, 0.914).
     double generationMu = 0.0;
     std::size_t maxRelaxSteps = 2000;  // consolidation follows anyway
 };
@@ -93,10 +101,9 @@ struct Lab
         spec.packedVoidRatio = packedVoidRatio;
         spec.seed = seed;
         spec.maxRelaxSteps = o.maxRelaxSteps;
+        spec.generationFriction = o.generationMu;  // the law's mu (0.6) is restored afterwards
         const auto t0 = std::chrono::steady_clock::now();
-        world.particleContact.mu = o.generationMu;
         generation = lab::generateSpecimen(*cell, spec);
-        world.particleContact.mu = mu;
         generationSeconds = seconds(t0);
         std::printf("  specimen: N = %zu, packed e = %.4f, relax steps %zu, ufr %.3g, %.2f s wall-clock\n",
                     generation.nParticles, generation.packedVoidRatio, generation.relaxSteps,
