@@ -57,7 +57,13 @@ endforeach()
 
 # Bad input stops poroDemFoam with a message naming the problem.
 add_test(NAME app.poroDemFoam.badInput
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${scratch}/badInput")
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${tutorials}/triaxialDrained" "${scratch}/badInput")
 
 # The triaxial plotting utility (synthetic data, PNGs checked).
 add_test(NAME tools.plotTriaxial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/testPlotTriaxial)
+
+# Shearing restarts from the consolidated state of the constant-volume tutorial.
+set_tests_properties(tutorial.triaxialConstantVolume PROPERTIES FIXTURES_SETUP consolidatedCase)
+add_test(NAME app.poroDemFoam.restartShear
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartShear "${scratch}/triaxialConstantVolume" "${scratch}/restartShear")
+set_tests_properties(app.poroDemFoam.restartShear PROPERTIES FIXTURES_REQUIRED consolidatedCase TIMEOUT 600)

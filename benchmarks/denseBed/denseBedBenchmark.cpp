@@ -9,9 +9,12 @@
 //
 // --replicate tiles the bed NX x NY times in x and y (the walls move to the
 // enlarged box) to check that the cost per particle-step does not grow with N.
-// The last two lines are machine-readable:
+// The last lines are machine-readable:
 //   particle-steps/s: X
 //   ns/particle-step: Y
+//   ns/particle-step (CPU time): Z
+// It exits with status 3, before printing them, if the bed did not stay in
+// equilibrium (walls not carrying the weight) or lost its contacts.
 
 #include "dem/Error.hpp"
 #include "dem/PackingIO.hpp"
@@ -188,6 +191,14 @@ try
     std::printf("denseBed: sanity: max speed %.3g m/s; floor normal force / weight %.4f;"
                 " all walls' vertical force / weight %.4f\n",
                 vMax, bottom.normalForce/weight, -wallsZ/weight);
+
+    const double balance = -wallsZ/weight, coordination = 2.0*c.particleContacts/double(n);
+    if (!(std::abs(balance - 1.0) < 0.05) || !(coordination > 3.0))
+    {
+        std::fprintf(stderr, "denseBedBenchmark: sanity check failed: the walls carry %.4f of the weight"
+                     " (must be 1 within 5%%), coordination %.3f (must be > 3)\n", balance, coordination);
+        return 3;
+    }
 
     const double rate = double(n)*double(o.steps)/seconds;
     std::printf("particle-steps/s: %.4g\n", rate);

@@ -1,10 +1,20 @@
 // One contact, evaluated: the force and moment that body b exerts on body a.
 // Used by the particle-particle and particle-wall loops, templated on the active
 // axes so the hot loop has no branches for unused parts of the law.
+//
+// The law is written once over a scalar type S and a vector type V:
+// (double, Vec3) for one contact, (lanes::Lanes2, lanes::Vec3x2) for two
+// contacts at once in the particle loop (see Lanes.hpp for why). Where one
+// contact would branch, the two-lane version takes each lane's branch with
+// select(); any() skips work that no lane needs. Both sides of a select are
+// evaluated, so a lane that takes the other side gets a harmless denominator
+// (1) instead of a zero: OpenFOAM traps division by zero and invalid
+// operations.
 #pragma once
 
 #include "dem/ContactHistory.hpp"
 #include "dem/ContactModel.hpp"
+#include "dem/Lanes.hpp"
 
 #include <cmath>
 
@@ -12,95 +22,118 @@ namespace dem
 {
 
 // Geometry and kinematics of one contact, from a's point of view.
-struct ContactState
+template<class S, class V>
+struct BasicContactState
 {
-    Vec3 n;             // unit normal from a towards b
-    double overlap;     // > 0 in contact (eq 14)
-    Vec3 vRel;          // velocity of b's contact point relative to a's (eq 18)
-    Vec3 omegaRel;      // omega_a - omega_b (rolling axis)
-    double spinNormal;  // mean spin about n, 1/2 (omega_a + omega_b).n (eq 24); 0 at walls
-    double mEff;        // effective mass
-    double rEff;        // effective radius (rolling limit)
+    V n;             // unit normal from a towards b
+    S overlap;       // > 0 in contact (eq 14)
+    V vRel;          // velocity of b's contact point relative to a's (eq 18)
+    V omegaRel;      // omega_a - omega_b (rolling axis)
+    S spinNormal;    // mean spin about n, 1/2 (omega_a + omega_b).n (eq 24); 0 at walls
+    S mEff;          // effective mass
+    S rEff;          // effective radius (rolling limit)
 };
 
-struct ContactResult
+template<class S, class V>
+struct BasicContactResult
 {
-    Vec3 force;    // on a; b receives -force
-    Vec3 tangent;  // tangential part of force (for the lever-arm torques)
-    Vec3 moment;   // rolling moment on a; b receives -moment
-    double normalForce;  // |Fn| >= 0
+    V force;    // on a; b receives -force
+    V tangent;  // tangential part of force (for the lever-arm torques)
+    V moment;   // rolling moment on a; b receives -moment
+    S normalForce;  // |Fn| >= 0
 };
 
-inline double dashpot(const DashpotCoefficient& c, double mEff)
+using ContactState = BasicContactState<double, Vec3>;
+using ContactResult = BasicContactResult<double, Vec3>;
+
+// Contact history of two contacts side by side (the particle loop's lanes).
+struct ContactHistory2
 {
-    double eta = c.constant + c.perMass*mEff;
-    if (c.perSqrtMass != 0.0) eta += c.perSqrtMass*std::sqrt(mEff);
+    lanes::Vec3x2 shear, rolling;
+};
+
+template<class S>
+inline S dashpot(const DashpotCoefficient& c, const S& mEff)
+{
+    S eta = c.constant + c.perMass*mEff;
+    if (c.perSqrtMass != 0.0) eta = eta + c.perSqrtMass*lanes::sqrt(mEff);
     return eta;
 }
 
 // Turn a stored vector into the current tangent plane keeping its magnitude,
 // after rotating it about n by the mean spin (eq 23). For a rigidly rotating
 // stuck pair this keeps |shear| exactly.
-inline void rotateIntoTangentPlane(Vec3& s, const Vec3& n, double spin, double dt)
+template<class S, class V>
+inline void rotateIntoTangentPlane(V& s, const V& n, const S& spin, double dt)
 {
-    const double s2 = s.squaredNorm();
-    if (s2 == 0.0) return;
-    if (spin != 0.0) s += (spin*dt)*n.cross(s);
-    s -= n.dot(s)*n;
-    const double t2 = s.squaredNorm();
-    if (t2 > 0.0) s *= std::sqrt(s2/t2);
+    using namespace lanes;
+    const S s2 = dot(s, s);
+    const auto stored = s2 != 0.0;
+    if (!any(stored)) return;
+    V t = s;
+    // a lane without spin adds exactly zero
+    if (any(spin != 0.0)) t = t + (spin*dt)*cross(n, t);
+    t = t - dot(n, t)*n;
+    const S t2 = dot(t, t);
+    const auto inPlane = t2 > 0.0;
+    // (a lane with s2 = 0 next to one without has s = 0, hence t = 0 here:
+    // it needs no select of its own)
+    s = select(inPlane, V(sqrt(s2/select(inPlane, t2, S(1.0)))*t), t);
 }
 
-template<bool Tangential, bool Rolling>
-inline ContactResult evaluateContact(const ContactModel& m, const ContactState& c,
-                                     ContactHistory& h, double dt)
+template<bool Tangential, bool Rolling, class S, class V, class History>
+inline BasicContactResult<S, V> evaluateContact(const ContactModel& m, const BasicContactState<S, V>& c,
+                                                History& h, double dt)
 {
-    ContactResult r;
-    const Vec3& n = c.n;
+    using namespace lanes;
+    BasicContactResult<S, V> r;
+    const V& n = c.n;
 
     // Normal: spring on the overlap, dashpot on its rate, no tension (eqs 15-16).
-    const double vn = n.dot(c.vRel);  // > 0 when separating
-    double fn = m.kn*c.overlap - dashpot(m.normalDashpot, c.mEff)*vn;
-    if (fn < 0.0) fn = 0.0;
+    const S vn = dot(n, c.vRel);  // > 0 when separating
+    S fn = m.kn*c.overlap - dashpot(m.normalDashpot, c.mEff)*vn;
+    fn = select(fn < 0.0, S(0.0), fn);
     r.normalForce = fn;
-    r.force = -fn*n;
-    r.tangent.setZero();
-    r.moment.setZero();
+    r.force = (-fn)*n;
+    setZero(r.tangent);
+    setZero(r.moment);
 
     if constexpr (Tangential)
     {
-        const Vec3 vt = c.vRel - vn*n;
+        const V vt = c.vRel - vn*n;
         rotateIntoTangentPlane(h.shear, n, c.spinNormal, dt);
-        h.shear += (m.ks*dt)*vt;  // eqs 21-22, 25
-        const double etaS = dashpot(m.tangentialDashpot, c.mEff);
-        Vec3 ft = h.shear + etaS*vt;  // eq 26
+        h.shear = h.shear + (m.ks*dt)*vt;  // eqs 21-22, 25
+        const S etaS = dashpot(m.tangentialDashpot, c.mEff);
+        V ft = h.shear + etaS*vt;  // eq 26
         // Coulomb: the total tangential force never exceeds mu*|Fn|; the spring
         // keeps what is left after the dashpot, so sliding resumes smoothly.
-        const double fMax = m.mu*fn;
-        const double ft2 = ft.squaredNorm();
-        if (ft2 > fMax*fMax)
+        const S fMax = m.mu*fn;
+        const S ft2 = dot(ft, ft);
+        const auto sliding = ft2 > fMax*fMax;
+        if (any(sliding))
         {
-            ft *= fMax/std::sqrt(ft2);
-            h.shear = ft - etaS*vt;
+            ft = select(sliding, V((fMax/sqrt(select(sliding, ft2, S(1.0))))*ft), ft);
+            h.shear = select(sliding, V(ft - etaS*vt), h.shear);
         }
         r.tangent = ft;
-        r.force += ft;
+        r.force = r.force + ft;
     }
 
     if constexpr (Rolling)
     {
-        const Vec3 wr = c.omegaRel - n.dot(c.omegaRel)*n;  // rolling part only
+        const V wr = c.omegaRel - dot(n, c.omegaRel)*n;  // rolling part only
         rotateIntoTangentPlane(h.rolling, n, c.spinNormal, dt);
-        h.rolling -= (m.kr*dt)*wr;  // eq 27, incremental
-        Vec3 mr = h.rolling - m.etaR*wr;  // eq 28
+        h.rolling = h.rolling - (m.kr*dt)*wr;  // eq 27, incremental
+        V mr = h.rolling - m.etaR*wr;  // eq 28
         if (m.rollingLimit > 0.0)
         {
-            const double mMax = m.rollingLimit*c.rEff*fn;
-            const double m2 = mr.squaredNorm();
-            if (m2 > mMax*mMax)
+            const S mMax = m.rollingLimit*c.rEff*fn;
+            const S m2 = dot(mr, mr);
+            const auto limited = m2 > mMax*mMax;
+            if (any(limited))
             {
-                mr *= mMax/std::sqrt(m2);
-                h.rolling = mr + m.etaR*wr;
+                mr = select(limited, V((mMax/sqrt(select(limited, m2, S(1.0))))*mr), mr);
+                h.rolling = select(limited, V(mr + m.etaR*wr), h.rolling);
             }
         }
         r.moment = mr;

@@ -53,7 +53,7 @@ void writeParticleStates(const std::string& path, const Particles& p, double tim
         if (!out) fail("cannot write particle states to '", tmp, "'");
         out << "# poroDEM particle states, time " << std::setprecision(17) << time << '\n'
             << "# id x y z radius vx vy vz wx wy wz fx fy fz\n";
-        out << std::setprecision(10);
+        out << std::setprecision(17);
         for (std::size_t i = 0; i < p.size(); ++i)
         {
             out << p.id[i];
@@ -67,6 +67,76 @@ void writeParticleStates(const std::string& path, const Particles& p, double tim
         if (!out) fail("error while writing particle states to '", tmp, "'");
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '", tmp, "' to '", path, "'");
+}
+
+std::vector<ParticleState> readParticleStates(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) fail("cannot open particle state file '", path, "'");
+    std::vector<ParticleState> states;
+    std::string line;
+    std::size_t lineNo = 0;
+    while (std::getline(in, line))
+    {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream is(line);
+        ParticleState s;
+        double f[3];
+        if (!(is >> s.id >> s.x.x() >> s.x.y() >> s.x.z() >> s.radius
+                 >> s.v.x() >> s.v.y() >> s.v.z() >> s.omega.x() >> s.omega.y() >> s.omega.z()
+                 >> f[0] >> f[1] >> f[2]))
+            fail(path, ":", lineNo, ": expected `id x y z radius vx vy vz wx wy wz fx fy fz`");
+        if (!(s.radius > 0.0)) fail(path, ":", lineNo, ": radius must be positive");
+        states.push_back(s);
+    }
+    if (states.empty()) fail("particle state file '", path, "' holds no particles");
+    return states;
+}
+
+void writeWallStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls)
+{
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        if (!out) fail("cannot write wall states to '", tmp, "'");
+        out << "# name type position rate (plane: offset along the normal; cylinder: radius)\n"
+            << std::setprecision(17);
+        for (const auto& w : walls)
+            out << w->name() << ' ' << w->type() << ' ' << w->position() << ' ' << w->rate() << '\n';
+        if (!out) fail("error while writing wall states to '", tmp, "'");
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '", tmp, "' to '", path, "'");
+}
+
+void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>& walls)
+{
+    std::ifstream in(path);
+    if (!in) fail("cannot open wall state file '", path, "'");
+    std::vector<bool> found(walls.size(), false);
+    std::string line;
+    std::size_t lineNo = 0;
+    while (std::getline(in, line))
+    {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream is(line);
+        std::string name, type;
+        double position, rate;
+        if (!(is >> name >> type >> position >> rate))
+            fail(path, ":", lineNo, ": expected `name type position rate`");
+        for (std::size_t w = 0; w < walls.size(); ++w)
+            if (walls[w]->name() == name)
+            {
+                if (type != walls[w]->type())
+                    fail(path, ":", lineNo, ": wall ", name, " is a ", walls[w]->type(), ", not a ", type);
+                walls[w]->setPosition(position);
+                walls[w]->setRate(rate);
+                found[w] = true;
+            }
+    }
+    for (std::size_t w = 0; w < walls.size(); ++w)
+        if (!found[w]) fail("wall state file '", path, "' has no entry for wall ", walls[w]->name());
 }
 
 }

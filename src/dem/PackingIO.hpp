@@ -5,6 +5,9 @@
 #pragma once
 
 #include "dem/Particles.hpp"
+#include "dem/Walls.hpp"
+
+#include <memory>
 
 #include <string>
 #include <vector>
@@ -24,6 +27,23 @@ std::vector<SphereSpec> readPacking(const std::string& path);
 std::size_t addPacking(Particles& particles, const std::vector<SphereSpec>& spheres, double density);
 
 // Writes to `path` through a temporary file renamed at the end, so a reader
-// (or a crash) never sees a half-written file.
+// (or a crash) never sees a half-written file. Full precision: the file is
+// also a restart file.
 void writeParticleStates(const std::string& path, const Particles& particles, double time);
+
+// One row of a particle state file.
+struct ParticleState
+{
+    ParticleId id;
+    Vec3 x, v, omega;
+    double radius;
+};
+// Reads a file written by writeParticleStates (errors name file and line).
+std::vector<ParticleState> readParticleStates(const std::string& path);
+
+// Wall states (name, position, rate), the walls' part of a restart.
+void writeWallStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls);
+// Sets position and rate of each wall named in the file; every wall of
+// `walls` must be in it.
+void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>& walls);
 }

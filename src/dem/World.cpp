@@ -107,58 +107,111 @@ void World::step()
 template<bool Tangential, bool Rolling>
 void World::particleContacts()
 {
+    using lanes::Lanes2;
+    using lanes::Vec3x2;
     Particles& p = particles;
     NeighbourList& nl = neighbours_;
-    const ContactModel& m = particleContact;
+    // A local copy, so that the compiler may keep the law's constants out of
+    // the loop (a store to a particle array could alias the member).
+    const ContactModel m = particleContact;
     const double dt = dt_;
     const std::size_t n = p.size();
 
-    for (std::size_t i = 0; i < n; ++i)
+    // Blocks of rows in two passes. Pass 1 sorts the block's candidate pairs
+    // into touching and apart without branching on it: in a dense bed about a
+    // third of the list is apart, in no pattern a branch predictor could learn.
+    // Pass 2 evaluates the touching pairs two at a time (Lanes.hpp).
+    constexpr std::size_t blockRows = 64;
+    for (std::size_t b0 = 0; b0 < n; b0 += blockRows)
     {
-        const Vec3 xi = p.x[i], vi = p.v[i], wi = p.omega[i];
-        const double ri = p.radius[i], mi = p.mass[i];
-        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        for (Index k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k)
+        const std::size_t b1 = std::min(n, b0 + blockRows);
+        const std::size_t candidates = nl.rowStart[b1] - nl.rowStart[b0];
+        if (touching_.size() < candidates) touching_.resize(candidates);
+        if (apart_.size() < candidates) apart_.resize(candidates);
+        std::size_t nTouching = 0, nApart = 0;
+        for (std::size_t i = b0; i < b1; ++i)
         {
-            const Index j = nl.partner[k];
-            ContactHistory& h = nl.history[k];
-            const Vec3 d = p.x[j] - xi;
-            const double rj = p.radius[j];
-            const double dist2 = d.squaredNorm(), rsum = ri + rj;
-            if (dist2 >= rsum*rsum)
+            const Vec3 xi = p.x[i];
+            const double ri = p.radius[i];
+            for (Index k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k)
             {
-                if constexpr (Tangential || Rolling) h = ContactHistory{};
-                continue;
-            }
-            const double dist = std::sqrt(dist2);
-            ContactState c;
-            c.n = d/dist;
-            c.overlap = rsum - dist;
-            const double la = ri - 0.5*c.overlap, lb = rj - 0.5*c.overlap;
-            const Vec3& wj = p.omega[j];
-            c.vRel = (p.v[j] - vi) - (la*wi + lb*wj).cross(c.n);
-            c.omegaRel = wi - wj;
-            c.spinNormal = 0.5*(wi + wj).dot(c.n);
-            c.mEff = mi*p.mass[j]/(mi + p.mass[j]);
-            c.rEff = ri*rj/rsum;
-
-            const ContactResult r = evaluateContact<Tangential, Rolling>(m, c, h, dt);
-            fi += r.force;
-            p.force[j] -= r.force;
-            if constexpr (Tangential)
-            {
-                const Vec3 nxt = c.n.cross(r.tangent);
-                ti += la*nxt;
-                p.torque[j] += lb*nxt;
-            }
-            if constexpr (Rolling)
-            {
-                ti += r.moment;
-                p.torque[j] -= r.moment;
+                const Index j = nl.partner[k];
+                const double rsum = ri + p.radius[j];
+                const bool touching = (p.x[j] - xi).squaredNorm() < rsum*rsum;
+                touching_[nTouching] = {static_cast<Index>(i), k};
+                apart_[nApart] = k;
+                nTouching += touching;
+                nApart += !touching;
             }
         }
-        p.force[i] += fi;
-        p.torque[i] += ti;
+
+        // Pairs apart forget their history.
+        if constexpr (Tangential || Rolling)
+            for (std::size_t a = 0; a < nApart; ++a) nl.history[apart_[a]] = ContactHistory{};
+
+        for (std::size_t t = 0; t < nTouching; t += 2)
+        {
+            // lanes 0 and 1: pairs t and t + 1 (t again if t is the last one)
+            const bool second = t + 1 < nTouching;
+            const TouchingPair& A = touching_[t];
+            const TouchingPair& B = touching_[second ? t + 1 : t];
+            const Index iA = A.i, iB = B.i, jA = nl.partner[A.k], jB = nl.partner[B.k];
+            const Vec3x2 d = Vec3x2(p.x[jA], p.x[jB]) - Vec3x2(p.x[iA], p.x[iB]);
+            const Vec3x2 wi(p.omega[iA], p.omega[iB]), wj(p.omega[jA], p.omega[jB]);
+            const Lanes2 ri(p.radius[iA], p.radius[iB]), rj(p.radius[jA], p.radius[jB]);
+            const Lanes2 mi(p.mass[iA], p.mass[iB]), mj(p.mass[jA], p.mass[jB]);
+            const Lanes2 dist2 = lanes::dot(d, d), rsum = ri + rj;
+            const Lanes2 dist = lanes::sqrt(dist2);
+            BasicContactState<Lanes2, Vec3x2> c;
+            // 1/dist as dist*(1/dist2): the division runs beside the square
+            // root instead of after it, shortening the chain of the contact.
+            c.n = (dist*(1.0/dist2))*d;
+            c.overlap = rsum - dist;
+            const Lanes2 la = ri - 0.5*c.overlap, lb = rj - 0.5*c.overlap;
+            c.vRel = (Vec3x2(p.v[jA], p.v[jB]) - Vec3x2(p.v[iA], p.v[iB])) - lanes::cross(la*wi + lb*wj, c.n);
+            c.omegaRel = wi - wj;
+            c.spinNormal = 0.5*lanes::dot(wi + wj, c.n);
+            c.mEff = mi*mj/(mi + mj);
+            c.rEff = ri*rj/rsum;
+
+            ContactHistory& hA = nl.history[A.k];
+            ContactHistory& hB = nl.history[B.k];
+            ContactHistory2 h;
+            if constexpr (Tangential) h.shear = Vec3x2(hA.shear, hB.shear);
+            if constexpr (Rolling) h.rolling = Vec3x2(hA.rolling, hB.rolling);
+
+            const BasicContactResult<Lanes2, Vec3x2> r = evaluateContact<Tangential, Rolling>(m, c, h, dt);
+            Vec3x2 torqueI, torqueJ;
+            if constexpr (Tangential)
+            {
+                const Vec3x2 nxt = lanes::cross(c.n, r.tangent);
+                torqueI = la*nxt;
+                torqueJ = lb*nxt;
+            }
+
+            // Scatter lane by lane: the two pairs may share a particle.
+            for (int l = 0; l < (second ? 2 : 1); ++l)
+            {
+                const Index i = l ? iB : iA, j = l ? jB : jA;
+                ContactHistory& hl = l ? hB : hA;
+                const Vec3 f = r.force.lane(l);
+                p.force[i] += f;
+                p.force[j] -= f;
+                if constexpr (Tangential)
+                {
+                    hl.shear = h.shear.lane(l);
+                    p.torque[i] += torqueI.lane(l);
+                    p.torque[j] += torqueJ.lane(l);
+                }
+                if constexpr (Rolling)
+                {
+                    hl.rolling = h.rolling.lane(l);
+                    const Vec3 mr = r.moment.lane(l);
+                    p.torque[i] += mr;
+                    p.torque[j] -= mr;
+                }
+            }
+        }
     }
 }
 
@@ -186,38 +239,83 @@ void World::allWallContacts()
 template<bool Tangential, bool Rolling>
 void World::wallContacts(std::size_t w, std::size_t& k)
 {
+    using lanes::Lanes2;
+    using lanes::Vec3x2;
     Particles& p = particles;
     Wall& wall = *walls[w];
-    const ContactModel& m = wall.contact();
+    const ContactModel m = wall.contact();  // a local copy, as in particleContacts()
     auto& list = neighbours_.wallContacts;
-    for (; k < list.size() && list[k].wall == w; ++k)
+
+    // As particleContacts(): the touching candidates of this wall are listed
+    // without branching, then evaluated two at a time.
+    const std::size_t begin = k;
+    while (k < list.size() && list[k].wall == w) ++k;
+    if (wallTouching_.size() < k - begin) wallTouching_.resize(k - begin);
+    if (apart_.size() < k - begin) apart_.resize(k - begin);
+    std::size_t nTouching = 0, nApart = 0;
+    for (std::size_t q = begin; q < k; ++q)
     {
-        const std::size_t i = list[k].particle;
-        ContactHistory& h = list[k].history;
+        const std::size_t i = list[q].particle;
         const WallPoint wp = wall.closestPoint(p.x[i]);
         const double overlap = p.radius[i] - wp.distance;
-        if (overlap <= 0.0)
-        {
-            if constexpr (Tangential || Rolling) h = ContactHistory{};
-            continue;
-        }
-        ContactState c;
-        c.n = -wp.normal;
-        c.overlap = overlap;
-        const double la = p.radius[i] - 0.5*overlap;
-        c.vRel = wp.velocity - p.v[i] - la*p.omega[i].cross(c.n);
-        c.omegaRel = p.omega[i];
-        c.spinNormal = 0.0;  // the wall does not spin: the contact frame is fixed
-        c.mEff = p.mass[i];
-        c.rEff = p.radius[i];
+        const bool touching = overlap > 0.0;
+        wallTouching_[nTouching] = {static_cast<Index>(q), overlap, wp.normal, wp.velocity};
+        apart_[nApart] = static_cast<Index>(q);
+        nTouching += touching;
+        nApart += !touching;
+    }
 
-        const ContactResult r = evaluateContact<Tangential, Rolling>(m, c, h, dt_);
-        p.force[i] += r.force;
-        wall.force -= r.force;
-        wall.normalForce += r.normalForce;
-        ++wall.contacts;
-        if constexpr (Tangential) p.torque[i] += la*c.n.cross(r.tangent);
-        if constexpr (Rolling) p.torque[i] += r.moment;
+    if constexpr (Tangential || Rolling)
+        for (std::size_t a = 0; a < nApart; ++a) list[apart_[a]].history = ContactHistory{};
+
+    for (std::size_t t = 0; t < nTouching; t += 2)
+    {
+        const bool second = t + 1 < nTouching;
+        const WallTouch& A = wallTouching_[t];
+        const WallTouch& B = wallTouching_[second ? t + 1 : t];
+        const Index iA = list[A.entry].particle, iB = list[B.entry].particle;
+        BasicContactState<Lanes2, Vec3x2> c;
+        c.n = Vec3x2(-A.normal, -B.normal);
+        c.overlap = Lanes2(A.overlap, B.overlap);
+        const Lanes2 ri(p.radius[iA], p.radius[iB]);
+        const Lanes2 la = ri - 0.5*c.overlap;
+        const Vec3x2 wi(p.omega[iA], p.omega[iB]);
+        c.vRel = Vec3x2(A.velocity, B.velocity) - Vec3x2(p.v[iA], p.v[iB]) - la*lanes::cross(wi, c.n);
+        c.omegaRel = wi;
+        c.spinNormal = 0.0;  // the wall does not spin: the contact frame is fixed
+        c.mEff = Lanes2(p.mass[iA], p.mass[iB]);
+        c.rEff = ri;
+
+        ContactHistory& hA = list[A.entry].history;
+        ContactHistory& hB = list[B.entry].history;
+        ContactHistory2 h;
+        if constexpr (Tangential) h.shear = Vec3x2(hA.shear, hB.shear);
+        if constexpr (Rolling) h.rolling = Vec3x2(hA.rolling, hB.rolling);
+
+        const BasicContactResult<Lanes2, Vec3x2> r = evaluateContact<Tangential, Rolling>(m, c, h, dt_);
+        Vec3x2 torque;
+        if constexpr (Tangential) torque = la*lanes::cross(c.n, r.tangent);
+
+        for (int l = 0; l < (second ? 2 : 1); ++l)
+        {
+            const Index i = l ? iB : iA;
+            ContactHistory& hl = l ? hB : hA;
+            const Vec3 f = r.force.lane(l);
+            p.force[i] += f;
+            wall.force -= f;
+            wall.normalForce += r.normalForce[l];
+            ++wall.contacts;
+            if constexpr (Tangential)
+            {
+                hl.shear = h.shear.lane(l);
+                p.torque[i] += torque.lane(l);
+            }
+            if constexpr (Rolling)
+            {
+                hl.rolling = h.rolling.lane(l);
+                p.torque[i] += r.moment.lane(l);
+            }
+        }
     }
 }
 

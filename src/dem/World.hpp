@@ -113,5 +113,21 @@ private:
     double dt_ = 0.0;
     double time_ = 0.0;
     std::uint64_t steps_ = 0;
+
+    // Scratch of particleContacts(), kept between steps to avoid reallocation ...
+    struct TouchingPair
+    {
+        Index i, k;  // row and list entry
+    };
+    std::vector<TouchingPair> touching_;
+    std::vector<Index> apart_;
+    // ... and of wallContacts()
+    struct WallTouch
+    {
+        Index entry;  // in the wall-contact list
+        double overlap;
+        Vec3 normal, velocity;  // of the wall point
+    };
+    std::vector<WallTouch> wallTouching_;
 };
 }

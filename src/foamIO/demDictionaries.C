@@ -6,6 +6,7 @@
 #include "dem/PackingIO.hpp"
 #include "triaxialIO.H"
 
+#include <algorithm>
 #include <random>
 
 namespace Foam
@@ -114,9 +115,24 @@ dem::ContactModel readContactModel(const dictionary& dict)
 
 void readParticles(const dictionary& dict, const Time& runTime, dem::World& world)
 {
-    checkEntries(dict, {"type", "density", "fileCoeffs", "latticeCoeffs", "specimenCoeffs"});
-    const word type = readModelName(dict, "type", {"file", "lattice", "specimen"});
+    checkEntries(dict, {"type", "density", "fileCoeffs", "latticeCoeffs", "specimenCoeffs", "stateCoeffs"});
+    const word type = readModelName(dict, "type", {"file", "lattice", "specimen", "state"});
     const scalar density = dict.get<scalar>("density");
+
+    if (type == "state")
+    {
+        // Restart: the particles written at a time directory (default: the
+        // start time), in id order so ids are kept.
+        const fileName path = stateDirectory(dict, runTime)/"demParticles.dat";
+        auto states = guarded(dict, [&] { return dem::readParticleStates(path); });
+        std::sort(states.begin(), states.end(),
+                  [](const dem::ParticleState& a, const dem::ParticleState& b) { return a.id < b.id; });
+        guarded(dict, [&] {
+            for (const auto& s : states) world.particles.add(s.x, s.radius, density, s.v, s.omega);
+        });
+        Info<< "Read " << label(states.size()) << " particles from " << path << nl;
+        return;
+    }
 
     if (type == "file")
     {
@@ -159,6 +175,15 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
                     }
         });
     }
+}
+
+
+fileName stateDirectory(const dictionary& particles, const Time& runTime)
+{
+    const dictionary* c = particles.findDict("stateCoeffs");
+    if (c) checkEntries(*c, {"time"});
+    const word time = c ? c->getOrDefault<word>("time", runTime.timeName()) : runTime.timeName();
+    return runTime.path()/time/"uniform";
 }
 
 
@@ -268,11 +293,19 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
     {
         readParticles(particles, runTime, world);
     }
+    if (particles.get<word>("type") == "state")
+    {
+        // The walls as they were when the state was written.
+        const fileName path = stateDirectory(particles, runTime)/"demWalls.dat";
+        guarded(particles, [&] { dem::readWallStates(path, world.walls); });
+        Info<< "Read wall positions from " << path << nl;
+    }
 
     const scalar tolerance = demProperties.getOrDefault<scalar>("checkInitialOverlap", 0.01);
     // A generated specimen is the result of DEM dynamics: its overlaps are
     // contact deformations, not input errors.
-    if (!scene.generated) guarded(demProperties, [&] { world.checkInitialState(tolerance); });
+    const bool restart = particles.get<word>("type") == "state";
+    if (!scene.generated && !restart) guarded(demProperties, [&] { world.checkInitialState(tolerance); });
     return scene;
 }
 

@@ -83,6 +83,9 @@ dem::ContactModel readContactModel(const dictionary& dict);
 //  specimen is handled by buildWorld).
 void readParticles(const dictionary& dict, const Time& runTime, dem::World& world);
 
+//- The uniform/ directory of the time a `type state` restart reads from.
+fileName stateDirectory(const dictionary& particles, const Time& runTime);
+
 //- Add the walls described by dict (one sub-dictionary per wall; a
 //  `type triaxialCell` entry adds the three walls of scene.cell).
 void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact,

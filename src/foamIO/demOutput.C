@@ -38,6 +38,7 @@ void demOutput::writeFields() const
     const fileName uniformDir = runTime_.timePath()/"uniform";
     mkDir(uniformDir);
     dem::writeParticleStates(uniformDir/"demParticles.dat", world_.particles, world_.time());
+    dem::writeWallStates(uniformDir/"demWalls.dat", world_.walls);
 
     if (!mesh_) return;
 

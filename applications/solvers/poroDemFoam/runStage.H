@@ -20,7 +20,8 @@
                 << stage.type() << " finished (" << stage.status().c_str() << ")"
                 << nl << "Increase endTime in system/controlDict" << exit(FatalError);
         }
-        if (shear && world.time() >= nextOutput - 0.5*world.timeStep())
+        // (not before the first step of a restarted run: no forces known yet)
+        if (shear && world.stepCount() > 0 && world.time() >= nextOutput - 0.5*world.timeStep())
         {
             triaxial->write(shear->state());
             nextOutput += outputInterval;
