@@ -1,6 +1,6 @@
-# Imported targets 'demCore' and 'triaxialLab': the libdemCore.so and
-# libtriaxialLab.so that wmake built (./Allwmake). CMake never recompiles
-# these libraries; it only links them.
+# Imported targets 'demCore', 'triaxialLab' and 'porePressure': the
+# libdemCore.so, libtriaxialLab.so and libporePressure.so that wmake built
+# (./Allwmake). CMake never recompiles these libraries; it only links them.
 # Needs the environment of etc/bashrc (PORODEM_DIR, PORODEM_LIBBIN).
 
 foreach(var PORODEM_DIR PORODEM_LIBBIN)
@@ -37,5 +37,17 @@ set_target_properties(triaxialLab PROPERTIES
     IMPORTED_NO_SONAME TRUE)
 target_link_libraries(triaxialLab INTERFACE demCore)
 
-# Executables find libdemCore.so and libtriaxialLab.so without LD_LIBRARY_PATH
+# The paper-mode pore-pressure coupling (src/porePressure), on libdemCore
+set(POREPRESSURE_LIBRARY "${PORODEM_LIBBIN}/libporePressure.so")
+if(NOT EXISTS "${POREPRESSURE_LIBRARY}")
+    message(FATAL_ERROR "${POREPRESSURE_LIBRARY} not found: run ./Allwmake first")
+endif()
+
+add_library(porePressure SHARED IMPORTED)
+set_target_properties(porePressure PROPERTIES
+    IMPORTED_LOCATION "${POREPRESSURE_LIBRARY}"
+    IMPORTED_NO_SONAME TRUE)
+target_link_libraries(porePressure INTERFACE demCore)
+
+# Executables find the libraries without LD_LIBRARY_PATH
 set(CMAKE_BUILD_RPATH "${PORODEM_LIBBIN}")

@@ -36,6 +36,18 @@ foreach(src IN LISTS laboratoryTests)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# Unit tests of the paper-mode pore-pressure coupling (measurement spheres):
+# one GoogleTest executable per tests/porePressure/*.cpp, linked against the
+# wmake-built libporePressure.so.
+file(GLOB porePressureTests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/porePressure/*.cpp)
+foreach(src IN LISTS porePressureTests)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
+    target_link_libraries(${name} PRIVATE porePressure demCore GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
 # OpenFOAM applications: does the solver start with the runtime environment
 # (WM_PROJECT_DIR for etc/controlDict, LD_LIBRARY_PATH for libdemCore)?
 set(poroDemFoam "$ENV{PORODEM_APPBIN}/poroDemFoam")

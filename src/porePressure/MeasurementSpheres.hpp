@@ -1,0 +1,139 @@
+// Paper-mode pore-pressure coupling (Okada & Ochiai 2007, "Procedure of
+// numerical calculation", eqs 1-9; readings in shared/reference/NOTES.md).
+//
+// One measurement sphere per ball, centred on it, radius R = radiusRatio * r
+// (paper: 2r). Each step (update(), called through addForces before the wall
+// controllers, so the servos see total stress):
+//
+//  1. Elements of sphere A: the balls whose centres lie strictly inside A
+//     (A's own ball included) and the walls that cut A (|distance| < R).
+//     A wall enters eq 1 as the point of the wall closest to A's centre, with
+//     the velocity of that surface point (a wall has only its normal motion,
+//     so it contributes no tangential velocity) - our reading: the paper's
+//     "centroid of a wall element" is not defined for an infinite wall.
+//  2. Velocity gradient B of the elements by least squares (eqs 1-4,
+//     StrainRateFit.hpp; pseudo-inverse fallback when the elements do not
+//     span 3D), volumetric strain increment d_eps_v = -trace(B) dt
+//     (compression positive, NOTES.md), P'_A = P_A + Ew d_eps_v (eqs 5-6).
+//  3. Forces from P' (eqs 6-7): every ball B != A inside A is pushed along
+//     (x_B - x_A)/|x_B - x_A| with P'_A pi r_B^2; every wall cutting A at
+//     distance L is pushed along -normal (away from the particles) with
+//     P'_A pi (R^2 - L^2), the disc the wall cuts from the sphere (Fig 2).
+//     The wall force is added to wall.force and to wall.normalForce (signed:
+//     a suction pulls the wall in).
+//  4. Darcy exchange (eqs 8-9) between spheres that overlap
+//     (|x_A - x_B| < R_A + R_B): the volume flowing from B into A during dt
+//         dQ_AB = k pi r_AB^2 (P'_B - P'_A) / (rho_w g L_AB) dt,
+//     r_AB = (r_A + r_B)/2 (the paper's pi r^2 for equal balls, symmetric so
+//     that dQ_BA = -dQ_AB exactly), k a hydraulic conductivity [m/s];
+//     dP_A = Ew dQ_AB / V_A with V_A = 4/3 pi R_A^3. All dQ of a sub-step are
+//     evaluated from the same pressures and applied to both spheres with
+//     opposite signs, so sum_A V_A P_A / Ew (the stored water volume) is
+//     conserved to round-off. Walls are undrained: no exchange with walls.
+//     The step is sub-cycled when dt exceeds stableTimeStep().
+//
+// Pressures are kept by particle id, so neighbour-list reordering of the
+// particles does not scramble them.
+#pragma once
+
+#include "dem/Particles.hpp"
+#include "dem/Walls.hpp"
+#include "dem/World.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace porePressure
+{
+struct MeasurementSphereParameters
+{
+    double radiusRatio = 2.0;       // R / r (paper: 2)
+    double waterModulus = 2.1e6;    // Ew [Pa] (paper's reduced value)
+    double conductivity = 1.0e-3;   // k, hydraulic conductivity [m/s]
+    double waterDensity = 1000.0;   // rho_w [kg/m^3]
+    double gravity = 9.81;          // g [m/s^2], only to turn k into a permeability
+    double rankTolerance = 1.0e-6;  // eigenvalue cut of the pseudo-inverse, relative
+    bool wallsInFit = true;         // walls as elements of eqs 1-4
+    bool drained = true;            // false: no Darcy exchange at all
+
+    void check() const;             // throws dem::Error on non-physical values
+};
+
+// The issue's diffusion-analogy estimate of the explicit exchange limit,
+// dt < rho_w g L^2 / (6 k Ew), with L the sphere spacing.
+double diffusionStabilityLimit(double waterDensity, double gravity, double spacing,
+                               double conductivity, double waterModulus);
+
+class MeasurementSpheres : public dem::ForceContributor
+{
+public:
+    explicit MeasurementSpheres(const MeasurementSphereParameters& p = {});
+
+    const MeasurementSphereParameters& parameters() const { return p_; }
+
+    // The whole step (1-4 above) on the world's particles and walls.
+    void addForces(dem::World& world) override;
+    void update(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls, double dt);
+
+    // The parts of update(), public for tests and diagnostics. Each needs
+    // findElements() of the current configuration first.
+    void findElements(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls);
+    void addStrainPressure(const dem::Particles& particles, double dt);
+    void applyForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
+    void exchange(double dt);  // sub-cycled Darcy exchange
+
+    // The largest dt of one explicit exchange step that cannot overshoot:
+    // 1 / max_A sum_B c_AB with c_AB = Ew k pi r_AB^2 / (V_A rho_w g L_AB)
+    // (Gershgorin; no pressure leaves the range of its neighbours). Infinite
+    // without pairs or with drained = false.
+    double stableTimeStep() const;
+
+    // Per sphere, in the particles' current local order.
+    std::size_t size() const { return P_.size(); }
+    const std::vector<double>& pressure() const { return P_; }
+    void setPressure(std::size_t i, double P) { P_[i] = P; }
+    void setUniformPressure(double P);
+    double sphereRadius(std::size_t i) const { return R_[i]; }
+    double sphereVolume(std::size_t i) const;
+    const std::vector<double>& volumetricStrainIncrement() const { return dEpsV_; }
+    const std::vector<int>& fitRank() const { return rank_; }
+    const std::vector<int>& elementCount() const { return elements_; }
+
+    // Mean P weighted by sphere volume (the specimen's pore pressure).
+    double meanPressure() const;
+    // sum_A V_A P_A / Ew [m^3]: conserved by the exchange.
+    double storedWaterVolume() const;
+    // Sum over spheres of the volume that flowed in during the last exchange
+    // (zero to round-off: every dQ enters one sphere and leaves another).
+    double lastNetInflow() const { return netInflow_; }
+    std::size_t pairCount() const { return pairs_.size(); }
+
+private:
+    // Keep P attached to particle ids across reordering and additions.
+    void syncIds(const dem::Particles& particles);
+    void exchangeStep(double dt);
+
+    struct Pair
+    {
+        std::size_t a, b;  // a < b
+        double distance;
+        bool bInA, aInB;   // centre of one inside the other's sphere
+        double c;          // k pi r_ab^2 / (rho_w g L) [m^3/(Pa s)]
+    };
+    struct Cut
+    {
+        std::size_t sphere, wall;
+        dem::WallPoint point;
+        dem::Vec3 x;  // the wall's closest point to the sphere centre
+    };
+
+    MeasurementSphereParameters p_;
+    std::vector<dem::ParticleId> ids_;
+    std::vector<double> P_, R_, dEpsV_;
+    std::vector<int> rank_, elements_;
+    std::vector<Pair> pairs_;
+    std::vector<Cut> cuts_;
+    std::vector<double> dP_;               // scratch of exchangeStep
+    double netInflow_ = 0.0;
+};
+}

@@ -1,0 +1,56 @@
+#include "porePressure/StrainRateFit.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+
+namespace porePressure
+{
+void StrainRateAccumulator::clear()
+{
+    *this = StrainRateAccumulator();
+}
+
+void StrainRateAccumulator::add(const dem::Vec3& x, const dem::Vec3& v)
+{
+    if (n_ == 0) origin_ = x;
+    const dem::Vec3 r = x - origin_;
+    ++n_;
+    sx_ += r;
+    sv_ += v;
+    sxx_ += r*r.transpose();
+    svx_ += v*r.transpose();
+}
+
+StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
+{
+    StrainRateFit f;
+    f.elements = n_;
+    if (n_ < 2) return f;
+
+    // Central sums (eq 2) from the raw ones: sum x~ x~^T = sum x x^T - n xm xm^T
+    const double inv = 1.0/n_;
+    const dem::Vec3 xm = sx_*inv, vm = sv_*inv;
+    Eigen::Matrix3d M = sxx_ - n_*xm*xm.transpose();
+    const Eigen::Matrix3d C = svx_ - n_*vm*xm.transpose();
+    M = 0.5*(M + M.transpose());  // exact symmetry for the eigen-solver
+
+    // Pseudo-inverse of the symmetric M (see header): exact inverse at full rank
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+    const Eigen::Vector3d lambda = eig.eigenvalues();
+    const double lmax = std::max(lambda.cwiseAbs().maxCoeff(), 0.0);
+    if (!(lmax > 0.0)) return f;  // all elements at one point
+    Eigen::Vector3d invLambda = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+        if (lambda[k] > rankTolerance*lmax)
+        {
+            invLambda[k] = 1.0/lambda[k];
+            ++f.rank;
+        }
+    }
+    const Eigen::Matrix3d& Q = eig.eigenvectors();
+    f.gradient = C*(Q*invLambda.asDiagonal()*Q.transpose());
+    return f;
+}
+}
