@@ -30,6 +30,9 @@ void checkEntries(const dictionary& dict, const wordList& allowed)
 {
     for (const entry& e : dict)
     {
+        // Keywords starting with '_' are the user's variables for $macro
+        // expansion (e.g. the per-test values of cases/okada2007).
+        if (e.keyword().size() && e.keyword()[0] == '_') continue;
         if (!allowed.found(e.keyword()))
         {
             FatalIOErrorInFunction(dict)

@@ -71,6 +71,8 @@ struct demScene
 
 //- Stop with a FatalIOError if dict holds an entry not in `allowed`
 //  (catches misspelt optional entries, which would otherwise be ignored).
+//  Keywords starting with '_' are left alone: they are variables for $macro
+//  expansion.
 void checkEntries(const dictionary& dict, const wordList& allowed);
 
 //- Read a selectable name and check it against the valid ones.
