@@ -25,19 +25,7 @@ set_target_properties(demCore PROPERTIES
 # Eigen's imported include dir is a SYSTEM include (no warnings from it)
 target_link_libraries(demCore INTERFACE Eigen3::Eigen)
 
-# The triaxial laboratory (src/laboratory), built on libdemCore
-set(TRIAXIALLAB_LIBRARY "${PORODEM_LIBBIN}/libtriaxialLab.so")
-if(NOT EXISTS "${TRIAXIALLAB_LIBRARY}")
-    message(FATAL_ERROR "${TRIAXIALLAB_LIBRARY} not found: run ./Allwmake first")
-endif()
-
-add_library(triaxialLab SHARED IMPORTED)
-set_target_properties(triaxialLab PROPERTIES
-    IMPORTED_LOCATION "${TRIAXIALLAB_LIBRARY}"
-    IMPORTED_NO_SONAME TRUE)
-target_link_libraries(triaxialLab INTERFACE demCore)
-
-# The paper-mode pore-pressure coupling (src/porePressure), on libdemCore
+# The paper-mode pore-pressure coupling (src/porePressure), on libdemCore only
 set(POREPRESSURE_LIBRARY "${PORODEM_LIBBIN}/libporePressure.so")
 if(NOT EXISTS "${POREPRESSURE_LIBRARY}")
     message(FATAL_ERROR "${POREPRESSURE_LIBRARY} not found: run ./Allwmake first")
@@ -48,6 +36,19 @@ set_target_properties(porePressure PROPERTIES
     IMPORTED_LOCATION "${POREPRESSURE_LIBRARY}"
     IMPORTED_NO_SONAME TRUE)
 target_link_libraries(porePressure INTERFACE demCore)
+
+# The triaxial laboratory (src/laboratory), built on libdemCore and
+# libporePressure (couplingModel measurementSphere)
+set(TRIAXIALLAB_LIBRARY "${PORODEM_LIBBIN}/libtriaxialLab.so")
+if(NOT EXISTS "${TRIAXIALLAB_LIBRARY}")
+    message(FATAL_ERROR "${TRIAXIALLAB_LIBRARY} not found: run ./Allwmake first")
+endif()
+
+add_library(triaxialLab SHARED IMPORTED)
+set_target_properties(triaxialLab PROPERTIES
+    IMPORTED_LOCATION "${TRIAXIALLAB_LIBRARY}"
+    IMPORTED_NO_SONAME TRUE)
+target_link_libraries(triaxialLab INTERFACE porePressure demCore)
 
 # Executables find the libraries without LD_LIBRARY_PATH
 set(CMAKE_BUILD_RPATH "${PORODEM_LIBBIN}")

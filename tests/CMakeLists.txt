@@ -60,7 +60,7 @@ endif()
 # Tutorials with their regression checks, run in scratch copies.
 set(tutorials "$ENV{PORODEM_DIR}/tutorials")
 set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")
-foreach(tutorial dem/settlingBox triaxialDrained triaxialConstantVolume)
+foreach(tutorial dem/settlingBox triaxialDrained triaxialConstantVolume triaxialMeasurementSphere)
     string(REPLACE "/" "." testName "tutorial.${tutorial}")
     add_test(NAME ${testName}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/${tutorial}" "${scratch}/${tutorial}")

@@ -5,6 +5,7 @@
 #include "mathematicalConstants.H"
 
 #include "dem/Error.hpp"
+#include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
 
 namespace Foam
@@ -54,7 +55,46 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
 }
 
 
-std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime)
+namespace
+{
+// measurementSphereCoeffs: every entry required (the paper's values are a
+// choice, not a default), unknown ones rejected.
+porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dictionary& dict)
+{
+    if (!dict.found("measurementSphereCoeffs"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "couplingModel measurementSphere needs a sub-dictionary "
+            << "measurementSphereCoeffs { waterModulus; conductivity; waterDensity; "
+            << "gravity; radiusRatio; } in " << dict.name() << exit(FatalIOError);
+    }
+    const dictionary& c = dict.subDict("measurementSphereCoeffs");
+    const wordList keys{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio"};
+    checkEntries(c, keys);
+    wordList missing;
+    for (const word& k : keys)
+    {
+        if (!c.found(k)) missing.append(k);
+    }
+    if (!missing.empty())
+    {
+        FatalIOErrorInFunction(c)
+            << "Missing entries " << missing << " in " << c.name()
+            << nl << "Required entries are " << keys << exit(FatalIOError);
+    }
+    porePressure::MeasurementSphereParameters p;
+    p.waterModulus = c.get<scalar>("waterModulus");
+    p.conductivity = c.get<scalar>("conductivity");
+    p.waterDensity = c.get<scalar>("waterDensity");
+    p.gravity = c.get<scalar>("gravity");
+    p.radiusRatio = c.get<scalar>("radiusRatio");
+    guarded(c, [&] { p.check(); return 0; });
+    return p;
+}
+}
+
+
+std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime, const dem::World& world)
 {
     IOobject io("couplingProperties", runTime.constant(), runTime,
                 IOobject::READ_IF_PRESENT, IOobject::NO_WRITE);
@@ -66,7 +106,26 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime)
     IOdictionary dict(io);
     const word name = readModelName(dict, "couplingModel", toWordList(lab::couplingModelNames()));
     Info<< "Pore-pressure coupling: " << name << nl;
-    return guarded(dict, [&] { return lab::makeCoupling(name); });
+    lab::CouplingParameters parameters;
+    if (name == "measurementSphere") parameters.measurementSphere = readMeasurementSphereCoeffs(dict);
+    std::unique_ptr<lab::PorePressureCoupling> coupling =
+        guarded(dict, [&] { return lab::makeCoupling(name, parameters); });
+
+    if (const auto* ms = dynamic_cast<const lab::MeasurementSphereCoupling*>(coupling.get()))
+    {
+        const porePressure::MeasurementSphereParameters& p = ms->spheres().parameters();
+        Info<< "Measurement spheres: Ew " << p.waterModulus << " Pa, k " << p.conductivity
+            << " m/s, rho_w " << p.waterDensity << " kg/m3, g " << p.gravity
+            << " m/s2, R/r " << p.radiusRatio
+            << "; inactive until shearing starts (drained consolidation)" << nl;
+        // The explicit exchange on the start-up configuration (the library
+        // sub-cycles each DEM step automatically when dt exceeds the limit).
+        const auto e = ms->exchangeLimit(world);
+        Info<< "Darcy exchange: limit " << e.limit << " s, DEM step " << e.timeStep
+            << " s, sub-cycles " << e.subCycles << " (" << label(e.pairs)
+            << " overlapping sphere pairs at start-up)" << nl;
+    }
+    return coupling;
 }
 
 

@@ -47,7 +47,10 @@ lab::CellGeometry readCellGeometry(const dictionary& dict);
 lab::SpecimenSpec readSpecimenSpec(const dictionary& particles);
 
 //- The coupling named in constant/couplingProperties (none if absent).
-std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime);
+//  measurementSphere reads measurementSphereCoeffs (all five entries
+//  required) and prints the limit of the explicit Darcy exchange on the
+//  world's current configuration.
+std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime, const dem::World& world);
 
 //- The stages of constant/loadingProperties, in order.
 std::vector<std::unique_ptr<lab::Stage>> readStages

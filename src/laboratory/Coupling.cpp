@@ -1,4 +1,5 @@
 #include "laboratory/Coupling.hpp"
+#include "laboratory/MeasurementSphereCoupling.hpp"
 #include "laboratory/Servo.hpp"
 #include "dem/Error.hpp"
 
@@ -68,12 +69,19 @@ private:
 
 const std::vector<std::string>& couplingModelNames()
 {
-    static const std::vector<std::string> names{"none", "constantVolume"};
+    static const std::vector<std::string> names{"none", "constantVolume", "measurementSphere"};
     return names;
 }
 
 std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name)
 {
+    return makeCoupling(name, CouplingParameters{});
+}
+
+std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name, const CouplingParameters& parameters)
+{
+    if (name == "measurementSphere")
+        return std::make_unique<MeasurementSphereCoupling>(parameters.measurementSphere);
     if (name == "none") return std::make_unique<DrainedCoupling>();
     if (name == "constantVolume") return std::make_unique<ConstantVolumeCoupling>();
     std::ostringstream os;

@@ -6,12 +6,16 @@
 //                   cylinder follows the axial compression so that the volume
 //                   stays constant, u = sigma3_total - sigma3' with
 //                   sigma3_total = the confining stress
-// The measurement-sphere and mesh-Darcy couplings derive from the same class
-// (they also add forces to particles and walls through addForces) and plug
-// in without changes to the solver's loop.
+//   measurementSphere  paper mode (Okada & Ochiai 2007): measurement spheres
+//                   around the balls (MeasurementSphereCoupling.hpp); their
+//                   pore forces act on balls and walls, the cylinder servo
+//                   holds the TOTAL radial stress at the confining stress
+// The couplings that add fluid forces (measurementSphere, later mesh Darcy)
+// do so through addForces and plug in without changes to the solver's loop.
 #pragma once
 
 #include "laboratory/TriaxialCell.hpp"
+#include "porePressure/MeasurementSpheres.hpp"
 
 #include <memory>
 #include <string>
@@ -52,8 +56,17 @@ public:
     double servoIntegralSteps = 50.0; // integral action (StressServo::setIntegralSteps), 0 = off
 };
 
-const std::vector<std::string>& couplingModelNames();  // "none", "constantVolume"
+// "none", "constantVolume", "measurementSphere"
+const std::vector<std::string>& couplingModelNames();
 
-// Throws dem::Error listing the valid names for an unknown one.
+// The coefficients of the couplings that have any (the others ignore them).
+struct CouplingParameters
+{
+    porePressure::MeasurementSphereParameters measurementSphere;
+};
+
+// Throws dem::Error listing the valid names for an unknown one; the
+// one-argument form uses the default CouplingParameters.
 std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name);
+std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name, const CouplingParameters& parameters);
 }

@@ -114,7 +114,9 @@ void MeasurementSpheres::findElements(const dem::Particles& particles, const std
                     if (!(L < R_[a] + R_[b]) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
                     const double rab = 0.5*(particles.radius[a] + particles.radius[b]);
                     const double c = p_.conductivity*pi*rab*rab/(p_.waterDensity*p_.gravity*L);
-                    pairs_.push_back({a, b, L, L < R_[a], L < R_[b], c});
+                    const double reachA = p_.intersectingBalls ? R_[a] + particles.radius[b] : R_[a];
+                    const double reachB = p_.intersectingBalls ? R_[b] + particles.radius[a] : R_[b];
+                    pairs_.push_back({a, b, L, L < reachA, L < reachB, c});
                 }
             }
         }

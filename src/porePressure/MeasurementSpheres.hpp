@@ -5,7 +5,8 @@
 // (paper: 2r). Each step (update(), called through addForces before the wall
 // controllers, so the servos see total stress):
 //
-//  1. Elements of sphere A: the balls whose centres lie strictly inside A
+//  1. Elements of sphere A: the balls that intersect A (|x_B - x_A| < R_A + r_B;
+//     `intersectingBalls false`: centres strictly inside A)
 //     (A's own ball included) and the walls that cut A (|distance| < R).
 //     A wall enters eq 1 as the point of the wall closest to A's centre, with
 //     the velocity of that surface point (a wall has only its normal motion,
@@ -54,6 +55,12 @@ struct MeasurementSphereParameters
     double gravity = 9.81;          // g [m/s^2], only to turn k into a permeability
     double rankTolerance = 1.0e-6;  // eigenvalue cut of the pseudo-inverse, relative
     bool wallsInFit = true;         // walls as elements of eqs 1-4
+    // Which balls belong to sphere A (eq 1 fit and eq 6 forces): true, those
+    // that intersect it (|x_B - x_A| < R_A + r_B, the issue's "balls
+    // intersecting the sphere"); false, those whose centre lies inside it
+    // (with R = 2r and equal balls that is only the touching neighbours, too
+    // few for a full-rank fit at coordination ~3).
+    bool intersectingBalls = true;
     bool drained = true;            // false: no Darcy exchange at all
 
     void check() const;             // throws dem::Error on non-physical values

@@ -18,6 +18,7 @@
 //     everywhere gives the drained class
 //   couplings: names, types, and the error for an unknown name lists them
 #include "laboratory/TriaxialTest.hpp"
+#include "laboratory/MeasurementSphereCoupling.hpp"
 
 #include "dem/Error.hpp"
 
@@ -173,7 +174,7 @@ TEST(Behaviour, BadHistoriesThrow)
 
 TEST(Coupling, NamesAndTypes)
 {
-    const std::vector<std::string> expected{"none", "constantVolume"};
+    const std::vector<std::string> expected{"none", "constantVolume", "measurementSphere"};
     EXPECT_EQ(lab::couplingModelNames(), expected);
     for (const auto& name : lab::couplingModelNames())
     {
@@ -183,6 +184,35 @@ TEST(Coupling, NamesAndTypes)
     }
     EXPECT_TRUE(lab::makeCoupling("none")->wallStressesAreTotal());
     EXPECT_FALSE(lab::makeCoupling("constantVolume")->wallStressesAreTotal());
+    EXPECT_TRUE(lab::makeCoupling("measurementSphere")->wallStressesAreTotal());
+}
+
+TEST(Coupling, MeasurementSphereParametersAndInactiveBeforeShearing)
+{
+    lab::CouplingParameters par;
+    par.measurementSphere.waterModulus = 3.0e6;
+    par.measurementSphere.radiusRatio = 1.5;
+    auto c = lab::makeCoupling("measurementSphere", par);
+    auto* ms = dynamic_cast<lab::MeasurementSphereCoupling*>(c.get());
+    ASSERT_TRUE(ms);
+    EXPECT_EQ(ms->spheres().parameters().waterModulus, 3.0e6);
+    EXPECT_EQ(ms->spheres().parameters().radiusRatio, 1.5);
+    par.measurementSphere.waterModulus = -1.0;
+    EXPECT_THROW(lab::makeCoupling("measurementSphere", par), dem::Error);
+
+    // Before startShearing: no fluid forces, u = 0.
+    dem::World world;
+    dem::ContactModel wall;
+    wall.kn = 5.0e6;
+    lab::TriaxialCell cell(world, lab::CellGeometry{}, wall);
+    for (auto& w : world.walls) w->normalForce = 0.0;
+    c->addForces(world);
+    for (const auto& w : world.walls) EXPECT_EQ(w->normalForce, 0.0);
+    EXPECT_FALSE(ms->active());
+    EXPECT_EQ(c->porePressure(cell), 0.0);
+    c->startShearing(cell, 20.0e3);
+    EXPECT_TRUE(ms->active());
+    EXPECT_EQ(c->porePressure(cell), 0.0);  // measured from the consolidated state
 }
 
 TEST(Coupling, UnknownNameListsValidNames)

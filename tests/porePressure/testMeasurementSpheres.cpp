@@ -151,8 +151,10 @@ TEST(MeasurementSpheres, UniformPressureNoNetForceOnInteriorBalls)
         if (interior[i]) EXPECT_LT(p.force[i].norm(), 1e-12*scale) << "ball " << i;
         else EXPECT_GT(p.force[i].dot(p.x[i]), 0.0) << "ball " << i;  // outward
     }
-    // A corner ball has 3 neighbours pushing it outwards along the axes
-    EXPECT_NEAR(p.force[0].norm(), std::sqrt(3.0)*scale, 1e-12*scale);
+    // A corner ball is pushed outwards by the spheres of its 3 axis neighbours
+    // (at 1.9 r) and of its 3 face-diagonal neighbours (at 2.69 r < R + r =
+    // 3 r; the body diagonal, 3.29 r, does not reach): (1 + sqrt 2)(1,1,1).
+    EXPECT_NEAR(p.force[0].norm(), std::sqrt(3.0)*(1.0 + std::sqrt(2.0))*scale, 1e-12*scale);
 }
 
 TEST(MeasurementSpheres, WallForceFromCutDisc)

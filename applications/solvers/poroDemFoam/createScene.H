@@ -37,7 +37,7 @@ demIO::demOutput output
 output.writeFields();
 
 // The pore-pressure coupling adds its forces every step.
-std::shared_ptr<lab::PorePressureCoupling> coupling(demIO::readCoupling(runTime));
+std::shared_ptr<lab::PorePressureCoupling> coupling(demIO::readCoupling(runTime, world));
 world.addForceContributor(coupling);
 
 // Loading stages (triaxial test) if constant/loadingProperties exists.

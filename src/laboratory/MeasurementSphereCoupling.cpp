@@ -1,0 +1,66 @@
+#include "laboratory/MeasurementSphereCoupling.hpp"
+#include "laboratory/Servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lab
+{
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+}
+
+MeasurementSphereCoupling::MeasurementSphereCoupling(const porePressure::MeasurementSphereParameters& p)
+    : spheres_(p)
+{
+    p.check();
+}
+
+void MeasurementSphereCoupling::startShearing(TriaxialCell& cell, double)
+{
+    // Fresh spheres on the consolidated state, all at P = 0.
+    spheres_ = porePressure::MeasurementSpheres(spheres_.parameters());
+    spheres_.findElements(cell.world().particles, cell.world().walls);
+    spheres_.setUniformPressure(0.0);
+    active_ = true;
+}
+
+std::shared_ptr<dem::WallController> MeasurementSphereCoupling::radialController(TriaxialCell& cell,
+                                                                                 double confiningStress)
+{
+    // cell.radialStress() is the cylinder's normalForce / area, which holds
+    // the pore force of the spheres: the servo holds the TOTAL stress.
+    const TriaxialCell* c = &cell;
+    auto servo = std::make_shared<StressServo>(
+        [c] { return c->radialStress(); },
+        [c] { return 2.0*pi*c->radius()*c->height(); },
+        -1.0, confiningStress, servoAlpha, servoMaxRate);
+    servo->setContactMass(maxParticleMass(cell.world()));
+    servo->setIntegralSteps(servoIntegralSteps);
+    return servo;
+}
+
+double MeasurementSphereCoupling::porePressure(const TriaxialCell&) const
+{
+    return active_ ? spheres_.meanPressure() : 0.0;
+}
+
+void MeasurementSphereCoupling::addForces(dem::World& world)
+{
+    if (active_) spheres_.addForces(world);
+}
+
+MeasurementSphereCoupling::ExchangeLimit MeasurementSphereCoupling::exchangeLimit(const dem::World& world) const
+{
+    porePressure::MeasurementSpheres s(spheres_.parameters());
+    s.findElements(world.particles, world.walls);
+    ExchangeLimit e;
+    e.limit = s.stableTimeStep();
+    e.timeStep = world.timeStep();
+    e.pairs = s.pairCount();
+    const double sub = std::ceil(e.timeStep/e.limit);
+    e.subCycles = std::isfinite(sub) ? std::max(1, static_cast<int>(sub)) : 1;
+    return e;
+}
+}

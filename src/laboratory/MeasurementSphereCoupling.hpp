@@ -1,0 +1,59 @@
+// couplingModel measurementSphere: the paper-mode pore-pressure coupling
+// (Okada & Ochiai 2007) of a triaxial test, porePressure::MeasurementSpheres
+// (src/porePressure) behind the lab::PorePressureCoupling interface.
+//
+//  - Consolidation: the coupling is inactive (addForces does nothing, no
+//    fluid forces, u = 0): the specimen is consolidated drained.
+//  - startShearing: the spheres are (re)built on the consolidated
+//    configuration with P = 0 (the excess pore pressure is measured from the
+//    consolidated state) and the coupling switches on.
+//  - Shearing: every step the spheres' addForces (strain pressure, Darcy
+//    exchange, forces on balls and walls). The pore forces reach the walls'
+//    normalForce, so the wall stresses are TOTAL (wallStressesAreTotal() is
+//    true) and effective = total - u.
+//  - The cylinder is a StressServo on the total radial stress with target
+//    the confining stress (as for the drained coupling: integral action and
+//    contact mass of the heaviest ball).
+//  - porePressure(): the sphere-volume-weighted mean P of all spheres
+//    (MeasurementSpheres::meanPressure(); with equal balls the plain mean).
+#pragma once
+
+#include "laboratory/Coupling.hpp"
+#include "porePressure/MeasurementSpheres.hpp"
+
+namespace lab
+{
+class MeasurementSphereCoupling : public PorePressureCoupling
+{
+public:
+    explicit MeasurementSphereCoupling(const porePressure::MeasurementSphereParameters& p = {});
+
+    const char* type() const override { return "measurementSphere"; }
+
+    void startShearing(TriaxialCell& cell, double confiningStress) override;
+    std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override;
+    double porePressure(const TriaxialCell& cell) const override;
+    void addForces(dem::World& world) override;
+    bool wallStressesAreTotal() const override { return true; }
+
+    bool active() const { return active_; }
+    const porePressure::MeasurementSpheres& spheres() const { return spheres_; }
+    porePressure::MeasurementSpheres& spheres() { return spheres_; }
+
+    // The explicit Darcy exchange on the world's current configuration:
+    // limit = MeasurementSpheres::stableTimeStep() of spheres built there,
+    // subCycles = ceil(world dt / limit) (what the exchange will do).
+    struct ExchangeLimit
+    {
+        double limit;      // [s], infinite without overlapping spheres
+        double timeStep;   // the DEM step [s]
+        int subCycles;
+        std::size_t pairs;
+    };
+    ExchangeLimit exchangeLimit(const dem::World& world) const;
+
+private:
+    porePressure::MeasurementSpheres spheres_;
+    bool active_ = false;
+};
+}
