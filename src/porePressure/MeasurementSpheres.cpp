@@ -15,13 +15,6 @@ namespace porePressure
 namespace
 {
 constexpr double pi = 3.14159265358979323846;
-
-// Key of a cell of the search grid (21 bits per axis, offset to stay positive).
-long long cellKey(long long i, long long j, long long k)
-{
-    constexpr long long off = 1 << 20;
-    return ((i + off) << 42) | ((j + off) << 21) | (k + off);
-}
 }
 
 void MeasurementSphereParameters::check() const
@@ -59,9 +52,9 @@ void MeasurementSpheres::update(dem::Particles& particles, std::vector<std::uniq
     exchange(dt);
 }
 
-void MeasurementSpheres::syncIds(const dem::Particles& particles)
+bool MeasurementSpheres::syncIds(const dem::Particles& particles)
 {
-    if (ids_ == particles.id) return;
+    if (ids_ == particles.id) return false;
     std::unordered_map<dem::ParticleId, double> old;
     old.reserve(ids_.size());
     for (std::size_t i = 0; i < ids_.size(); ++i) old.emplace(ids_[i], P_[i]);
@@ -72,54 +65,132 @@ void MeasurementSpheres::syncIds(const dem::Particles& particles)
         const auto it = old.find(ids_[i]);
         if (it != old.end()) P_[i] = it->second;
     }
+    return true;
+}
+
+bool MeasurementSpheres::candidatesStale(const dem::Particles& particles) const
+{
+    const std::size_t n = particles.size();
+    if (!candidatesValid_ || xRef_.size() != n || rRef_.size() != n) return true;
+    for (std::size_t i = 0; i < n; ++i)
+        if (particles.radius[i] != rRef_[i]) return true;
+    // Every pair now closer than R_a + R_b was closer than R_a + R_b + skin at
+    // the build as long as no ball moved more than skin/2.
+    const double lim2 = 0.25*skin_*skin_;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const dem::Vec3 d = particles.x[i] - xRef_[i];
+        if (!(d.squaredNorm() <= lim2)) return true;  // also catches NaN
+    }
+    return false;
+}
+
+void MeasurementSpheres::buildCandidates(const dem::Particles& particles)
+{
+    const std::size_t n = particles.size();
+    xRef_.assign(particles.x.begin(), particles.x.end());
+    rRef_.assign(particles.radius.begin(), particles.radius.end());
+    candidates_.clear();
+    candidatesValid_ = true;
+
+    double Rmax = 0.0, rmax = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Rmax = std::max(Rmax, R_[i]);
+        rmax = std::max(rmax, particles.radius[i]);
+    }
+    skin_ = 0.25*rmax;
+    if (n < 2 || !(Rmax > 0.0)) return;
+
+    // Flat grid over the bounding box, cells >= 2 Rmax + skin wide, so all
+    // candidates lie in the 27 cells around a ball; at most ~2n cells.
+    dem::Vec3 lo = particles.x[0], hi = particles.x[0];
+    for (std::size_t i = 1; i < n; ++i)
+    {
+        lo = lo.cwiseMin(particles.x[i]);
+        hi = hi.cwiseMax(particles.x[i]);
+    }
+    double h = 2.0*Rmax + skin_;
+    const dem::Vec3 ext = hi - lo;
+    const double cap = 2.0*static_cast<double>(n) + 8.0;
+    const bool finite = ext.allFinite();  // else one cell: all pairs tested
+    for (; finite;)
+    {
+        double cells = 1.0;
+        for (int d = 0; d < 3; ++d) cells *= std::floor(ext[d]/h) + 1.0;
+        if (cells <= cap) break;
+        h *= 1.25;
+    }
+    std::size_t dim[3];
+    for (int d = 0; d < 3; ++d) dim[d] = finite ? static_cast<std::size_t>(std::floor(ext[d]/h)) + 1 : 1;
+    const std::size_t nCells = dim[0]*dim[1]*dim[2];
+    auto cellCoord = [&](const dem::Vec3& x, int d)
+    {
+        const double f = std::floor((x[d] - lo[d])/h);
+        if (!(f > 0.0)) return std::size_t(0);  // also NaN
+        return std::min(static_cast<std::size_t>(std::min(f, 1e15)), dim[d] - 1);
+    };
+
+    cellOf_.resize(n);
+    cellStart_.assign(nCells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t c = (cellCoord(particles.x[i], 0)*dim[1] + cellCoord(particles.x[i], 1))*dim[2]
+                            + cellCoord(particles.x[i], 2);
+        cellOf_[i] = c;
+        ++cellStart_[c + 1];
+    }
+    for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
+    cellItems_.resize(n);
+    {
+        std::vector<std::size_t>& cursor = cellStart_;  // advanced then restored
+        for (std::size_t i = 0; i < n; ++i) cellItems_[cursor[cellOf_[i]]++] = i;
+        for (std::size_t c = nCells; c > 0; --c) cursor[c] = cursor[c - 1];
+        cursor[0] = 0;
+    }
+
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const std::size_t c = cellOf_[a];
+        const std::size_t ci = c/(dim[1]*dim[2]), cj = (c/dim[2])%dim[1], ck = c%dim[2];
+        for (std::size_t i = (ci > 0 ? ci - 1 : 0); i <= std::min(ci + 1, dim[0] - 1); ++i)
+        for (std::size_t j = (cj > 0 ? cj - 1 : 0); j <= std::min(cj + 1, dim[1] - 1); ++j)
+        for (std::size_t k = (ck > 0 ? ck - 1 : 0); k <= std::min(ck + 1, dim[2] - 1); ++k)
+        {
+            const std::size_t cc = (i*dim[1] + j)*dim[2] + k;
+            for (std::size_t s = cellStart_[cc]; s < cellStart_[cc + 1]; ++s)
+            {
+                const std::size_t b = cellItems_[s];
+                if (b <= a) continue;
+                const double reach = R_[a] + R_[b] + skin_;
+                if ((particles.x[b] - particles.x[a]).squaredNorm() < reach*reach)
+                    candidates_.emplace_back(a, b);
+            }
+        }
+    }
+    std::sort(candidates_.begin(), candidates_.end());  // grid-independent order
 }
 
 void MeasurementSpheres::findElements(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls)
 {
-    syncIds(particles);
+    const bool reordered = syncIds(particles);
     const std::size_t n = particles.size();
     R_.resize(n);
-    double Rmax = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        R_[i] = p_.radiusRatio*particles.radius[i];
-        Rmax = std::max(Rmax, R_[i]);
-    }
+    for (std::size_t i = 0; i < n; ++i) R_[i] = p_.radiusRatio*particles.radius[i];
 
-    // Overlapping spheres are closer than 2 Rmax: a hashed grid of that cell
-    // size finds all of them in the 27 surrounding cells.
+    if (reordered || candidatesStale(particles)) buildCandidates(particles);
+
     pairs_.clear();
-    if (n > 1 && Rmax > 0.0)
+    for (const auto& ab : candidates_)
     {
-        const double h = 2.0*Rmax;
-        std::unordered_map<long long, std::vector<std::size_t>> cells;
-        std::vector<std::array<long long, 3>> cellOf(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            for (int d = 0; d < 3; ++d) cellOf[i][d] = static_cast<long long>(std::floor(particles.x[i][d]/h));
-            cells[cellKey(cellOf[i][0], cellOf[i][1], cellOf[i][2])].push_back(i);
-        }
-        for (std::size_t a = 0; a < n; ++a)
-        {
-            for (long long di = -1; di <= 1; ++di)
-            for (long long dj = -1; dj <= 1; ++dj)
-            for (long long dk = -1; dk <= 1; ++dk)
-            {
-                const auto it = cells.find(cellKey(cellOf[a][0] + di, cellOf[a][1] + dj, cellOf[a][2] + dk));
-                if (it == cells.end()) continue;
-                for (const std::size_t b : it->second)
-                {
-                    if (b <= a) continue;
-                    const double L = (particles.x[b] - particles.x[a]).norm();
-                    if (!(L < R_[a] + R_[b]) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
-                    const double rab = 0.5*(particles.radius[a] + particles.radius[b]);
-                    const double c = p_.conductivity*pi*rab*rab/(p_.waterDensity*p_.gravity*L);
-                    const double reachA = p_.intersectingBalls ? R_[a] + particles.radius[b] : R_[a];
-                    const double reachB = p_.intersectingBalls ? R_[b] + particles.radius[a] : R_[b];
-                    pairs_.push_back({a, b, L, L < reachA, L < reachB, c});
-                }
-            }
-        }
+        const std::size_t a = ab.first, b = ab.second;
+        const double L = (particles.x[b] - particles.x[a]).norm();
+        if (!(L < R_[a] + R_[b]) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
+        const double rab = 0.5*(particles.radius[a] + particles.radius[b]);
+        const double c = p_.conductivity*pi*rab*rab/(p_.waterDensity*p_.gravity*L);
+        const double reachA = p_.intersectingBalls ? R_[a] + particles.radius[b] : R_[a];
+        const double reachB = p_.intersectingBalls ? R_[b] + particles.radius[a] : R_[b];
+        pairs_.push_back({a, b, L, L < reachA, L < reachB, c});
     }
 
     cuts_.clear();
@@ -137,22 +208,22 @@ void MeasurementSpheres::findElements(const dem::Particles& particles, const std
 void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, double dt)
 {
     const std::size_t n = particles.size();
-    std::vector<StrainRateAccumulator> acc(n);
-    for (std::size_t a = 0; a < n; ++a) acc[a].add(particles.x[a], particles.v[a]);
+    acc_.assign(n, StrainRateAccumulator());
+    for (std::size_t a = 0; a < n; ++a) acc_[a].add(particles.x[a], particles.v[a]);
     for (const Pair& q : pairs_)
     {
-        if (q.bInA) acc[q.a].add(particles.x[q.b], particles.v[q.b]);
-        if (q.aInB) acc[q.b].add(particles.x[q.a], particles.v[q.a]);
+        if (q.bInA) acc_[q.a].add(particles.x[q.b], particles.v[q.b]);
+        if (q.aInB) acc_[q.b].add(particles.x[q.a], particles.v[q.a]);
     }
     if (p_.wallsInFit)
-        for (const Cut& c : cuts_) acc[c.sphere].add(c.x, c.point.velocity);
+        for (const Cut& c : cuts_) acc_[c.sphere].add(c.x, c.point.velocity);
 
-    dEpsV_.assign(n, 0.0);
-    rank_.assign(n, 0);
-    elements_.assign(n, 0);
+    dEpsV_.resize(n);
+    rank_.resize(n);
+    elements_.resize(n);
     for (std::size_t a = 0; a < n; ++a)
     {
-        const StrainRateFit f = acc[a].fit(p_.rankTolerance);
+        const StrainRateFit f = acc_[a].fit(p_.rankTolerance);
         dEpsV_[a] = -f.volumetricRate()*dt;  // compression positive
         rank_[a] = f.rank;
         elements_[a] = f.elements;
@@ -181,7 +252,8 @@ void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std:
 double MeasurementSpheres::stableTimeStep() const
 {
     if (!p_.drained || pairs_.empty() || !(p_.conductivity > 0.0)) return std::numeric_limits<double>::infinity();
-    std::vector<double> rate(P_.size(), 0.0);
+    std::vector<double>& rate = rate_;
+    rate.assign(P_.size(), 0.0);
     for (const Pair& q : pairs_)
     {
         rate[q.a] += p_.waterModulus*q.c/sphereVolume(q.a);

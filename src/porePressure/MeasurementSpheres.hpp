@@ -41,7 +41,10 @@
 #include "dem/Walls.hpp"
 #include "dem/World.hpp"
 
+#include "porePressure/StrainRateFit.hpp"
+
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace porePressure
@@ -117,8 +120,12 @@ public:
 
 private:
     // Keep P attached to particle ids across reordering and additions.
-    void syncIds(const dem::Particles& particles);
+    // true when the ids (order or set) changed
+    bool syncIds(const dem::Particles& particles);
     void exchangeStep(double dt);
+    // Verlet-style candidate pairs within R_a + R_b + skin_ of the last build
+    bool candidatesStale(const dem::Particles& particles) const;
+    void buildCandidates(const dem::Particles& particles);
 
     struct Pair
     {
@@ -141,6 +148,18 @@ private:
     std::vector<Pair> pairs_;
     std::vector<Cut> cuts_;
     std::vector<double> dP_;               // scratch of exchangeStep
+    mutable std::vector<double> rate_;     // scratch of stableTimeStep
+    std::vector<StrainRateAccumulator> acc_;  // scratch of addStrainPressure
+
+    // Candidate list (rebuilt only when some ball moved more than skin/2,
+    // or the particles / radii changed); pairs_ is filtered from it each step.
+    std::vector<std::pair<std::size_t, std::size_t>> candidates_;
+    std::vector<dem::Vec3> xRef_;          // positions at the last build
+    std::vector<double> rRef_;             // ball radii at the last build
+    double skin_ = 0.0;
+    bool candidatesValid_ = false;
+    // flat-grid scratch of buildCandidates (counting sort)
+    std::vector<std::size_t> cellStart_, cellItems_, cellOf_;
     double netInflow_ = 0.0;
 };
 }

@@ -11,17 +11,6 @@ void StrainRateAccumulator::clear()
     *this = StrainRateAccumulator();
 }
 
-void StrainRateAccumulator::add(const dem::Vec3& x, const dem::Vec3& v)
-{
-    if (n_ == 0) origin_ = x;
-    const dem::Vec3 r = x - origin_;
-    ++n_;
-    sx_ += r;
-    sv_ += v;
-    sxx_ += r*r.transpose();
-    svx_ += v*r.transpose();
-}
-
 StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
 {
     StrainRateFit f;
@@ -36,7 +25,11 @@ StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
     M = 0.5*(M + M.transpose());  // exact symmetry for the eigen-solver
 
     // Pseudo-inverse of the symmetric M (see header): exact inverse at full rank
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+    // Closed form for 3x3 (no iterations); the QR iteration only as a
+    // fallback should it ever return a non-finite result.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(M);
+    if (!eig.eigenvalues().allFinite() || !eig.eigenvectors().allFinite()) eig.compute(M);
     const Eigen::Vector3d lambda = eig.eigenvalues();
     const double lmax = std::max(lambda.cwiseAbs().maxCoeff(), 0.0);
     if (!(lmax > 0.0)) return f;  // all elements at one point

@@ -37,7 +37,16 @@ class StrainRateAccumulator
 {
 public:
     void clear();
-    void add(const dem::Vec3& x, const dem::Vec3& v);
+    void add(const dem::Vec3& x, const dem::Vec3& v)  // inline: the hot loop
+    {
+        if (n_ == 0) origin_ = x;
+        const dem::Vec3 r = x - origin_;
+        ++n_;
+        sx_ += r;
+        sv_ += v;
+        sxx_.noalias() += r*r.transpose();
+        svx_.noalias() += v*r.transpose();
+    }
     int size() const { return n_; }
     StrainRateFit fit(double rankTolerance = 1e-6) const;
 
