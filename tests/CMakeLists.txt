@@ -15,38 +15,22 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 enable_testing()
 
-file(GLOB demTests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp)
-foreach(src IN LISTS demTests)
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
-    target_link_libraries(${name} PRIVATE demCore GTest::gtest GTest::gtest_main)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endforeach()
+# One GoogleTest executable per <dir>/*.cpp, linked against the given
+# wmake-built libraries.
+function(addUnitTests dir)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    foreach(src IN LISTS sources)
+        get_filename_component(name ${src} NAME_WE)
+        add_executable(${name} ${src})
+        target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
+        target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+        gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    endforeach()
+endfunction()
 
-# Unit and behaviour tests of the triaxial laboratory: one GoogleTest
-# executable per tests/laboratory/*.cpp, linked against the wmake-built
-# libtriaxialLab.so (and, through it, libdemCore.so).
-file(GLOB laboratoryTests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/laboratory/*.cpp)
-foreach(src IN LISTS laboratoryTests)
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
-    target_link_libraries(${name} PRIVATE triaxialLab demCore GTest::gtest GTest::gtest_main)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endforeach()
-
-# Unit tests of the paper-mode pore-pressure coupling (measurement spheres):
-# one GoogleTest executable per tests/porePressure/*.cpp, linked against the
-# wmake-built libporePressure.so.
-file(GLOB porePressureTests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/porePressure/*.cpp)
-foreach(src IN LISTS porePressureTests)
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
-    target_link_libraries(${name} PRIVATE porePressure demCore GTest::gtest GTest::gtest_main)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endforeach()
+addUnitTests(dem demCore)                                   # DEM core
+addUnitTests(laboratory triaxialLab demCore)                # triaxial laboratory
+addUnitTests(porePressure porePressure demCore)             # measurement spheres
 
 # OpenFOAM applications: does the solver start with the runtime environment
 # (WM_PROJECT_DIR for etc/controlDict, LD_LIBRARY_PATH for libdemCore)?

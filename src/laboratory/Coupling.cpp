@@ -21,14 +21,7 @@ public:
 
     std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override
     {
-        const TriaxialCell* c = &cell;
-        auto servo = std::make_shared<StressServo>(
-            [c] { return c->radialStress(); },
-            [c] { return 2.0*pi*c->radius()*c->height(); },
-            -1.0, confiningStress, servoAlpha, servoMaxRate);
-        servo->setContactMass(maxParticleMass(cell.world()));
-        servo->setIntegralSteps(servoIntegralSteps);
-        return servo;
+        return radialStressServo(cell, confiningStress);
     }
 
     double porePressure(const TriaxialCell&) const override { return 0.0; }
@@ -65,6 +58,19 @@ private:
     double confiningStress_ = 0.0;
     bool started_ = false;
 };
+}
+
+std::shared_ptr<dem::WallController> PorePressureCoupling::radialStressServo(TriaxialCell& cell,
+                                                                           double target) const
+{
+    const TriaxialCell* c = &cell;
+    auto servo = std::make_shared<StressServo>(
+        [c] { return c->radialStress(); },
+        [c] { return 2.0*pi*c->radius()*c->height(); },
+        -1.0, target, servoAlpha, servoMaxRate);  // -1: a positive dR/dt expands the specimen
+    servo->setContactMass(maxParticleMass(cell.world()));
+    servo->setIntegralSteps(servoIntegralSteps);
+    return servo;
 }
 
 const std::vector<std::string>& couplingModelNames()

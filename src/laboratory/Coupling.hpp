@@ -54,6 +54,11 @@ public:
     double servoAlpha = 0.8;
     double servoMaxRate = 0.05;       // [m/s]
     double servoIntegralSteps = 50.0; // integral action (StressServo::setIntegralSteps), 0 = off
+
+protected:
+    // A StressServo with these gains holding the cylinder's wall stress
+    // (cell.radialStress(): total when the coupling loads the walls) at target.
+    std::shared_ptr<dem::WallController> radialStressServo(TriaxialCell& cell, double target) const;
 };
 
 // "none", "constantVolume", "measurementSphere"

@@ -1,16 +1,10 @@
 #include "laboratory/MeasurementSphereCoupling.hpp"
-#include "laboratory/Servo.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace lab
 {
-namespace
-{
-constexpr double pi = 3.14159265358979323846;
-}
-
 MeasurementSphereCoupling::MeasurementSphereCoupling(const porePressure::MeasurementSphereParameters& p)
     : spheres_(p)
 {
@@ -31,14 +25,7 @@ std::shared_ptr<dem::WallController> MeasurementSphereCoupling::radialController
 {
     // cell.radialStress() is the cylinder's normalForce / area, which holds
     // the pore force of the spheres: the servo holds the TOTAL stress.
-    const TriaxialCell* c = &cell;
-    auto servo = std::make_shared<StressServo>(
-        [c] { return c->radialStress(); },
-        [c] { return 2.0*pi*c->radius()*c->height(); },
-        -1.0, confiningStress, servoAlpha, servoMaxRate);
-    servo->setContactMass(maxParticleMass(cell.world()));
-    servo->setIntegralSteps(servoIntegralSteps);
-    return servo;
+    return radialStressServo(cell, confiningStress);
 }
 
 double MeasurementSphereCoupling::porePressure(const TriaxialCell&) const
