@@ -70,7 +70,9 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     }
     const dictionary& c = dict.subDict("measurementSphereCoeffs");
     const wordList keys{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio"};
-    checkEntries(c, keys);
+    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, wallElements, intersectingBalls
+    checkEntries(c, wordList{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio",
+                             "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance"});
     wordList missing;
     for (const word& k : keys)
     {
@@ -88,6 +90,22 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     p.waterDensity = c.get<scalar>("waterDensity");
     p.gravity = c.get<scalar>("gravity");
     p.radiusRatio = c.get<scalar>("radiusRatio");
+    p.intersectingBalls = c.getOrDefault<bool>("intersectingBalls", p.intersectingBalls);
+    if (c.found("volumeBalance"))
+    {
+        const word w = c.get<word>("volumeBalance");
+        p.volumeBalance = guarded(c, [&] { return porePressure::parseVolumeBalance(w); });
+    }
+    if (c.found("strainMeasure"))
+    {
+        const word w = c.get<word>("strainMeasure");
+        p.strainMeasure = guarded(c, [&] { return porePressure::parseStrainMeasure(w); });
+    }
+    if (c.found("wallElements"))
+    {
+        const word w = c.get<word>("wallElements");
+        p.wallElements = guarded(c, [&] { return porePressure::parseWallElements(w); });
+    }
     guarded(c, [&] { p.check(); return 0; });
     return p;
 }

@@ -18,6 +18,8 @@ void MeasurementSphereCoupling::startShearing(TriaxialCell& cell, double)
     spheres_.findElements(cell.world().particles, cell.world().walls);
     spheres_.setUniformPressure(0.0);
     active_ = true;
+    cell_ = &cell;
+    lastVolume_ = cell.volume();
 }
 
 std::shared_ptr<dem::WallController> MeasurementSphereCoupling::radialController(TriaxialCell& cell,
@@ -35,7 +37,14 @@ double MeasurementSphereCoupling::porePressure(const TriaxialCell&) const
 
 void MeasurementSphereCoupling::addForces(dem::World& world)
 {
-    if (active_) spheres_.addForces(world);
+    if (!active_) return;
+    if (cell_)
+    {
+        const double V = cell_->volume();
+        spheres_.setMeanStrainIncrement(std::log(lastVolume_/V));
+        lastVolume_ = V;
+    }
+    spheres_.addForces(world);
 }
 
 MeasurementSphereCoupling::ExchangeLimit MeasurementSphereCoupling::exchangeLimit(const dem::World& world) const

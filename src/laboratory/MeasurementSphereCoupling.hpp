@@ -14,6 +14,8 @@
 //  - The cylinder is a StressServo on the total radial stress with target
 //    the confining stress (as for the drained coupling: integral action and
 //    contact mass of the heaviest ball).
+//  - volumeBalance specimen: each step the cell's volumetric strain
+//    increment ln(V_old/V) is handed to the spheres (MeasurementSpheres.hpp).
 //  - porePressure(): the sphere-volume-weighted mean P of all spheres
 //    (MeasurementSpheres::meanPressure(); with equal balls the plain mean).
 #pragma once
@@ -55,5 +57,7 @@ public:
 private:
     porePressure::MeasurementSpheres spheres_;
     bool active_ = false;
+    const TriaxialCell* cell_ = nullptr;  // for volumeBalance specimen
+    double lastVolume_ = 0.0;
 };
 }

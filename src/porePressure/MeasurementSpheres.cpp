@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <unordered_map>
 
 namespace porePressure
@@ -26,6 +27,73 @@ void MeasurementSphereParameters::check() const
         dem::fail("measurement spheres: rho_w and g must be > 0, got ", waterDensity, " and ", gravity);
     if (!(rankTolerance > 0.0 && rankTolerance < 1.0))
         dem::fail("measurement spheres: rankTolerance must be in (0, 1), got ", rankTolerance);
+}
+
+const std::vector<std::string>& wallElementNames()
+{
+    static const std::vector<std::string> names{"wallVelocity", "none"};
+    return names;
+}
+
+MeasurementSphereParameters::WallElements parseWallElements(const std::string& name)
+{
+    using WE = MeasurementSphereParameters::WallElements;
+    if (name == "wallVelocity") return WE::wallVelocity;
+    if (name == "none") return WE::none;
+    std::string valid;
+    for (const auto& n : wallElementNames()) valid += " " + n;
+    dem::fail("measurement spheres: unknown wallElements '", name, "'; valid:", valid);
+    return WE::wallVelocity;
+}
+
+const std::vector<std::string>& strainMeasureNames()
+{
+    static const std::vector<std::string> names{"velocityFit", "solidFraction"};
+    return names;
+}
+
+MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string& name)
+{
+    using SM = MeasurementSphereParameters::StrainMeasure;
+    if (name == "velocityFit") return SM::velocityFit;
+    if (name == "solidFraction") return SM::solidFraction;
+    std::string valid;
+    for (const auto& n : strainMeasureNames()) valid += " " + n;
+    dem::fail("measurement spheres: unknown strainMeasure '", name, "'; valid:", valid);
+    return SM::velocityFit;
+}
+
+const std::vector<std::string>& volumeBalanceNames()
+{
+    static const std::vector<std::string> names{"none", "specimen"};
+    return names;
+}
+
+MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name)
+{
+    using VB = MeasurementSphereParameters::VolumeBalance;
+    if (name == "none") return VB::none;
+    if (name == "specimen") return VB::specimen;
+    std::string valid;
+    for (const auto& n : volumeBalanceNames()) valid += " " + n;
+    dem::fail("measurement spheres: unknown volumeBalance '", name, "'; valid:", valid);
+    return VB::none;
+}
+
+double ballVolumeInSphere(double R, double r, double d)
+{
+    if (d >= R + r) return 0.0;
+    if (d <= R - r) return 4.0/3.0*pi*r*r*r;
+    // Lens of two spheres (d > R - r >= 0, so d > 0)
+    const double s = R + r - d;
+    return pi*s*s*(d*d + 2.0*d*r - 3.0*r*r + 2.0*d*R + 6.0*r*R - 3.0*R*R)/(12.0*d);
+}
+
+double sphereCapVolume(double R, double h)
+{
+    if (h >= R) return 0.0;
+    h = std::max(h, -R);
+    return pi*(R - h)*(R - h)*(2.0*R + h)/3.0;
 }
 
 double diffusionStabilityLimit(double waterDensity, double gravity, double spacing,
@@ -48,6 +116,7 @@ void MeasurementSpheres::update(dem::Particles& particles, std::vector<std::uniq
 {
     findElements(particles, walls);
     addStrainPressure(particles, dt);
+    balanceVolume();
     applyForces(particles, walls);  // eqs 6-7 use P' = P + dP (before the exchange)
     exchange(dt);
 }
@@ -55,15 +124,17 @@ void MeasurementSpheres::update(dem::Particles& particles, std::vector<std::uniq
 bool MeasurementSpheres::syncIds(const dem::Particles& particles)
 {
     if (ids_ == particles.id) return false;
-    std::unordered_map<dem::ParticleId, double> old;
+    std::unordered_map<dem::ParticleId, std::pair<double, double>> old;
     old.reserve(ids_.size());
-    for (std::size_t i = 0; i < ids_.size(); ++i) old.emplace(ids_[i], P_[i]);
+    phi_.resize(ids_.size(), -1.0);
+    for (std::size_t i = 0; i < ids_.size(); ++i) old.emplace(ids_[i], std::make_pair(P_[i], phi_[i]));
     ids_ = particles.id;
-    P_.assign(ids_.size(), 0.0);  // new particles start at zero excess pressure
+    P_.assign(ids_.size(), 0.0);     // new particles start at zero excess pressure
+    phi_.assign(ids_.size(), -1.0);  // and with no solid fraction yet (no strain on their first step)
     for (std::size_t i = 0; i < ids_.size(); ++i)
     {
         const auto it = old.find(ids_[i]);
-        if (it != old.end()) P_[i] = it->second;
+        if (it != old.end()) std::tie(P_[i], phi_[i]) = it->second;
     }
     return true;
 }
@@ -205,9 +276,63 @@ void MeasurementSpheres::findElements(const dem::Particles& particles, const std
     }
 }
 
+void MeasurementSpheres::balanceVolume()
+{
+    const bool use = hasMeanTarget_ && p_.volumeBalance == MeasurementSphereParameters::VolumeBalance::specimen;
+    hasMeanTarget_ = false;
+    if (!use || dEpsV_.empty()) return;
+    double vd = 0.0, v = 0.0;
+    for (std::size_t a = 0; a < dEpsV_.size(); ++a)
+    {
+        vd += sphereVolume(a)*dEpsV_[a];
+        v += sphereVolume(a);
+    }
+    const double shift = meanTarget_ - vd/v;
+    for (std::size_t a = 0; a < dEpsV_.size(); ++a)
+    {
+        dEpsV_[a] += shift;
+        P_[a] += p_.waterModulus*shift;
+    }
+}
+
+void MeasurementSpheres::solidFractionStrain(const dem::Particles& particles)
+{
+    const std::size_t n = particles.size();
+    std::vector<double>& Vs = rate_;  // scratch
+    Vs.resize(n);
+    std::vector<double> Vin(n);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        Vs[a] = 4.0/3.0*pi*particles.radius[a]*particles.radius[a]*particles.radius[a];
+        Vin[a] = sphereVolume(a);
+    }
+    for (const Pair& q : pairs_)
+    {
+        if (q.bInA) Vs[q.a] += ballVolumeInSphere(R_[q.a], particles.radius[q.b], q.distance);
+        if (q.aInB) Vs[q.b] += ballVolumeInSphere(R_[q.b], particles.radius[q.a], q.distance);
+    }
+    for (const Cut& c : cuts_) Vin[c.sphere] -= sphereCapVolume(R_[c.sphere], c.point.distance);
+    phi_.resize(n, -1.0);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const double phi = Vs[a]/std::max(Vin[a], 1e-3*sphereVolume(a));
+        dEpsV_[a] = phi_[a] > 0.0 ? std::log(phi/phi_[a]) : 0.0;
+        phi_[a] = phi;
+    }
+}
+
 void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, double dt)
 {
     const std::size_t n = particles.size();
+    if (p_.strainMeasure == MeasurementSphereParameters::StrainMeasure::solidFraction)
+    {
+        dEpsV_.resize(n);
+        rank_.assign(n, 3);
+        elements_.assign(n, 0);
+        solidFractionStrain(particles);
+        for (std::size_t a = 0; a < n; ++a) P_[a] += p_.waterModulus*dEpsV_[a];
+        return;
+    }
     acc_.assign(n, StrainRateAccumulator());
     for (std::size_t a = 0; a < n; ++a) acc_[a].add(particles.x[a], particles.v[a]);
     for (const Pair& q : pairs_)
@@ -215,7 +340,8 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, doub
         if (q.bInA) acc_[q.a].add(particles.x[q.b], particles.v[q.b]);
         if (q.aInB) acc_[q.b].add(particles.x[q.a], particles.v[q.a]);
     }
-    if (p_.wallsInFit)
+    using WE = MeasurementSphereParameters::WallElements;
+    if (p_.wallElements == WE::wallVelocity)
         for (const Cut& c : cuts_) acc_[c.sphere].add(c.x, c.point.velocity);
 
     dEpsV_.resize(n);

@@ -44,6 +44,7 @@
 #include "porePressure/StrainRateFit.hpp"
 
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -57,7 +58,45 @@ struct MeasurementSphereParameters
     double waterDensity = 1000.0;   // rho_w [kg/m^3]
     double gravity = 9.81;          // g [m/s^2], only to turn k into a permeability
     double rankTolerance = 1.0e-6;  // eigenvalue cut of the pseudo-inverse, relative
-    bool wallsInFit = true;         // walls as elements of eqs 1-4
+    // How a wall that cuts sphere A enters eqs 1-4:
+    //   wallVelocity  (default) as the wall point closest to A's centre with
+    //                 the velocity of the wall surface there;
+    //   none          walls are not elements (only the balls). In the
+    //                 triaxial runs both give the same mean pressure to ~20 %.
+    enum class WallElements { wallVelocity, none };
+    WallElements wallElements = WallElements::wallVelocity;
+    // How the volumetric strain increment of sphere A is measured:
+    //   velocityFit    eqs 1-5: trace of the least-squares velocity gradient
+    //                  of A's elements times dt (the paper's scheme; exact
+    //                  for an affine motion);
+    //   solidFraction  from the solid fraction phi_A = Vs_A / Vin_A of the
+    //                  sphere: Vs_A the ball volume inside it (A's ball plus
+    //                  the lens of every intersecting ball, closed form),
+    //                  Vin_A its volume on the particles' side of the walls
+    //                  (sphere minus the cap cut by each wall; the cylinder
+    //                  as its tangent plane); d_eps_v = ln(phi_A/phi_A,old)
+    //                  (compression positive). Smooth and ~10x cheaper than
+    //                  the fit, but not exact for an affine motion: a ball's
+    //                  own volume does not scale, and the neighbours' lenses
+    //                  depend on the fabric (a cubic lattice at spacing 1.9 r
+    //                  reads 1.33 Ew eps_v, a random cloud ~0.8).
+    enum class StrainMeasure { velocityFit, solidFraction };
+    StrainMeasure strainMeasure = StrainMeasure::velocityFit;
+    // Water balance of a closed (undrained) specimen. Neither strain measure
+    // is conservative: spheres centred on balls overlap and do not tile the
+    // specimen, so the sum of their volume changes is not the specimen's
+    // (measured in the paper's triaxial test: the mean sphere strain is
+    // 0.05-0.6 of the specimen's and can have the opposite sign when balls
+    // migrate between the interior and the walls; doc/porePressure.md).
+    //   none      the spheres' own increments (eqs 5-6 as written);
+    //   specimen  every sphere's increment is shifted by one common amount
+    //             so that their volume-weighted mean equals the specimen's
+    //             volumetric strain increment (setMeanStrainIncrement, given
+    //             by the coupling from the walls): the stored water then
+    //             changes exactly with the specimen's volume, the local
+    //             differences that drive the Darcy exchange are kept.
+    enum class VolumeBalance { none, specimen };
+    VolumeBalance volumeBalance = VolumeBalance::none;
     // Which balls belong to sphere A (eq 1 fit and eq 6 forces): true, those
     // that intersect it (|x_B - x_A| < R_A + r_B, the issue's "balls
     // intersecting the sphere"); false, those whose centre lies inside it
@@ -68,6 +107,23 @@ struct MeasurementSphereParameters
 
     void check() const;             // throws dem::Error on non-physical values
 };
+
+// "wallVelocity", "none"; parse throws dem::Error listing them.
+const std::vector<std::string>& wallElementNames();
+MeasurementSphereParameters::WallElements parseWallElements(const std::string& name);
+// "velocityFit", "solidFraction"
+const std::vector<std::string>& strainMeasureNames();
+MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string& name);
+// "none", "specimen"
+const std::vector<std::string>& volumeBalanceNames();
+MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name);
+
+// Volume of the part of a ball (radius r) inside a sphere (radius R >= r)
+// whose centre is at distance d: the ball, the lens, or zero.
+double ballVolumeInSphere(double R, double r, double d);
+// Volume of the part of a sphere (radius R) beyond a plane at distance h
+// from its centre (h >= 0; zero for h >= R).
+double sphereCapVolume(double R, double h);
 
 // The issue's diffusion-analogy estimate of the explicit exchange limit,
 // dt < rho_w g L^2 / (6 k Ew), with L the sphere spacing.
@@ -109,6 +165,10 @@ public:
     const std::vector<int>& fitRank() const { return rank_; }
     const std::vector<int>& elementCount() const { return elements_; }
 
+    // VolumeBalance specimen: the volumetric strain increment (compression
+    // positive) of the specimen for the next update(); used once.
+    void setMeanStrainIncrement(double dEpsV) { meanTarget_ = dEpsV; hasMeanTarget_ = true; }
+
     // Mean P weighted by sphere volume (the specimen's pore pressure).
     double meanPressure() const;
     // sum_A V_A P_A / Ew [m^3]: conserved by the exchange.
@@ -144,6 +204,11 @@ private:
     MeasurementSphereParameters p_;
     std::vector<dem::ParticleId> ids_;
     std::vector<double> P_, R_, dEpsV_;
+    double meanTarget_ = 0.0;
+    bool hasMeanTarget_ = false;
+    void balanceVolume();
+    std::vector<double> phi_;              // solidFraction: phi_A of the last step, by id like P_
+    void solidFractionStrain(const dem::Particles& particles);
     std::vector<int> rank_, elements_;
     std::vector<Pair> pairs_;
     std::vector<Cut> cuts_;
