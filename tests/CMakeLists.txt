@@ -44,7 +44,8 @@ endif()
 # Tutorials with their regression checks, run in scratch copies.
 set(tutorials "$ENV{PORODEM_DIR}/tutorials")
 set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch")
-foreach(tutorial dem/settlingBox triaxialDrained triaxialConstantVolume triaxialMeasurementSphere)
+foreach(tutorial dem/settlingBox triaxialDrained triaxialConstantVolume triaxialMeasurementSphere
+        undrainedTriaxial)
     string(REPLACE "/" "." testName "tutorial.${tutorial}")
     add_test(NAME ${testName}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/${tutorial}" "${scratch}/${tutorial}")
@@ -63,3 +64,45 @@ set_tests_properties(tutorial.triaxialConstantVolume PROPERTIES FIXTURES_SETUP c
 add_test(NAME app.poroDemFoam.restartShear
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartShear "${scratch}/triaxialConstantVolume" "${scratch}/restartShear")
 set_tests_properties(app.poroDemFoam.restartShear PROPERTIES FIXTURES_REQUIRED consolidatedCase TIMEOUT 600)
+
+# ParaView's OpenFOAM reader (paraFoam) and foamToVTK on the settled box:
+# particle count, cloud and cell fields, a rendered PNG (bin/paraviewCheck).
+set_property(TEST tutorial.dem.settlingBox APPEND PROPERTY FIXTURES_SETUP settledBox)
+add_test(NAME tools.paraviewCloud
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/paraviewCloud "${scratch}/dem/settlingBox" "${scratch}/paraviewCloud")
+set_tests_properties(tools.paraviewCloud PROPERTIES FIXTURES_REQUIRED settledBox TIMEOUT 300)
+
+# Fluid-only Darcy solver (meshDarcy, issue 5): Terzaghi consolidation against
+# the analytic series with a refinement study, bad input to darcyFoam, and the
+# strain-rate source (undrained rise, drained steady state).
+add_test(NAME tutorial.terzaghi.fluidOnly
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/terzaghi/fluidOnly" "${scratch}/terzaghi/fluidOnly")
+set_tests_properties(tutorial.terzaghi.fluidOnly PROPERTIES TIMEOUT 300)
+add_test(NAME app.darcyFoam.badInput
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputDarcy "${tutorials}/terzaghi/fluidOnly" "${scratch}/badInputDarcy")
+set_tests_properties(app.darcyFoam.badInput PROPERTIES TIMEOUT 300)
+add_test(NAME app.darcyFoam.strainRateSource
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/darcySource "${tutorials}/terzaghi/fluidOnly" "${scratch}/darcySource")
+set_tests_properties(app.darcyFoam.strainRateSource PROPERTIES TIMEOUT 300)
+
+# Particle <-> mesh coupling layer (src/coupling/particleMeshMap, issue 5):
+# conservation, smoothness across faces, void volume under compression,
+# forces and patchForce, on three blockMesh boxes (Test-particleMeshMap).
+add_test(NAME coupling.particleMeshMap
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/particleMeshMap "${scratch}/particleMeshMap")
+set_tests_properties(coupling.particleMeshMap PROPERTIES TIMEOUT 300)
+
+# couplingModel meshDarcy in the triaxial solver (issue 5): bad input to the
+# coupling stops poroDemFoam with a message naming the problem.
+add_test(NAME app.poroDemFoam.meshDarcyBadInput
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/meshDarcyBadInput "${tutorials}/undrainedTriaxial" "${scratch}/meshDarcyBadInput")
+set_tests_properties(app.poroDemFoam.meshDarcyBadInput PROPERTIES TIMEOUT 300)
+
+# The undrained meshDarcy tutorial as paraFoam sees it: mesh fields p,
+# porosity, epsilonDot, Us and the cloud's pore pressure p at the latest time.
+set_property(TEST tutorial.undrainedTriaxial APPEND PROPERTY FIXTURES_SETUP undrainedTriaxialCase)
+add_test(NAME tools.paraviewMeshDarcy
+    COMMAND $ENV{PORODEM_DIR}/bin/paraviewCheck "${scratch}/undrainedTriaxial" --particles 493
+        --cell-field p --cell-field porosity --cell-field epsilonDot --cell-field Us
+        --cloud-field p --color-by p --png "${scratch}/undrainedTriaxial/p.png")
+set_tests_properties(tools.paraviewMeshDarcy PROPERTIES FIXTURES_REQUIRED undrainedTriaxialCase TIMEOUT 300)

@@ -39,6 +39,7 @@ void demOutput::writeFields() const
     mkDir(uniformDir);
     dem::writeParticleStates(uniformDir/"demParticles.dat", world_.particles, world_.time());
     dem::writeWallStates(uniformDir/"demWalls.dat", world_.walls);
+    if (fieldWriter_) fieldWriter_();
 
     if (!mesh_) return;
 
@@ -75,6 +76,13 @@ void demOutput::writeFields() const
         omega[k] = toVector(p.omega[i]);
         F[k] = toVector(p.force[i]);
         id[k] = label(p.id[i]);
+    }
+    std::vector<double> pp;
+    if (particlePressure_ && particlePressure_(pp))
+    {
+        IOField<scalar> pField(cloud.fieldIOobject("p", IOobject::NO_READ), inCloud.size());
+        forAll(inCloud, k) pField[k] = pp[inCloud[k]];
+        pField.write();
     }
     cloud.write();
     d.write();

@@ -12,6 +12,8 @@ Description
       (time, kinetic energy, contacts, max speed, wall normal forces), flushed
       so the data stay readable if a run stops early;
     - progress lines (step, time, percentage, ETA, key quantities).
+    A coupling may add the pore pressure at each particle (cloud field p) and
+    its own fields at write times (setParticlePressure, setFieldWriter).
 
 SourceFiles
     demOutput.C
@@ -29,6 +31,9 @@ SourceFiles
 
 #include "dem/World.hpp"
 
+#include <functional>
+#include <vector>
+
 namespace Foam
 {
 namespace demIO
@@ -44,12 +49,24 @@ class demOutput
     clockTime clock_;
     label progressInterval_;
     label stepsAtStart_;
+    std::function<bool(std::vector<double>&)> particlePressure_;
+    std::function<void()> fieldWriter_;
 
 public:
 
     //- mesh may be nullptr (no cloud output then).
     demOutput(const Time& runTime, const dem::World& world, const polyMesh* mesh,
               label progressInterval, const word& cloudName = "demCloud");
+
+    //- Pore pressure at each particle for the cloud field p: f fills one
+    //  value per particle and returns false when there is none (no p written).
+    void setParticlePressure(std::function<bool(std::vector<double>&)> f)
+    {
+        particlePressure_ = std::move(f);
+    }
+
+    //- Called by writeFields(): a coupling's own fields of the current time.
+    void setFieldWriter(std::function<void()> f) { fieldWriter_ = std::move(f); }
 
     //- Write particle state files for the current time.
     void writeFields() const;

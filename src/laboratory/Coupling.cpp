@@ -7,6 +7,12 @@
 
 namespace lab
 {
+void PorePressureCoupling::startUndrainedLoading(TriaxialCell&)
+{
+    dem::fail("couplingModel ", type(), " cannot couple an undrained isotropic loading stage"
+              " (isotropicConsolidation with drained no): use meshDarcy");
+}
+
 namespace
 {
 constexpr double pi = 3.14159265358979323846;

@@ -31,6 +31,14 @@ public:
     // Called when shearing starts (the consolidated state).
     virtual void startShearing(TriaxialCell& cell, double confiningStress) = 0;
 
+    // Undrained isotropic loading (isotropicConsolidation with `drained no`):
+    // true if the coupling can switch its fluid on for a stage whose three
+    // walls are servo-controlled on TOTAL stress (it loads the walls);
+    // startUndrainedLoading then switches it on, u = 0 on the current state.
+    // The default (drained, constantVolume, measurementSphere) cannot.
+    virtual bool couplesIsotropicLoading() const { return false; }
+    virtual void startUndrainedLoading(TriaxialCell& cell);
+
     // The controller of the cylinder's radius during shearing.
     virtual std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) = 0;
 

@@ -22,9 +22,14 @@ std::string format(const char* fmt, double a, double b, double c, double d, doub
 
 // ---------------------------------------------------------------- consolidation
 
-ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec)
-    : cell_(cell), spec_(spec)
+ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec,
+                                       PorePressureCoupling* coupling)
+    : cell_(cell), spec_(spec), coupling_(coupling)
 {
+    if (!spec_.drained && !(coupling_ && coupling_->couplesIsotropicLoading()))
+        dem::fail("isotropicConsolidation with drained no (undrained isotropic loading) needs a coupling that "
+                  "loads the walls with the pore pressure (couplingModel meshDarcy), not ",
+                  coupling_ ? coupling_->type() : "none");
     if (!(spec_.stress > 0.0)) dem::fail("isotropicConsolidation: stress must be positive, got ", spec_.stress);
     if (!(spec_.tolerance > 0.0 && spec_.tolerance < 1.0))
         dem::fail("isotropicConsolidation: tolerance must be in (0, 1), got ", spec_.tolerance);
@@ -54,6 +59,7 @@ void ConsolidationStage::start()
     cell_.bottom().setController(bottomServo_);
     cell_.top().setController(topServo_);
     cell_.cylinder().setController(radialServo_);
+    if (!spec_.drained) coupling_->startUndrainedLoading(cell_);
 
     startTime_ = cell_.world().time();
     steps_ = 0;
@@ -110,12 +116,19 @@ double ConsolidationStage::topStress() const
     return cell_.top().normalForce/(pi*cell_.radius()*cell_.radius());
 }
 
+double ConsolidationStage::porePressure() const
+{
+    return spec_.drained ? 0.0 : coupling_->porePressure(cell_);
+}
+
 std::string ConsolidationStage::status() const
 {
     if (!bottomServo_) return "isotropicConsolidation: not started";
-    return format("t = %.5g s  sigma bottom %.5g top %.5g radial %.5g Pa  max error %.3g  ufr %.3g  e %.5g",
-                  cell_.world().time() - startTime_, bottomStress(), topStress(), cell_.radialStress(), maxError_,
-                  ufr_, voidRatio());
+    std::string s = format("t = %.5g s  sigma bottom %.5g top %.5g radial %.5g Pa  max error %.3g  ufr %.3g  e %.5g",
+                           cell_.world().time() - startTime_, bottomStress(), topStress(), cell_.radialStress(),
+                           maxError_, ufr_, voidRatio());
+    if (!spec_.drained) s += format("  u %.5g Pa (undrained)", porePressure(), 0, 0, 0, 0, 0, 0);
+    return s;
 }
 
 double ConsolidationStage::progress() const

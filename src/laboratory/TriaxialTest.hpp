@@ -7,7 +7,12 @@
 //                  stresses are within `tolerance` of the target and the
 //                  unbalanced-force ratio (checked every checkInterval steps,
 //                  it is O(N)) is below `unbalancedForceRatio`; throws
-//                  dem::Error after maxTime of simulated time
+//                  dem::Error after maxTime of simulated time.
+//                  drained = false (undrained isotropic loading, e.g. for
+//                  Skempton's B): at start() the coupling switches its fluid
+//                  on (PorePressureCoupling::startUndrainedLoading, u = 0 on
+//                  the current state); the walls then feel the water, so the
+//                  servos hold the TOTAL stress and u = coupling.porePressure()
 //   Shearing       the top plate moves down at axialRate (ConstantRate), the
 //                  bottom plate is fixed (ConstantRate(0)), the coupling's
 //                  controller drives the cylinder; done at maxAxialStrain
@@ -58,12 +63,15 @@ struct ConsolidationSpec
     double servoAlpha = 0.5;
     double maxWallRate = 0.05;         // [m/s]
     std::size_t checkInterval = 50;    // steps between unbalanced-force checks (O(N) each)
+    bool drained = true;               // false: undrained, the coupling active (see above)
 };
 
 class ConsolidationStage : public Stage
 {
 public:
-    ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec);
+    // An undrained stage (spec.drained false) needs a coupling with
+    // couplesIsotropicLoading() (dem::Error otherwise).
+    ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec, PorePressureCoupling* coupling = nullptr);
     const char* type() const override { return "isotropicConsolidation"; }
     void start() override;
     bool step() override;
@@ -71,6 +79,9 @@ public:
     double progress() const override;
 
     double voidRatio() const;  // e0 when finished
+    bool drained() const { return spec_.drained; }
+    // Excess pore pressure [Pa]: the coupling's when undrained, else 0.
+    double porePressure() const;
 
     // Plate stresses (each plate's normal force over pi R^2) [Pa].
     double bottomStress() const;
@@ -87,6 +98,7 @@ public:
 private:
     TriaxialCell& cell_;
     ConsolidationSpec spec_;
+    PorePressureCoupling* coupling_;
     double startTime_ = 0.0;
     double maxError_ = 1.0;
     double ufr_ = 1.0;

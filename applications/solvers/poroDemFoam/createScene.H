@@ -8,14 +8,13 @@ IOdictionary demProperties
 );
 
 // A mesh is optional: with one, particles are also written as a cloud.
+// A coupling that solves on it (meshDarcy) needs it as an fvMesh.
 autoPtr<polyMesh> meshPtr;
 if (isDir(runTime.path()/runTime.constant()/polyMesh::meshSubDir))
 {
-    meshPtr.reset
-    (
-        new polyMesh(IOobject(polyMesh::defaultRegion, runTime.timeName(),
-                              runTime, IOobject::MUST_READ))
-    );
+    const IOobject io(polyMesh::defaultRegion, runTime.timeName(), runTime, IOobject::MUST_READ);
+    if (poroDem::couplingNeedsFvMesh(runTime)) meshPtr.reset(new fvMesh(io));
+    else meshPtr.reset(new polyMesh(io));
 }
 else
 {
@@ -37,8 +36,20 @@ demIO::demOutput output
 output.writeFields();
 
 // The pore-pressure coupling adds its forces every step.
-std::shared_ptr<lab::PorePressureCoupling> coupling(demIO::readCoupling(runTime, world));
+std::shared_ptr<lab::PorePressureCoupling> coupling
+(
+    poroDem::readCoupling(runTime, dynamic_cast<fvMesh*>(meshPtr.get()), world, scene.cell.get())
+);
 world.addForceContributor(coupling);
+if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
+{
+    // p, porosity, epsilonDot, Us on the mesh and p at the particles
+    output.setFieldWriter([md, &world] { md->writeFields(world.particles); });
+    output.setParticlePressure
+    (
+        [md, &world](std::vector<double>& pp) { return md->particlePressure(world.particles, pp); }
+    );
+}
 
 // Loading stages (triaxial test) if constant/loadingProperties exists.
 std::vector<std::unique_ptr<lab::Stage>> stages;

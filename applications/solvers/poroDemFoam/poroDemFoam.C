@@ -8,7 +8,9 @@ Description
     constant/demProperties      particles (file, lattice or a generated
                                 triaxial specimen), contact law, walls
     constant/couplingProperties pore-pressure coupling: none (dry/drained) |
-                                constantVolume (undrained, Ng & Dobry)
+                                constantVolume (undrained, Ng & Dobry) |
+                                measurementSphere (paper mode) |
+                                meshDarcy (Darcy flow on the mesh)
     constant/loadingProperties  optional: the stages of a triaxial test
                                 (isotropicConsolidation, triaxialShear);
                                 without it the scene runs to endTime
@@ -27,11 +29,14 @@ Usage
 #include "Time.H"
 #include "IOdictionary.H"
 #include "polyMesh.H"
+#include "fvMesh.H"
 #include "clockTime.H"
 
 #include "demDictionaries.H"
 #include "demOutput.H"
 #include "triaxialIO.H"
+#include "meshCouplingIO.H"
+#include "meshDarcyCoupling.H"
 
 #include "dem/Error.hpp"
 

@@ -1,0 +1,718 @@
+/*---------------------------------------------------------------------------*\
+Application
+    Test-particleMeshMap
+
+Description
+    Checks of Foam::poroDem::particleMeshMap (src/coupling) on the mesh of
+    the case (-case; tests/foam/particleMeshMap runs it on a uniform box, a
+    graded box and a sheared box). Every check prints PASS/FAIL with its
+    value and tolerance; the exit status is the number of failures (0 = ok).
+
+    (a) conservation: sum of the cell solid volumes = total particle volume
+        to 1e-10 relative, both methods, random spheres (many cut by walls),
+        cell size / diameter = 0.3, 1, 3; the cached (walking) search gives
+        the same map as a fresh one.
+    (b) smoothness: one sphere moved across faces in steps of 1 % of d: the
+        largest change of any cell's solid volume between two positions is
+        < 10 % of V_p with subParticle (deposit cell), < 2 % with deposit
+        cellPoint (and 10x smaller steps give < 0.2x the jump: continuous),
+        and exactly V_p with cellCentre.
+    (c) void volume under a uniform 1 % compression of mesh + particles:
+        sum (Vvoid_new - Vvoid_old) = exact change of the mesh volume to
+        1e-10 relative; the porosity of each cell follows the affine motion
+        (n_new vs 1 - Vs_old/V_new): exactly with cellCentre; subParticle
+        within 0.03 (deposit cellPoint, or h/d = 3); for deposit cell at
+        h/d = 1 (one sample is ~0.8 % of a cell) mean < 0.01 and no cell
+        changes by more than 10 sample weights; reported only for h/d = 0.3.
+    (d) p = p0 + G.x: force on interior particles = -V_p G/(1-n) (darcy),
+        -V_p G (buoyancy) to 1e-6 relative, porosity clamping, particle
+        pressure, patchForce of uniform and linear p = p A to 1e-12.
+    (e) errors: centre outside the mesh, unknown names and entries.
+    Timing per call for 500 and 20000 particles (printed, not asserted;
+    asserted: no octree search in warm calls).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "particleMeshMap.H"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <string>
+
+using Foam::poroDem::particleMeshMap;
+
+namespace
+{
+
+int nChecks = 0;
+int nFailed = 0;
+
+//- Record one assertion: ok, with the measured value and its tolerance
+void check(bool ok, const std::string& what, double value, double tol)
+{
+    ++nChecks;
+    if (!ok)
+    {
+        ++nFailed;
+    }
+    Info<< (ok ? "PASS  " : "FAIL  ") << what.c_str() << ": " << value
+        << "  (tolerance " << tol << ")" << nl;
+}
+
+Foam::dictionary mapDict
+(
+    const Foam::word& mapping,
+    const Foam::word& force = "darcy",
+    const Foam::word& interpolation = "cellPoint"
+)
+{
+    // "subParticleCellPoint" = subParticle with deposit cellPoint
+    Foam::dictionary d;
+    if (mapping == "subParticleCellPoint")
+    {
+        d.add("mapping", "subParticle");
+        Foam::dictionary coeffs;
+        coeffs.add("deposit", "cellPoint");
+        d.add("subParticleCoeffs", coeffs);
+    }
+    else
+    {
+        d.add("mapping", mapping);
+    }
+    d.add("particleForce", force);
+    d.add("pressureInterpolation", interpolation);
+    return d;
+}
+
+Foam::scalar sphereVolume(Foam::scalar r)
+{
+    return 4.0/3.0*Foam::constant::mathematical::pi*r*r*r;
+}
+
+Foam::scalar totalVolume(const dem::Particles& particles)
+{
+    Foam::scalar V = 0;
+    for (const double r : particles.radius)
+    {
+        V += sphereVolume(r);
+    }
+    return V;
+}
+
+dem::Vec3 toDem(const Foam::point& p)
+{
+    return dem::Vec3(p.x(), p.y(), p.z());
+}
+
+Foam::point toFoam(const dem::Vec3& x)
+{
+    return Foam::point(x[0], x[1], x[2]);
+}
+
+//- Distance from p to the boundary of a convex mesh (> 0 inside)
+Foam::scalar boundaryDistance(const Foam::fvMesh& mesh, const Foam::point& p)
+{
+    const Foam::vectorField& Cf = mesh.faceCentres();
+    const Foam::vectorField& Sf = mesh.faceAreas();
+    Foam::scalar d = Foam::GREAT;
+    for (Foam::label facei = mesh.nInternalFaces(); facei < mesh.nFaces(); ++facei)
+    {
+        d = Foam::min(d, ((Cf[facei] - p) & Sf[facei])/Foam::mag(Sf[facei]));
+    }
+    return d;
+}
+
+//- N random spheres of radius rMean*(0.8..1.2), centres at least margin
+//  inside the mesh (margin < r: spheres cut by the walls)
+dem::Particles randomParticles
+(
+    const Foam::fvMesh& mesh,
+    std::mt19937_64& rng,
+    Foam::label N,
+    Foam::scalar rMean,
+    Foam::scalar margin
+)
+{
+    std::uniform_real_distribution<double> u(0, 1);
+    const Foam::boundBox& bb = mesh.bounds();
+    dem::Particles particles;
+    while (Foam::label(particles.size()) < N)
+    {
+        const Foam::point p
+        (
+            bb.min().x() + u(rng)*bb.span().x(),
+            bb.min().y() + u(rng)*bb.span().y(),
+            bb.min().z() + u(rng)*bb.span().z()
+        );
+        if (boundaryDistance(mesh, p) > margin)
+        {
+            particles.add(toDem(p), rMean*(0.8 + 0.4*u(rng)), 2650);
+        }
+    }
+    return particles;
+}
+
+Foam::scalar sumField(const Foam::scalarField& f)
+{
+    Foam::scalar s = 0;
+    for (const Foam::scalar v : f)
+    {
+        s += v;
+    }
+    return s;
+}
+
+Foam::scalar maxAbsDiff(const Foam::scalarField& a, const Foam::scalarField& b)
+{
+    Foam::scalar d = 0;
+    forAll(a, i)
+    {
+        d = Foam::max(d, Foam::mag(a[i] - b[i]));
+    }
+    return d;
+}
+
+//- Does running f() raise a FatalError whose message contains all of words?
+template<class F>
+bool failsWith(F f, const Foam::wordList& words, std::string& message)
+{
+    const bool prevE = Foam::FatalError.throwExceptions();
+    const bool prevIO = Foam::FatalIOError.throwExceptions();
+    bool thrown = false;
+    try
+    {
+        f();
+    }
+    catch (const Foam::error& e)
+    {
+        thrown = true;
+        message = e.message();
+    }
+    Foam::FatalError.throwExceptions(prevE);
+    Foam::FatalIOError.throwExceptions(prevIO);
+    if (!thrown)
+    {
+        message = "(no error)";
+        return false;
+    }
+    for (const Foam::word& w : words)
+    {
+        if (message.find(w) == std::string::npos)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+Foam::label unitSampleCount(const particleMeshMap& map)
+{
+    return Foam::max(Foam::label(1), map.unitSamples().size());
+}
+
+const Foam::wordList methods({"cellCentre", "subParticle", "subParticleCellPoint"});
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("Checks of poroDem::particleMeshMap on the case's mesh");
+    argList::addBoolOption("noTiming", "skip the timing of 500 / 20000 particles");
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const boundBox bb = mesh.bounds();
+    const scalar h = std::cbrt(gAverage(mesh.V()));
+    const scalar hMax = std::cbrt(gMax(mesh.V()));
+    const bool uniformCells = gMax(mesh.V())/gMin(mesh.V()) - 1 < 1e-9;
+    Info<< nl << "Mesh: " << mesh.nCells() << " cells, bounds " << bb
+        << ", mean cell size h = " << h << ", largest " << hMax
+        << (uniformCells ? " (uniform cells)" : " (graded)") << nl << endl;
+
+    std::mt19937_64 rng(20261212);
+    std::uniform_real_distribution<double> u01(0, 1);
+
+    // (a) Conservation ------------------------------------------------------
+    Info<< "(a) conservation" << nl;
+    for (const scalar ratio : {0.3, 1.0, 3.0})   // cell size / particle diameter
+    {
+        const scalar r = 0.5*h/ratio;
+        dem::Particles particles = randomParticles(mesh, rng, 300, r, 0.3*r);
+        const scalar Vp = totalVolume(particles);
+
+        for (const word& m : methods)
+        {
+            particleMeshMap map(mesh, mapDict(m));
+            scalarField Vs;
+            map.solidVolume(particles, Vs);
+            const scalar err = mag(sumField(Vs) - Vp)/Vp;
+            check
+            (
+                err < 1e-10,
+                "sum Vs = sum V_p, " + m + ", h/d = " + std::to_string(ratio)
+              + " (relative error)", err, 1e-10
+            );
+            if (m != "cellCentre")
+            {
+                const label nOut = map.statistics().outsideSamples;
+                check(nOut > 0, "samples outside the mesh exercised (count)", nOut, 1);
+            }
+
+            // Move the spheres a little, reorder them: cached walk = fresh map
+            for (auto& x : particles.x)
+            {
+                x += 0.05*r*dem::Vec3(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5);
+            }
+            std::vector<std::size_t> order(particles.size());
+            for (std::size_t i = 0; i < order.size(); ++i)
+            {
+                order[i] = order.size() - 1 - i;
+            }
+            particles.reorder(order);
+            map.resetStatistics();
+            map.solidVolume(particles, Vs);
+            particleMeshMap fresh(mesh, mapDict(m));
+            scalarField VsFresh;
+            fresh.solidVolume(particles, VsFresh);
+            const scalar d = maxAbsDiff(Vs, VsFresh)/sphereVolume(r);
+            check(d < 1e-12, "cached search = fresh search, " + m + " (max |dVs|/V_p)", d, 1e-12);
+            check
+            (
+                map.statistics().globalSearches == 0,
+                "no octree search after a small move + reorder, " + m + " (count)",
+                map.statistics().globalSearches, 0
+            );
+        }
+    }
+
+    // (b) Smoothness --------------------------------------------------------
+    Info<< nl << "(b) smoothness: one sphere crossing faces in steps of 0.01 d" << nl;
+    const point c0 = bb.centre() + 0.123*h*vector(1, 0.77, 0.59);
+    for (const scalar ratio : {0.3, 1.0, 3.0})
+    {
+        const scalar d = h/ratio;
+        for (const vector& dir : {vector(1, 0, 0), vector(1, 0.7, 0.4)/mag(vector(1, 0.7, 0.4))})
+        {
+            const scalar L = 1.5*hMax;
+            const label nSteps = label(std::ceil(2*L/(0.01*d)));
+            for (const word& m : methods)
+            {
+                particleMeshMap map(mesh, mapDict(m));
+                dem::Particles one;
+                one.add(toDem(c0 - L*dir), 0.5*d, 2650);
+                const scalar Vp = sphereVolume(0.5*d);
+                scalarField VsPrev, Vs;
+                map.solidVolume(one, VsPrev);
+                scalar maxJump = 0;
+                for (label k = 1; k <= nSteps; ++k)
+                {
+                    one.x[0] = toDem(c0 + (-L + k*0.01*d)*dir);
+                    map.solidVolume(one, Vs);
+                    maxJump = max(maxJump, maxAbsDiff(Vs, VsPrev)/Vp);
+                    VsPrev = Vs;
+                }
+                const std::string what =
+                    "max cell jump / V_p, " + m + ", h/d = " + std::to_string(ratio)
+                  + ", direction " + (dir.y() == 0 ? "x" : "oblique");
+                if (m == "subParticle")
+                {
+                    check(maxJump < 0.10, what, maxJump, 0.10);
+                }
+                else if (m == "subParticleCellPoint")
+                {
+                    check(maxJump < 0.02, what, maxJump, 0.02);
+
+                    // Continuous: 10x smaller steps (same path), >= 5x
+                    // smaller jumps
+                    one.x[0] = toDem(c0 - L*dir);
+                    map.solidVolume(one, VsPrev);
+                    scalar maxJumpFine = 0;
+                    const label nFine = std::min(nSteps, label(200));
+                    for (label k = 1; k <= 10*nFine; ++k)
+                    {
+                        one.x[0] = toDem(c0 + (-L + k*0.001*d)*dir);
+                        map.solidVolume(one, Vs);
+                        maxJumpFine = max(maxJumpFine, maxAbsDiff(Vs, VsPrev)/Vp);
+                        VsPrev = Vs;
+                    }
+                    check(maxJumpFine < 0.2*maxJump, what + ", steps of 0.001 d (< 0.2 x)", maxJumpFine, 0.2*maxJump);
+                }
+                else
+                {
+                    check(mag(maxJump - 1) < 1e-12, what + " (= 1)", maxJump, 1e-12);
+                }
+            }
+        }
+    }
+
+    // (d) Linear pressure field ---------------------------------------------
+    Info<< nl << "(d) p = p0 + G.x" << nl;
+    {
+        const scalar p0 = 1e5;
+        const vector G(300, -200, 1000);
+        volScalarField p
+        (
+            IOobject("p", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+            mesh,
+            dimensionedScalar(dimPressure, Zero),
+            calculatedFvPatchScalarField::typeName
+        );
+        p.primitiveFieldRef() = p0 + (mesh.C().primitiveField() & G);
+        forAll(p.boundaryField(), patchi)
+        {
+            p.boundaryFieldRef()[patchi] == p0 + (mesh.C().boundaryField()[patchi] & G);
+        }
+
+        volScalarField n
+        (
+            IOobject("porosity", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+            mesh,
+            dimensionedScalar("n", dimless, 0.4),
+            calculatedFvPatchScalarField::typeName
+        );
+        forAll(n, celli)
+        {
+            n[celli] = 0.3 + 0.2*(mesh.C()[celli].x() - bb.min().x())/bb.span().x();
+        }
+
+        // Interior particles (cells not touching the boundary)
+        const scalar r = 0.3*h;
+        dem::Particles particles = randomParticles(mesh, rng, 40, r, 1.5*hMax);
+
+        // Two cells with n outside [0, maxPorosity]: clamped to 0.9 and 0
+        particleMeshMap cellMap(mesh, mapDict("cellCentre", "darcy", "cell"));
+        std::vector<double> ppCell;
+        cellMap.particlePressure(p, particles, ppCell);   // locates the centres
+        meshSearch search(mesh);
+        const label cellHigh = search.findCell(toFoam(particles.x[0]));
+        const label cellLow = search.findCell(toFoam(particles.x[1]));
+        n[cellHigh] = 0.99;
+        n[cellLow] = -0.2;
+
+        for (const word& interp : wordList({"cell", "cellPoint"}))
+        {
+            for (const word& model : wordList({"darcy", "buoyancy", "none"}))
+            {
+                particleMeshMap map(mesh, mapDict("subParticle", model, interp));
+                std::vector<dem::Vec3> F;
+                map.fluidForces(p, n, particles, F);
+                scalar err = 0;
+                for (std::size_t i = 0; i < particles.size(); ++i)
+                {
+                    const label celli = search.findCell(toFoam(particles.x[i]));
+                    const scalar nc = min(max(n[celli], 0.0), 0.9);
+                    const scalar factor =
+                        model == "darcy" ? 1/(1 - nc) : (model == "buoyancy" ? 1 : 0);
+                    const vector Fexp = -sphereVolume(particles.radius[i])*factor*G;
+                    const scalar scale = sphereVolume(particles.radius[i])*mag(G);
+                    err = max(err, mag(toFoam(F[i]) - Fexp)/scale);
+                }
+                check
+                (
+                    err < 1e-6,
+                    "force " + model + ", " + interp + " (max |F - F_exact|/(V_p |G|))",
+                    err, 1e-6
+                );
+            }
+
+            // addParticleForces adds to the accumulator
+            {
+                particleMeshMap map(mesh, mapDict("subParticle", "buoyancy", interp));
+                dem::Particles copy = particles;
+                copy.force[2] = dem::Vec3(1, 2, 3);
+                map.addParticleForces(p, n, copy);
+                const vector expected =
+                    vector(1, 2, 3) - sphereVolume(copy.radius[2])*G;
+                const scalar err = mag(toFoam(copy.force[2]) - expected)/mag(expected);
+                check(err < 1e-6, "addParticleForces adds F, " + word(interp) + " (relative)", err, 1e-6);
+            }
+
+            // Pressure at the centres
+            {
+                particleMeshMap map(mesh, mapDict("subParticle", "darcy", interp));
+                std::vector<double> pp;
+                map.particlePressure(p, particles, pp);
+                scalar err = 0;
+                for (std::size_t i = 0; i < particles.size(); ++i)
+                {
+                    const point x = toFoam(particles.x[i]);
+                    const point xRef =
+                        word(interp) == "cell" ? mesh.C()[search.findCell(x)] : x;
+                    err = max(err, mag(pp[i] - (p0 + (G & xRef)))/(mag(G)*h));
+                }
+                // cellPoint is exact for a linear field only where the
+                // inverse-distance point weights are symmetric (uniform cells)
+                const scalar tol = (word(interp) == "cellPoint" && !uniformCells) ? 0.02 : 1e-6;
+                check
+                (
+                    err < tol,
+                    "particlePressure, " + word(interp) + " (max |p - p_exact|/(|G| h))",
+                    err, tol
+                );
+            }
+        }
+
+        // patchForce on the axis-aligned rectangular patches
+        volScalarField pUniform("pUniform", 0*p + dimensionedScalar("p0", dimPressure, p0));
+        forAll(mesh.boundaryMesh(), patchi)
+        {
+            const polyPatch& pp = mesh.boundaryMesh()[patchi];
+            const vectorField nf(pp.faceAreas()/mag(pp.faceAreas()));
+            for (direction k = 0; k < 3; ++k)
+            {
+                if (min(mag(nf.component(k))) < 1 - 1e-12)
+                {
+                    continue;
+                }
+                const pointField& pts = pp.localPoints();
+                const boundBox pb(pts);
+                const direction i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+                const scalar A = pb.span()[i1]*pb.span()[i2];
+                vector nOut(Zero);
+                nOut[k] = mag(pb.min()[k] - bb.max()[k]) < 1e-12 ? 1 : -1;
+
+                const vector Fu = particleMeshMap::patchForce(pUniform, patchi);
+                const scalar erru = mag(Fu - p0*A*nOut)/(p0*A);
+                check(erru < 1e-12, "patchForce uniform p on " + pp.name() + " (relative)", erru, 1e-12);
+
+                const vector Fl = particleMeshMap::patchForce(p, patchi);
+                const scalar pMean = p0 + (G & pb.centre());
+                const scalar errl = mag(Fl - pMean*A*nOut)/(pMean*A);
+                check(errl < 1e-12, "patchForce linear p on " + pp.name() + " (relative)", errl, 1e-12);
+            }
+        }
+    }
+
+    // (c) Void volume under a uniform compression ---------------------------
+    Info<< nl << "(c) uniform 1 % compression of mesh and particles" << nl;
+    const pointField points0(mesh.points());
+    for (const scalar ratio : {3.0, 1.0, 0.3})
+    {
+        const scalar r = 0.5*h/ratio;
+        const label N = label(0.5*sumField(mesh.V())/sphereVolume(r)) + 1;
+        // Spheres at most touching the walls (as in a DEM specimen)
+        const dem::Particles particles0 = randomParticles(mesh, rng, N, r, 1.2*r);
+        const scalar lambda = 0.99;
+        const point c = bb.centre();
+
+        for (const word& m : methods)
+        {
+            mesh.movePoints(points0);
+            dem::Particles particles = particles0;
+            particleMeshMap map(mesh, mapDict(m));
+            scalarField VsOld, VsNew;
+            map.solidVolume(particles, VsOld);
+            const scalarField Vold(mesh.V());
+
+            mesh.movePoints(c + lambda*(points0 - c));
+            for (auto& x : particles.x)
+            {
+                x = toDem(c + lambda*(toFoam(x) - c));
+            }
+            map.solidVolume(particles, VsNew);
+            const scalarField Vnew(mesh.V());
+
+            const scalar dVoid = sumField(Vnew - VsNew) - sumField(Vold - VsOld);
+            const scalar dExact = (pow3(lambda) - 1)*sumField(Vold);
+            const scalar err = mag(dVoid - dExact)/mag(dExact);
+            check
+            (
+                err < 1e-10,
+                "sum dVvoid = dV_box, " + m + ", h/d = " + std::to_string(ratio)
+              + " (relative error)", err, 1e-10
+            );
+
+            scalar dn = 0, dnMean = 0, dnAbs = 0, dVsMax = 0;
+            forAll(Vnew, celli)
+            {
+                dVsMax = max(dVsMax, mag(VsNew[celli] - VsOld[celli]));
+                const scalar nNew = 1 - VsNew[celli]/Vnew[celli];
+                const scalar e = mag(nNew - (1 - VsOld[celli]/Vnew[celli]));
+                dn = max(dn, e);
+                dnMean += e/Vnew.size();
+                dnAbs = max(dnAbs, mag(nNew - (1 - VsOld[celli]/Vold[celli])));
+            }
+            const std::string what =
+                "cell porosity follows the affine motion, " + m
+              + ", h/d = " + std::to_string(ratio)
+              + " (max |n_new - (1 - Vs_old/V_new)|; mean "
+              + std::to_string(dnMean) + ", max |n_new - n_old| "
+              + std::to_string(dnAbs) + ")";
+            // Reference 1 - Vs_old/V_new: the spheres move with the mesh but
+            // keep their size, i.e. they grow by 1 % relative to the cells
+            // (3 % in volume), so the true Vs of a cell shifts by up to ~3 %
+            // of the solid in it. Exact for cellCentre (centres stay in
+            // their cells under an affine map).
+            if (m == "cellCentre")
+            {
+                check(dn < 1e-12, what, dn, 1e-12);
+            }
+            else if (ratio < 1)
+            {
+                // Cells smaller than the spheres: a cell inside a sphere
+                // stays full (Vs = V_cell), the reference does not apply
+                Info<< "INFO  " << what.c_str() << ": " << dn
+                    << "  (not asserted: reference invalid for cells inside"
+                    << " spheres; one sample = "
+                    << sphereVolume(r)/unitSampleCount(map)/gAverage(Vnew)
+                    << " of a cell)" << nl;
+            }
+            else if (m == "subParticleCellPoint" || ratio >= 3)
+            {
+                check(dn < 0.03, what, dn, 0.03);
+            }
+            else
+            {
+                // deposit cell, h/d = 1: one sample is ~0.8 % of a cell, the
+                // worst of ~1000 cells sees several samples cross its faces:
+                // assert the mean, and the worst cell in sample weights
+                const scalar wMean = totalVolume(particles)/particles.size()/unitSampleCount(map);
+                Info<< "INFO  " << what.c_str() << ": " << dn << nl;
+                check(dnMean < 0.01, "  mean |n_new - (1 - Vs_old/V_new)|", dnMean, 0.01);
+                check
+                (
+                    dVsMax/wMean <= 10,
+                    "  max |Vs_new - Vs_old| of a cell in sample weights V_p/N",
+                    dVsMax/wMean, 10
+                );
+            }
+
+            // After the motion: the cached map = a fresh map
+            particleMeshMap fresh(mesh, mapDict(m));
+            scalarField VsFresh;
+            fresh.solidVolume(particles, VsFresh);
+            const scalar d = maxAbsDiff(VsNew, VsFresh)/sphereVolume(r);
+            check(d < 1e-12, "moved mesh: cached = fresh map, " + m + " (max |dVs|/V_p)", d, 1e-12);
+        }
+    }
+    mesh.movePoints(points0);
+
+    // (e) Errors ------------------------------------------------------------
+    Info<< nl << "(e) errors" << nl;
+    {
+        std::string msg;
+        dem::Particles particles;
+        for (int i = 0; i < 4; ++i)
+        {
+            particles.add(toDem(bb.centre()), 0.3*h, 2650);
+        }
+        particles.add(toDem(bb.max() + vector(h, h, h)), 0.3*h, 2650);   // id 4
+        bool ok = failsWith
+        (
+            [&]()
+            {
+                particleMeshMap map(mesh, mapDict("subParticle"));
+                scalarField Vs;
+                map.solidVolume(particles, Vs);
+            },
+            wordList({"Particle", "id", "4", "outside"}), msg
+        );
+        check(ok, "centre outside the mesh -> FatalError naming the particle", ok, 1);
+        Info<< "      message: " << msg.c_str() << nl;
+
+        dictionary bad(mapDict("kernel"));
+        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"cellCentre", "subParticle"}), msg);
+        check(ok, "unknown mapping -> FatalIOError listing the valid names", ok, 1);
+
+        bad = mapDict("subParticle", "drag");
+        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"darcy", "buoyancy", "none"}), msg);
+        check(ok, "unknown particleForce -> FatalIOError listing the valid names", ok, 1);
+
+        bad = mapDict("subParticle");
+        dictionary coeffs;
+        coeffs.add("nPoints", 27);
+        bad.add("subParticleCoeffs", coeffs);
+        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"nPoints", "shells", "pointsPerShell"}), msg);
+        check(ok, "unknown entry in subParticleCoeffs -> FatalIOError listing the valid ones", ok, 1);
+    }
+
+    // Timing ----------------------------------------------------------------
+    if (!args.found("noTiming"))
+    {
+        Info<< nl << "Timing (" << mesh.nCells() << " cells; warm calls: every"
+            << " particle moved by 0.005 d between calls)" << nl;
+        using clock = std::chrono::steady_clock;
+        const auto ms = [](clock::duration d)
+        {
+            return 1e3*std::chrono::duration<double>(d).count();
+        };
+
+        volScalarField p
+        (
+            IOobject("pT", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+            mesh,
+            dimensionedScalar("p0", dimPressure, 1e5),
+            calculatedFvPatchScalarField::typeName
+        );
+        p.primitiveFieldRef() += 1e3*mesh.C().primitiveField().component(vector::Z);
+        volScalarField n("nT", 0*p/dimensionedScalar("one", dimPressure, 1) + 0.4);
+
+        for (const label N : {label(500), label(20000)})
+        {
+            for (const scalar ratio : {3.0, 0.5})
+            {
+                const scalar r = 0.5*h/ratio;
+                const dem::Particles particles0 = randomParticles(mesh, rng, N, r, 0.3*r);
+                for (const word& m : methods)
+                {
+                    dem::Particles particles = particles0;
+                    particleMeshMap map(mesh, mapDict(m));
+                    scalarField Vs;
+                    auto t0 = clock::now();
+                    map.solidVolume(particles, Vs);
+                    const double cold = ms(clock::now() - t0);
+
+                    map.resetStatistics();
+                    const int nCalls = 10;
+                    clock::duration warm{};
+                    for (int k = 0; k < nCalls; ++k)
+                    {
+                        for (auto& x : particles.x)
+                        {
+                            x += 0.01*r*dem::Vec3(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5);
+                        }
+                        t0 = clock::now();
+                        map.solidVolume(particles, Vs);
+                        warm += clock::now() - t0;
+                    }
+                    const particleMeshMap::searchStatistics s = map.statistics();
+
+                    std::vector<dem::Vec3> F;
+                    t0 = clock::now();
+                    map.fluidForces(p, n, particles, F);
+                    const double tForce = ms(clock::now() - t0);
+
+                    Info<< "  N = " << N << ", h/d = " << ratio << ", " << m
+                        << ": solidVolume cold " << cold << " ms, warm "
+                        << ms(warm)/nCalls << " ms/call ("
+                        << 1e6*ms(warm)/nCalls/N << " ns/particle; spheres in"
+                        << " one cell " << s.wholeInCell << ", samples "
+                        << s.samples << ", walk steps " << s.walkSteps
+                        << ", octree " << s.globalSearches << "); fluidForces "
+                        << tForce << " ms" << nl;
+                    check
+                    (
+                        s.globalSearches == 0,
+                        "no octree search in warm calls (count)", s.globalSearches, 0
+                    );
+                }
+            }
+        }
+    }
+
+    Info<< nl << "Test-particleMeshMap: " << nChecks << " checks, " << nFailed
+        << " failed" << nl << endl;
+
+    return nFailed == 0 ? 0 : 1;
+}
+
+
+// ************************************************************************* //

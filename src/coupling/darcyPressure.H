@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::poroDem::darcyPressure
+
+Description
+    Excess pore pressure p of the water in a deforming granular skeleton on
+    a background mesh (couplingModel meshDarcy, fluid part; doc/meshDarcy.md).
+    Storage equation, implicit (Euler) in time:
+
+        (n/Kf) (p - p_old)/deltaT - div((k/(rhoW g)) grad(p)) = -epsilonDot
+
+    n           porosity of each cell (field `porosity`)
+    Kf          bulk modulus of the water [Pa]
+    k           hydraulic conductivity [m/s]; k/(rhoW g) [m2/(Pa s)]
+    epsilonDot  volumetric strain rate of the skeleton, positive in
+                expansion [1/s] (field `epsilonDot`)
+
+    The time derivative is assembled with fvm::Sp rather than fvm::ddt:
+    deltaT is the fluid step chosen by the caller (couplingInterval DEM steps
+    when coupled), not runTime's deltaT, and p_old is simply p before the
+    call. The Laplacian uses system/fvSchemes (`laplacian(Dp,p)`), the
+    linear solver system/fvSolution's `p`.
+
+    constant/transportProperties (all required, unknown entries are errors):
+    \verbatim
+    permeability        1e-6;   // k [m/s], >= 0 (0: undrained)
+    fluidBulkModulus    2.1e9;  // Kf [Pa], > 0
+    rhoW                1000;   // [kg/m3], > 0
+    g                   9.81;   // [m/s2], > 0
+    porosity            0.4;    // optional: uniform n when no <time>/porosity
+    \endverbatim
+
+    Fields (time directory, all written at write times):
+        p           MUST_READ; boundary conditions are ordinary patch types,
+                    zeroGradient = impermeable, fixedValue = drained
+        porosity    READ_IF_PRESENT, else the uniform transportProperties value;
+                    0 < n <= 1 is checked at every solve
+        epsilonDot  READ_IF_PRESENT, else zero
+
+SourceFiles
+    darcyPressure.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef poroDem_darcyPressure_H
+#define poroDem_darcyPressure_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "IOdictionary.H"
+#include "SolverPerformance.H"
+
+namespace Foam
+{
+namespace poroDem
+{
+
+class darcyPressure
+{
+    const fvMesh& mesh_;
+
+    //- constant/transportProperties
+    IOdictionary transportProperties_;
+
+    //- Hydraulic conductivity k [m/s]
+    scalar permeability_;
+
+    //- Bulk modulus of the water Kf [Pa]
+    scalar fluidBulkModulus_;
+
+    scalar rhoW_;
+    scalar g_;
+
+    //- k/(rhoW g): the coefficient of the Laplacian [m2/(Pa s)]
+    dimensionedScalar Dp_;
+
+    volScalarField p_;
+    volScalarField porosity_;
+    volScalarField epsilonDot_;
+
+    //- Stop (naming the cell) unless 0 < n <= 1 everywhere
+    void checkPorosity() const;
+
+    //- Stop (naming the file) unless the field has the given dimensions
+    static void checkDimensions(const volScalarField& f, const dimensionSet& dims);
+
+public:
+
+    //- Read constant/transportProperties and the fields of the current time
+    explicit darcyPressure(const fvMesh& mesh);
+
+    darcyPressure(const darcyPressure&) = delete;
+    darcyPressure& operator=(const darcyPressure&) = delete;
+
+    //- Excess pore pressure [Pa]
+    volScalarField& p() { return p_; }
+    const volScalarField& p() const { return p_; }
+
+    //- Porosity n of each cell [-]
+    volScalarField& porosity() { return porosity_; }
+    const volScalarField& porosity() const { return porosity_; }
+
+    //- Volumetric strain rate of the skeleton, positive in expansion [1/s]
+    volScalarField& epsilonDot() { return epsilonDot_; }
+    const volScalarField& epsilonDot() const { return epsilonDot_; }
+
+    //- Kf [Pa]
+    scalar fluidBulkModulus() const { return fluidBulkModulus_; }
+
+    //- k [m/s]
+    scalar permeability() const { return permeability_; }
+
+    //- k/(rhoW g) [m2/(Pa s)]
+    scalar conductivity() const { return Dp_.value(); }
+
+    //- Consolidation coefficient of a rigid skeleton, c_v = k Kf/(rhoW g n)
+    //  [m2/s], for porosity n
+    scalar consolidationCoefficient(scalar n) const
+    {
+        return conductivity()*fluidBulkModulus_/n;
+    }
+
+    //- Advance p over deltaT (> 0) with the current porosity and
+    //  epsilonDot; returns the linear solver's performance
+    solverPerformance solve(scalar deltaT);
+};
+
+
+} // End namespace poroDem
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,572 @@
+#include "meshDarcyCoupling.H"
+
+#include "surfaceFields.H"
+#include "pointFields.H"
+#include "pointIOField.H"
+#include "mathematicalConstants.H"
+#include "OSspecific.H"
+
+#include "dem/ContactKernel.hpp"
+#include "dem/World.hpp"
+#include "laboratory/Servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+namespace
+{
+// Our own entries of meshDarcyCoeffs; the rest belongs to particleMeshMap.
+const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity"};
+const wordList mapEntries{"mapping", "subParticleCoeffs", "particleForce", "darcyCoeffs",
+                          "pressureInterpolation"};
+
+dictionary checkedCoeffs(const dictionary& coeffs)
+{
+    for (const entry& e : coeffs)
+    {
+        const word& k = e.keyword();
+        if (!ownEntries.found(k) && !mapEntries.found(k))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Unknown entry '" << k << "' in " << coeffs.name() << nl
+                << "Valid entries are " << ownEntries << " and " << mapEntries
+                << exit(FatalIOError);
+        }
+    }
+    dictionary d(coeffs);
+    for (const word& k : ownEntries) d.remove(k);
+    return d;
+}
+
+label patchOf(const fvMesh& mesh, const word& name)
+{
+    const label i = mesh.boundaryMesh().findPatchID(name);
+    if (i < 0)
+    {
+        FatalErrorInFunction
+            << "couplingModel meshDarcy: the mesh has no patch '" << name
+            << "' (the wall of the triaxialCell behind it); patches are "
+            << mesh.boundaryMesh().names() << nl
+            << "Name the patches bottom, top and cylinder in system/blockMeshDict"
+            << exit(FatalError);
+    }
+    return i;
+}
+
+inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
+inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
+
+// The normal damping ratio of the particle contact (World::criticalTimeStep's reading)
+scalar contactDampingRatio(const dem::World& world)
+{
+    const dem::ContactModel& m = world.particleContact;
+    if (world.particles.empty() || m.normal == dem::NormalType::none || !(m.kn > 0)) return 0;
+    const double mEff = 0.5*world.particles.minMass();
+    return dem::dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
+}
+}
+
+
+scalar meshDarcyCoupling::fluidStiffness::couplingStepLimit() const
+{
+    const scalar w = omega();
+    if (!(w > 0)) return GREAT;
+    return min(1/w, 2*dampingRatio*contactOmega/(w*w));
+}
+
+
+scalar meshDarcyCoupling::fluidStiffness::timeStepLimit() const
+{
+    const scalar w2 = sqr(omega()) + sqr(contactOmega);
+    return w2 > 0 ? dem::World::maxTimeStepFactor/std::sqrt(w2) : GREAT;
+}
+
+
+meshDarcyCoupling::meshDarcyCoupling
+(
+    Time& runTime,
+    fvMesh& mesh,
+    const dictionary& coeffs,
+    const dem::World& world,
+    const lab::TriaxialCell& cell
+)
+:
+    runTime_(runTime),
+    mesh_(mesh),
+    mapDict_(checkedCoeffs(coeffs)),
+    fluid_(mesh),
+    map_(mesh, mapDict_),
+    couplingInterval_(coeffs.get<label>("couplingInterval")),
+    forceInterval_(coeffs.getOrDefault<bool>("forceCouplingInterval", false)),
+    minPorosity_(coeffs.getOrDefault<scalar>("minPorosity", 0.01)),
+    points0_(mesh.points()),
+    radius0_(0),
+    z0_(GREAT),
+    z1_(-GREAT),
+    bottomPatch_(patchOf(mesh, "bottom")),
+    topPatch_(patchOf(mesh, "top")),
+    cylinderPatch_(patchOf(mesh, "cylinder"))
+{
+    if (couplingInterval_ < 1)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "couplingInterval " << couplingInterval_ << " in " << coeffs.name()
+            << " must be at least 1 (DEM steps per fluid step)" << exit(FatalIOError);
+    }
+    if (!(minPorosity_ > 0 && minPorosity_ < 1))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "minPorosity " << minPorosity_ << " in " << coeffs.name()
+            << " must lie in (0, 1)" << exit(FatalIOError);
+    }
+    scalar rMax = 0;
+    for (const point& x : points0_)
+    {
+        rMax = max(rMax, std::hypot(x.x(), x.y()));
+        z0_ = min(z0_, x.z());
+        z1_ = max(z1_, x.z());
+    }
+    // The radius of the circle with the mesh's cross-section area: the
+    // polygon of the cylinder patch (16 facets: 2.5 % less area than its
+    // circle) is stretched to the same volume as the cell, so that the void
+    // volume and its changes are the cell's.
+    if (z1_ > z0_)
+    {
+        radius0_ = std::sqrt(gSum(mesh.V().field())/(constant::mathematical::pi*(z1_ - z0_)));
+    }
+    if (!(radius0_ > 0) || !(z1_ > z0_))
+    {
+        FatalErrorInFunction
+            << "couplingModel meshDarcy: the mesh (radius " << radius0_ << ", z from "
+            << z0_ << " to " << z1_ << ") is not a cylinder about the z axis"
+            << exit(FatalError);
+    }
+
+    Info<< "meshDarcy: " << mesh.nCells() << " cells (blockMesh radius " << rMax
+        << " m, of equal area " << radius0_
+        << " m, z " << z0_ << " to " << z1_ << " m; triaxial cell radius " << cell.radius()
+        << " m, z " << cell.bottomZ() << " to " << cell.topZ() << " m), Kf "
+        << fluid_.fluidBulkModulus() << " Pa, k " << fluid_.permeability()
+        << " m/s, couplingInterval " << couplingInterval_ << " DEM steps" << nl
+        << "meshDarcy: inactive until shearing starts (drained consolidation); the mesh then"
+        << " follows the walls" << nl;
+
+    // Start-up estimate on the generated specimen, the mesh on the walls
+    // (decided again on the consolidated state at startShearing).
+    moveMesh(cell);
+    scalarField Vvoid;
+    mapSolid(world.particles, Vvoid);
+    setPorosity(Vvoid);
+    const fluidStiffness s = stiffness(world);
+    const scalar T = s.couplingStepLimit();
+    Info<< "meshDarcy: fluid stiffness k_f " << s.particleStiffness << " N/m per ball ("
+        << s.sampled << " balls probed: omega " << s.particleOmega << " 1/s; cell mode"
+        << " 2 sqrt(Kf/(n rho_s))/h: " << s.cellOmega << " 1/s; contacts " << s.contactOmega
+        << " 1/s, damping ratio " << s.dampingRatio << ")" << nl
+        << "meshDarcy: stable coupling step " << T << " s = "
+        << label(min(std::floor(T/world.timeStep()), scalar(labelMax))) << " DEM steps of "
+        << world.timeStep() << " s (couplingInterval " << couplingInterval_ << "); DEM step limit with the"
+        << " fluid " << s.timeStepLimit() << " s (start-up estimate)" << nl;
+}
+
+
+void meshDarcyCoupling::moveMesh(const lab::TriaxialCell& cell)
+{
+    const scalar fr = cell.radius()/radius0_;
+    const scalar zb = cell.bottomZ(), fz = (cell.topZ() - zb)/(z1_ - z0_);
+    pointField x(points0_);
+    forAll(x, i)
+    {
+        x[i] = point(fr*points0_[i].x(), fr*points0_[i].y(), zb + fz*(points0_[i].z() - z0_));
+    }
+    mesh_.movePoints(x);
+}
+
+
+void meshDarcyCoupling::mapSolid(const dem::Particles& particles, scalarField& Vvoid)
+{
+    map_.solidVolume(particles, Vs_);
+    Vvoid = mesh_.V().field() - Vs_;
+}
+
+
+void meshDarcyCoupling::setPorosity(const scalarField& Vvoid)
+{
+    volScalarField& n = fluid_.porosity();
+    n.primitiveFieldRef() = max(min(Vvoid/mesh_.V().field(), scalar(1)), minPorosity_);
+    n.correctBoundaryConditions();
+}
+
+
+meshDarcyCoupling::fluidStiffness meshDarcyCoupling::stiffness(const dem::World& world) const
+{
+    fluidStiffness s;
+    s.dampingRatio = contactDampingRatio(world);
+    const scalar crit = world.criticalTimeStep();
+    s.contactOmega = std::isfinite(crit) && crit > 0 ? 1/crit : 0;
+
+    const dem::Particles& P = world.particles;
+    if (P.empty()) return s;
+    const scalar Kf = fluid_.fluidBulkModulus();
+    const scalarField& V = mesh_.V().field();
+    const scalarField& n = fluid_.porosity().primitiveField();
+
+    // Cell mode: neighbouring cells' solid moving against each other.
+    const scalar rhoS = *std::max_element(P.density.begin(), P.density.end());
+    const cellList& cf = mesh_.cells();
+    const scalarField& magSf = mesh_.magSf().primitiveField();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    forAll(V, celli)
+    {
+        scalar aMax = 0;
+        for (const label f : cf[celli])
+        {
+            if (mesh_.isInternalFace(f)) aMax = max(aMax, magSf[f]);
+            else
+            {
+                const label patchi = pbm.whichPatch(f);
+                aMax = max(aMax, mesh_.magSf().boundaryField()[patchi][f - pbm[patchi].start()]);
+            }
+        }
+        const scalar h = V[celli]/aMax;
+        s.cellOmega = max(s.cellOmega, 2*std::sqrt(Kf/(n[celli]*rhoS))/h);
+    }
+
+    // One ball displaced by +-delta along x, y, z: the solid it moves across
+    // faces raises p by Kf dVs/(n V) and the pressure pushes it back.
+    particleMeshMap probe(mesh_, mapDict_);
+    volScalarField dp("meshDarcyProbe", fluid_.p());
+    dem::Particles one;
+    one.add(P.x[0], P.radius[0], P.density[0]);
+    const std::size_t nProbe = std::min<std::size_t>(P.size(), 32);
+    const std::size_t stride = P.size()/nProbe;
+    scalarField VsPlus, VsMinus;
+    std::vector<dem::Vec3> F;
+    for (std::size_t k = 0; k < nProbe; ++k)
+    {
+        const std::size_t i = k*stride;
+        one.x[0] = P.x[i];
+        one.setRadius(0, P.radius[i]);
+        const scalar delta = 0.2*P.radius[i];
+        scalar kMax = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            dem::Vec3 e = dem::Vec3::Zero();
+            e[d] = 1;
+            one.x[0] = P.x[i] + delta*e;
+            probe.solidVolume(one, VsPlus);
+            one.x[0] = P.x[i] - delta*e;
+            probe.solidVolume(one, VsMinus);
+            one.x[0] = P.x[i];
+            // per unit displacement
+            dp.primitiveFieldRef() = Kf*(VsPlus - VsMinus)/(2*delta*n*V);
+            dp.correctBoundaryConditions();
+            probe.fluidForces(dp, fluid_.porosity(), one, F);
+            kMax = max(kMax, -F[0][d]);
+        }
+        s.particleStiffness = max(s.particleStiffness, kMax);
+        s.particleOmega = max(s.particleOmega, std::sqrt(kMax/P.mass[i]));
+        ++s.sampled;
+    }
+    return s;
+}
+
+
+void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
+{
+    const scalar dt = world.timeStep();
+    const scalar T = s.couplingStepLimit();
+    const scalar dtMax = s.timeStepLimit();
+    Info<< "meshDarcy: fluid stiffness k_f " << s.particleStiffness << " N/m per ball ("
+        << s.sampled << " balls probed: omega " << s.particleOmega << " 1/s; cell mode "
+        << s.cellOmega << " 1/s; contacts " << s.contactOmega << " 1/s, damping ratio "
+        << s.dampingRatio << ")" << nl
+        << "meshDarcy: stable coupling step " << T << " s, DEM step limit with the fluid "
+        << dtMax << " s (DEM step " << dt << " s, couplingInterval " << couplingInterval_
+        << ")" << nl;
+
+    if (dt > dtMax)
+    {
+        if (forceInterval_)
+        {
+            WarningInFunction
+                << "DEM step " << dt << " s (system/controlDict deltaT) exceeds the limit "
+                << dtMax << " s of the contacts plus the fluid spring; kept because of "
+                << "forceCouplingInterval yes" << endl;
+        }
+        else
+        {
+            Info<< "meshDarcy: the stiff fluid limits the DEM step: deltaT " << dt
+                << " s -> " << dtMax << " s (system/controlDict deltaT; keep it with"
+                << " forceCouplingInterval yes in constant/couplingProperties)" << nl;
+            world.setTimeStep(dtMax, true);
+            runTime_.setDeltaT(dtMax, false);
+        }
+    }
+    const scalar dtNow = world.timeStep();
+    if (couplingInterval_*dtNow > T)
+    {
+        const label M = max(label(1), label(std::floor(T/dtNow)));
+        if (forceInterval_)
+        {
+            WarningInFunction
+                << "couplingInterval " << couplingInterval_ << " x DEM step " << dtNow
+                << " s exceeds the stable coupling step " << T << " s (constant/"
+                << "couplingProperties meshDarcyCoeffs couplingInterval); kept because of"
+                << " forceCouplingInterval yes" << endl;
+        }
+        else if (M < couplingInterval_)
+        {
+            Info<< "meshDarcy: couplingInterval " << couplingInterval_ << " -> " << M
+                << " DEM steps (stable coupling step " << T << " s; keep it with"
+                << " forceCouplingInterval yes in constant/couplingProperties)" << nl;
+            couplingInterval_ = M;
+        }
+    }
+    Info<< "meshDarcy: fluid step " << couplingInterval_*world.timeStep() << " s = "
+        << couplingInterval_ << " DEM steps" << nl;
+}
+
+
+void meshDarcyCoupling::startShearing(lab::TriaxialCell& cell, double)
+{
+    cell_ = &cell;
+    dem::World& world = cell.world();
+    moveMesh(cell);
+    mapSolid(world.particles, Vvoid_);
+    setPorosity(Vvoid_);
+
+    volScalarField& p = fluid_.p();
+    p.primitiveFieldRef() = 0;
+    p.correctBoundaryConditions();
+    fluid_.epsilonDot().primitiveFieldRef() = 0;
+    fluid_.epsilonDot().correctBoundaryConditions();
+    computeWallLoads();
+    computeParticleForces(world.particles);
+
+    Info<< "meshDarcy: shearing starts with p = 0 on the consolidated state: mesh radius "
+        << cell.radius() << " m, z " << cell.bottomZ() << " to " << cell.topZ()
+        << " m, mesh volume " << gSum(mesh_.V().field()) << " m3 (cell "
+        << cell.volume() << " m3), void volume " << gSum(Vvoid_) << " m3, porosity "
+        << gSum(Vvoid_)/gSum(mesh_.V().field()) << nl;
+
+    applyLimits(world, stiffness(world));
+    lastUpdate_ = world.time();
+    active_ = true;
+}
+
+
+namespace
+{
+// The cylinder's stress servo with the water in its gain. StressServo takes
+// the wall's contacts as the only springs: dsigma/dx = contacts k/A. The
+// closed water adds Kf A/Vvoid (the void volume the wall sweeps), which with
+// the real Kf = 2.1e9 Pa is several times the contacts' and makes the servo
+// overshoot; its rate is scaled by k_contacts/(k_contacts + k_water).
+class waterStiffenedServo : public dem::WallController
+{
+    std::shared_ptr<lab::StressServo> servo_;
+    const lab::TriaxialCell& cell_;
+    const meshDarcyCoupling& water_;
+
+public:
+    waterStiffenedServo
+    (
+        std::shared_ptr<lab::StressServo> servo,
+        const lab::TriaxialCell& cell,
+        const meshDarcyCoupling& water
+    )
+    :
+        servo_(std::move(servo)), cell_(cell), water_(water)
+    {}
+
+    void update(dem::Wall& wall, double time, double dt) override
+    {
+        servo_->update(wall, time, dt);
+        const double A = constant::mathematical::twoPi*cell_.radius()*cell_.height();
+        const double kContacts =
+            double(std::max<std::size_t>(wall.contacts, 1))*servo_->contactStiffness(wall, dt)/A;
+        const double kWater = water_.fluid().fluidBulkModulus()*A/max(water_.voidVolume(), VSMALL);
+        wall.setRate(wall.rate()*kContacts/(kContacts + kWater));
+    }
+};
+}
+
+
+std::shared_ptr<dem::WallController> meshDarcyCoupling::radialController
+(
+    lab::TriaxialCell& cell,
+    double confiningStress
+)
+{
+    // cell.radialStress() holds the fluid's push on the cylinder: TOTAL stress
+    auto servo = std::dynamic_pointer_cast<lab::StressServo>(radialStressServo(cell, confiningStress));
+    if (!servo) return radialStressServo(cell, confiningStress);
+    return std::make_shared<waterStiffenedServo>(servo, cell, *this);
+}
+
+
+double meshDarcyCoupling::porePressure(const lab::TriaxialCell&) const
+{
+    if (!active_) return 0;
+    const scalarField& V = mesh_.V().field();
+    return gSum(V*fluid_.p().primitiveField())/gSum(V);
+}
+
+
+void meshDarcyCoupling::update(dem::World& world)
+{
+    const scalar dtf = world.time() - lastUpdate_;
+    moveMesh(*cell_);
+    scalarField Vvoid;
+    mapSolid(world.particles, Vvoid);
+    const scalarField& V = mesh_.V().field();
+    volScalarField& epsDot = fluid_.epsilonDot();
+    // Mass of water in a cell ~ Vvoid (1 + p/Kf): with the factor
+    // (1 + p_old/Kf) on the void change, the implicit storage step conserves
+    // sum Vvoid (1 + p/Kf) exactly (impermeable walls), not only to first
+    // order; without it sum p_old dVvoid pumps p up in a deforming specimen.
+    const scalar Kf = fluid_.fluidBulkModulus();
+    epsDot.primitiveFieldRef() = (Vvoid - Vvoid_)*(1 + fluid_.p().primitiveField()/Kf)/(dtf*V);
+    epsDot.correctBoundaryConditions();
+    setPorosity(Vvoid);
+    fluid_.solve(dtf);
+    Vvoid_ = Vvoid;
+    lastUpdate_ = world.time();
+    ++fluidSteps_;
+    computeWallLoads();
+    computeParticleForces(world.particles);
+}
+
+
+void meshDarcyCoupling::computeParticleForces(const dem::Particles& particles)
+{
+    map_.fluidForces(fluid_.p(), fluid_.porosity(), particles, forces_);
+    forceIds_ = particles.id;
+}
+
+
+void meshDarcyCoupling::computeWallLoads()
+{
+    const volScalarField& p = fluid_.p();
+    const label patches[3] = {bottomPatch_, topPatch_, cylinderPatch_};
+    const dem::Wall* walls[3] = {&cell_->bottom(), &cell_->top(), &cell_->cylinder()};
+    for (int w = 0; w < 3; ++w)
+    {
+        const label patchi = patches[w];
+        loads_[w].force = toVec3(particleMeshMap::patchForce(p, patchi));
+        // Compressive normal component: along the wall's normal into the specimen
+        const vectorField& Sf = mesh_.Sf().boundaryField()[patchi];
+        const vectorField& Cf = mesh_.Cf().boundaryField()[patchi];
+        const scalarField& pf = p.boundaryField()[patchi];
+        double normal = 0;
+        forAll(Sf, f)
+        {
+            const dem::Vec3 nIn = walls[w]->closestPoint(toVec3(Cf[f])).normal;
+            normal -= pf[f]*toVec3(Sf[f]).dot(nIn);
+        }
+        // The patch is a polygon (plates) or prism (cylinder) of the
+        // cell's volume: scale its load to the wall's true area, so that a
+        // uniform p adds exactly p to each wall stress.
+        const scalar R = cell_->radius(), H = cell_->height();
+        const scalar area = w < 2 ? constant::mathematical::pi*R*R : constant::mathematical::twoPi*R*H;
+        const scalar patchArea = gSum(mesh_.magSf().boundaryField()[patchi]);
+        loads_[w].force *= area/patchArea;
+        loads_[w].normal = normal*area/patchArea;
+    }
+}
+
+
+void meshDarcyCoupling::addForces(dem::World& world)
+{
+    if (!active_) return;
+    // A fluid step once couplingInterval DEM steps have passed (positions at
+    // world.time() now, before this step's integration).
+    if (world.time() - lastUpdate_ > (couplingInterval_ - 0.5)*world.timeStep())
+    {
+        update(world);
+    }
+    // The forces of the last fluid step, held until the next one (the
+    // particles may have been reordered since: match them by id).
+    dem::Particles& P = world.particles;
+    if (P.id != forceIds_)
+    {
+        std::unordered_map<dem::ParticleId, std::size_t> index;
+        for (std::size_t k = 0; k < forceIds_.size(); ++k) index[forceIds_[k]] = k;
+        std::vector<dem::Vec3> F(P.size(), dem::Vec3::Zero());
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            const auto it = index.find(P.id[i]);
+            if (it != index.end()) F[i] = forces_[it->second];
+        }
+        forces_.swap(F);
+        forceIds_ = P.id;
+    }
+    for (std::size_t i = 0; i < P.size(); ++i) P.force[i] += forces_[i];
+    dem::Wall* walls[3] = {&cell_->bottom(), &cell_->top(), &cell_->cylinder()};
+    for (int w = 0; w < 3; ++w)
+    {
+        walls[w]->force += loads_[w].force;
+        walls[w]->normalForce += loads_[w].normal;
+    }
+}
+
+
+void meshDarcyCoupling::writeFields(const dem::Particles& particles) const
+{
+    if (!active_) return;
+    fluid_.p().write();
+    fluid_.porosity().write();
+    fluid_.epsilonDot().write();
+
+    // Solid velocity: each ball's volume and velocity to the cell of its centre
+    volVectorField Us
+    (
+        IOobject("Us", runTime_.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+        mesh_,
+        dimensionedVector(dimVelocity, Zero)
+    );
+    scalarField Vp(mesh_.nCells(), 0);
+    vectorField& U = Us.primitiveFieldRef();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const label celli = mesh_.findCell(toVector(particles.x[i]));
+        if (celli < 0) continue;
+        const scalar v = 4.0/3.0*constant::mathematical::pi*std::pow(particles.radius[i], 3);
+        U[celli] += v*toVector(particles.v[i]);
+        Vp[celli] += v;
+    }
+    forAll(U, celli)
+    {
+        if (Vp[celli] > 0) U[celli] /= Vp[celli];
+    }
+    Us.correctBoundaryConditions();
+    Us.write();
+
+    // The stretched mesh, so that paraFoam shows the fields where they are
+    pointIOField x
+    (
+        IOobject("points", runTime_.timeName(), polyMesh::meshSubDir, mesh_,
+                 IOobject::NO_READ, IOobject::NO_WRITE, false),
+        mesh_.points()
+    );
+    x.write();
+}
+
+
+bool meshDarcyCoupling::particlePressure(const dem::Particles& particles, std::vector<double>& pp) const
+{
+    if (!active_) return false;
+    map_.particlePressure(fluid_.p(), particles, pp);
+    return true;
+}
+
+
+} // End namespace poroDem
+} // End namespace Foam

@@ -1,0 +1,210 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::poroDem::meshDarcyCoupling
+
+Description
+    couplingModel meshDarcy of a triaxial test: the excess pore pressure p
+    solved on a background mesh (darcyPressure) and coupled to the particles
+    and walls (particleMeshMap), behind lab::PorePressureCoupling.
+
+    - Consolidation: inactive (no fluid forces, u = 0): drained.
+    - startShearing: the mesh is stretched onto the walls, the solid volume
+      mapped, p = 0 on the consolidated configuration; the coupling switches
+      on. The fluid's stiffness and the stability limits follow from it.
+    - Every DEM step (addForces): the forces of the last fluid step (held
+      between fluid steps, matched to the particles by id):
+      -V_p grad(p)/(1 - n) (or buoyancy) on the particles and, on each wall,
+      the patch force sum p_f Sf in wall.force and its compressive normal
+      component in wall.normalForce (scaled from the patch's area to the
+      wall's), so the wall stresses are TOTAL; the cylinder's servo
+      (radialStressServo) holds the total radial stress, its gain including
+      the water's stiffness Kf A/Vvoid besides the contacts'.
+    - Every couplingInterval DEM steps (the fluid step deltaT_f): the mesh
+      follows the walls (affine stretch of the blockMesh points: x, y by
+      R/R0, z from [z0, z1] onto [bottom, top], fvMesh::movePoints), the
+      solid volume Vs is mapped, porosity n = 1 - Vs/V (clamped to
+      [minPorosity, 1] for the storage term) and
+          epsilonDot = (Vvoid_new - Vvoid_old)(1 + p_old/Kf)/(deltaT_f V_new),
+      Vvoid = V - Vs: the void volume lost by the skeleton is the source of
+      the storage equation, and the factor (1 + p_old/Kf) makes the step
+      conserve the water's mass sum Vvoid (1 + p/Kf) exactly, so that in a
+      closed specimen the void-weighted mean p = Kf (Vvoid_0/Vvoid - 1);
+      then darcyPressure::solve(deltaT_f).
+    - porePressure(): the volume-weighted mean p over the cells (the mesh is
+      the specimen).
+
+    Stability of the explicit exchange (doc/meshDarcy.md): the water acts as
+    an extra spring on the solid, of angular frequency omega_f (the larger of
+    the measured one-ball stiffness sqrt(k_f/m) and the cell mode
+    2 sqrt(Kf/(n rho_s))/h). Held over a fluid step T it adds a negative
+    damping ~ k_f T/4 m; the stable fluid step is taken as
+        T_max = min(1/omega_f, 2 zeta omega_c/omega_f^2)
+    (zeta, omega_c: contact damping ratio and frequency), and the DEM step
+    as 0.5/sqrt(omega_c^2 + omega_f^2). Both are printed at start-up and
+    checked at startShearing: couplingInterval is reduced and the DEM step
+    lowered automatically unless `forceCouplingInterval yes;`. The limit is
+    conservative: for the undrained tutorial (Kf 2.1e6 Pa) it allows 11 DEM
+    steps; runs with k = 1e-9 m/s (no Darcy damping) grow noisier from ~100
+    and diverge at 300.
+
+    The mesh is stretched so that its volume equals the cell's (the faceted
+    cylinder patch is inscribed in its circle: the stretch uses the radius
+    of equal area), so the mesh's void volume is the specimen's.
+
+    constant/couplingProperties:
+    \verbatim
+    couplingModel meshDarcy;
+    meshDarcyCoeffs
+    {
+        couplingInterval        10;         // DEM steps per fluid step
+        forceCouplingInterval   no;         // optional: keep it (and deltaT) even if unstable
+        minPorosity             0.01;       // optional: clamp of n in the storage term
+        mapping                 subParticle;// particleMeshMap entries
+        particleForce           darcy;
+    }
+    \endverbatim
+    The mesh needs patches bottom, top and cylinder (the walls of the
+    triaxialCell); fields in 0/ (p), constant/transportProperties.
+
+SourceFiles
+    meshDarcyCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef poroDem_meshDarcyCoupling_H
+#define poroDem_meshDarcyCoupling_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "dictionary.H"
+
+#include "darcyPressure.H"
+#include "particleMeshMap.H"
+
+#include "laboratory/Coupling.hpp"
+#include "laboratory/TriaxialCell.hpp"
+
+#include <vector>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+class meshDarcyCoupling
+:
+    public lab::PorePressureCoupling
+{
+public:
+
+    //- The water as a spring on the solid (see Description)
+    struct fluidStiffness
+    {
+        scalar particleStiffness = 0;   //!< largest measured k_f of a ball [N/m]
+        scalar particleOmega = 0;       //!< its sqrt(k_f/m) [1/s]
+        label sampled = 0;              //!< balls measured
+        scalar cellOmega = 0;           //!< 2 sqrt(Kf/(n rho_s))/h, largest over cells [1/s]
+        scalar contactOmega = 0;        //!< 1/World::criticalTimeStep() [1/s]
+        scalar dampingRatio = 0;        //!< of the particle contacts
+        scalar omega() const { return max(particleOmega, cellOmega); }
+        //- Stable fluid step T_max [s] and DEM step [s]
+        scalar couplingStepLimit() const;
+        scalar timeStepLimit() const;
+    };
+
+private:
+
+    Time& runTime_;
+    fvMesh& mesh_;
+    dictionary mapDict_;        //!< meshDarcyCoeffs without our own entries
+    darcyPressure fluid_;
+    particleMeshMap map_;
+
+    label couplingInterval_;
+    bool forceInterval_;
+    scalar minPorosity_;
+
+    //- The blockMesh geometry the stretch starts from
+    pointField points0_;
+    scalar radius0_, z0_, z1_;
+    label bottomPatch_, topPatch_, cylinderPatch_;
+
+    const lab::TriaxialCell* cell_ = nullptr;
+    bool active_ = false;
+    scalar lastUpdate_ = 0;     //!< world time of the last fluid step
+    label fluidSteps_ = 0;
+
+    scalarField Vs_;            //!< solid volume per cell [m3]
+    scalarField Vvoid_;         //!< void volume per cell at the last update [m3]
+
+    //- Wall loads of the current p: force and compressive normal force
+    struct wallLoad { dem::Vec3 force = dem::Vec3::Zero(); double normal = 0; };
+    wallLoad loads_[3];
+
+    //- Fluid force on each particle at the last fluid step, and their ids
+    std::vector<dem::Vec3> forces_;
+    std::vector<dem::ParticleId> forceIds_;
+
+    //- Stretch the mesh onto the cell's walls
+    void moveMesh(const lab::TriaxialCell& cell);
+    //- Vs_ and the void volume per cell for the current particles
+    void mapSolid(const dem::Particles& particles, scalarField& Vvoid);
+    //- Clamped porosity from a void volume field
+    void setPorosity(const scalarField& Vvoid);
+    //- One fluid step over deltaT_f
+    void update(dem::World& world);
+    //- loads_ and forces_ from the current p
+    void computeWallLoads();
+    void computeParticleForces(const dem::Particles& particles);
+    //- Apply the stability limits (startShearing)
+    void applyLimits(dem::World& world, const fluidStiffness& s);
+
+public:
+
+    meshDarcyCoupling
+    (
+        Time& runTime,
+        fvMesh& mesh,
+        const dictionary& coeffs,
+        const dem::World& world,
+        const lab::TriaxialCell& cell
+    );
+
+    const char* type() const override { return "meshDarcy"; }
+
+    void startShearing(lab::TriaxialCell& cell, double confiningStress) override;
+    std::shared_ptr<dem::WallController> radialController
+    (
+        lab::TriaxialCell& cell,
+        double confiningStress
+    ) override;
+    double porePressure(const lab::TriaxialCell& cell) const override;
+    void addForces(dem::World& world) override;
+    bool wallStressesAreTotal() const override { return true; }
+
+    //- The water's stiffness on the current configuration (mesh, porosity)
+    fluidStiffness stiffness(const dem::World& world) const;
+
+    bool active() const { return active_; }
+    label couplingInterval() const { return couplingInterval_; }
+    label fluidSteps() const { return fluidSteps_; }
+    const darcyPressure& fluid() const { return fluid_; }
+    const particleMeshMap& map() const { return map_; }
+
+    //- Void volume of the mesh now [m3] (sum of V - Vs at the last update)
+    scalar voidVolume() const { return gSum(Vvoid_); }
+
+    //- At write times, when active: p, porosity, epsilonDot, the solid
+    //  velocity Us (solid-volume weighted mean of the balls' velocities,
+    //  zero in empty cells) and the moved mesh points
+    void writeFields(const dem::Particles& particles) const;
+
+    //- Pore pressure at each particle; false (pp untouched) when inactive
+    bool particlePressure(const dem::Particles& particles, std::vector<double>& pp) const;
+};
+
+
+} // End namespace poroDem
+} // End namespace Foam
+
+#endif
