@@ -2,11 +2,15 @@
 #include "demDictionaries.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
+#include "IFstream.H"
 #include "mathematicalConstants.H"
 
 #include "dem/Error.hpp"
 #include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
+
+#include <fstream>
+#include <sstream>
 
 namespace Foam
 {
@@ -70,9 +74,9 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     }
     const dictionary& c = dict.subDict("measurementSphereCoeffs");
     const wordList keys{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio"};
-    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, wallElements, intersectingBalls
+    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, waterStrain, wallElements, intersectingBalls
     checkEntries(c, wordList{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio",
-                             "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance"});
+                             "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance", "waterStrain"});
     wordList missing;
     for (const word& k : keys)
     {
@@ -91,6 +95,11 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     p.gravity = c.get<scalar>("gravity");
     p.radiusRatio = c.get<scalar>("radiusRatio");
     p.intersectingBalls = c.getOrDefault<bool>("intersectingBalls", p.intersectingBalls);
+    if (c.found("waterStrain"))
+    {
+        const word w = c.get<word>("waterStrain");
+        p.waterStrain = guarded(c, [&] { return porePressure::parseWaterStrain(w); });
+    }
     if (c.found("volumeBalance"))
     {
         const word w = c.get<word>("volumeBalance");
@@ -169,7 +178,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
         if (type == "isotropicConsolidation")
         {
             checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate"});
+                "servoAlpha", "maxWallRate", "drained"});
             lab::ConsolidationSpec c;
             c.stress = s.get<scalar>("stress");
             c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
@@ -177,7 +186,9 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             c.maxTime = s.getOrDefault<scalar>("maxTime", c.maxTime);
             c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
             c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
-            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c); }));
+            // drained no: undrained isotropic loading, the coupling's fluid on (meshDarcy)
+            c.drained = s.getOrDefault<bool>("drained", c.drained);
+            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c, &coupling); }));
         }
         else
         {
@@ -197,19 +208,126 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
 }
 
 
-triaxialOutput::triaxialOutput(const Time& runTime)
+void writeStageProgress(const fileName& uniformDir, const stageProgress& p)
+{
+    const fileName path = uniformDir/"poroDemStages";
+    {
+        OFstream os(path + ".tmp");
+        os.precision(17);
+        os  << "// poroDEM loading stages: where a run is (restart state, written with"
+            << " demParticles.dat, demWalls.dat, demContacts.dat)" << nl;
+        os.writeEntry("stage", p.stage);
+        os.writeEntry("started", p.started);
+        os.writeEntry("done", p.done);
+        os.writeEntry("nextOutput", p.nextOutput);
+        os.writeEntry("voidRatioPacked", p.voidRatioPacked);
+        os.writeEntry("voidRatioInitial", p.voidRatioInitial);
+        os.writeEntry("wallClockConsolidation", p.wallClockConsolidation);
+        os.writeEntry("wallClockShear", p.wallClockShear);
+        os.beginBlock("stageState");
+        for (const auto& [key, value] : p.stageState) os.writeEntry(word(key), value);
+        os.endBlock();
+        if (!os.good())
+        {
+            FatalErrorInFunction << "Cannot write " << path << exit(FatalError);
+        }
+    }
+    Foam::mv(path + ".tmp", path);
+}
+
+
+bool readStageProgress(const fileName& uniformDir, stageProgress& p)
+{
+    const fileName path = uniformDir/"poroDemStages";
+    if (!isFile(path)) return false;
+    IFstream is(path);
+    const dictionary d(is);
+    p.stage = d.get<label>("stage");
+    p.started = d.get<bool>("started");
+    p.done = d.get<bool>("done");
+    p.nextOutput = d.get<scalar>("nextOutput");
+    p.voidRatioPacked = d.get<scalar>("voidRatioPacked");
+    p.voidRatioInitial = d.get<scalar>("voidRatioInitial");
+    p.wallClockConsolidation = d.get<scalar>("wallClockConsolidation");
+    p.wallClockShear = d.get<scalar>("wallClockShear");
+    p.stageState.clear();
+    for (const entry& e : d.subDict("stageState")) p.stageState[e.keyword()] = e.get<scalar>();
+    return true;
+}
+
+
+triaxialOutput::triaxialOutput(const Time& runTime, scalar restartTime)
 :
     runTime_(runTime),
     dir_(runTime.path()/"postProcessing"/"triaxial")
 {
     mkDir(dir_/"0");
-    table_.reset(new OFstream(dir_/"0"/"triaxial.dat"));
+    const fileName path = dir_/"0"/"triaxial.dat";
+
+    // A continued run: the rows written before the restart time (those
+    // after it, from a run that went further, are dropped as OpenFOAM
+    // truncates a time series).
+    std::vector<std::string> kept;
+    if (restartTime >= 0 && isFile(path))
+    {
+        std::ifstream in(path);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            if (line.empty() || line[0] == '#') continue;
+            std::istringstream row(line);
+            lab::TriaxialState s;
+            if (!(row >> s.time >> s.axialStrain >> s.volumetricStrain >> s.voidRatio >> s.sigma1
+                      >> s.sigma3 >> s.sigma1Eff >> s.sigma3Eff >> s.porePressure >> s.sEff >> s.t
+                      >> s.pEff >> s.q >> s.coordination))
+            {
+                FatalErrorInFunction << "Cannot read row '" << line.c_str() << "' of " << path
+                    << exit(FatalError);
+            }
+            if (s.time >= restartTime - 0.5*runTime.deltaTValue()) break;
+            kept.push_back(line);
+            history_.push_back(s);
+        }
+        Info<< "Continuing " << path << " after its " << label(kept.size()) << " rows before t = "
+            << restartTime << " s" << nl;
+    }
+
+    table_.reset(new OFstream(path));
     *table_
         << "# time axialStrain volumetricStrain voidRatio sigma1 sigma3 sigma1Eff"
         << " sigma3Eff porePressure sEff t pEff q coordination" << nl
         << "# stresses [Pa] compression positive; strains from the start of shearing,"
         << " compression positive; MIT s'=(s1'+s3')/2, t=(s1'-s3')/2;"
-        << " Cambridge p'=(s1'+2s3')/3, q=s1'-s3'" << endl;
+        << " Cambridge p'=(s1'+2s3')/3, q=s1'-s3'" << nl;
+    for (const std::string& line : kept) *table_ << line.c_str() << nl;
+    table_->flush();
+}
+
+
+void triaxialOutput::writeConsolidation
+(
+    label stage,
+    const lab::ConsolidationStage& c,
+    const lab::TriaxialCell& cell
+)
+{
+    if (!consolidation_)
+    {
+        consolidation_.reset(new OFstream(dir_/"0"/"consolidation.dat"));
+        *consolidation_
+            << "# stage time volume solidVolume voidRatio porosity sigmaBottom sigmaTop"
+            << " sigmaRadial porePressure drained" << nl
+            << "# the state at the end of each isotropicConsolidation stage; stresses [Pa]"
+            << " compression positive, TOTAL when the coupling loads the walls;"
+            << " porePressure the coupling's mean excess pressure (0 when drained)" << endl;
+    }
+    const scalar V = cell.volume(), Vs = lab::solidVolume(cell.world());
+    OFstream& os = *consolidation_;
+    os.precision(12);
+    os  << stage << ' ' << cell.world().time() << ' ' << V << ' ' << Vs << ' '
+        << V/Vs - 1 << ' ' << 1 - Vs/V << ' ' << c.bottomStress() << ' '
+        << c.topStress() << ' ' << cell.radialStress() << ' ' << c.porePressure()
+        << ' ' << label(c.drained()) << endl;
 }
 
 

@@ -24,6 +24,7 @@ public:
     const char* type() const override { return "none"; }
 
     void startShearing(TriaxialCell&, double) override {}
+    void resumeShearing(TriaxialCell&, double, const RestartState&) override {}
 
     std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override
     {
@@ -43,6 +44,11 @@ public:
     {
         confiningStress_ = confiningStress;
         started_ = true;
+    }
+    // No state besides the confining stress (the volume is the controller's).
+    void resumeShearing(TriaxialCell& cell, double confiningStress, const RestartState&) override
+    {
+        startShearing(cell, confiningStress);
     }
 
     std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override
@@ -64,6 +70,12 @@ private:
     double confiningStress_ = 0.0;
     bool started_ = false;
 };
+}
+
+void PorePressureCoupling::resumeShearing(TriaxialCell&, double, const RestartState&)
+{
+    dem::fail("couplingModel ", type(), " cannot continue a shearing stage from a restart (its state is not "
+              "written yet); restart from a time before shearing started");
 }
 
 std::shared_ptr<dem::WallController> PorePressureCoupling::radialStressServo(TriaxialCell& cell,

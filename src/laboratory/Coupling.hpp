@@ -14,6 +14,7 @@
 // do so through addForces and plug in without changes to the solver's loop.
 #pragma once
 
+#include "laboratory/RestartState.hpp"
 #include "laboratory/TriaxialCell.hpp"
 #include "porePressure/MeasurementSpheres.hpp"
 
@@ -38,6 +39,14 @@ public:
     // The default (drained, constantVolume, measurementSphere) cannot.
     virtual bool couplesIsotropicLoading() const { return false; }
     virtual void startUndrainedLoading(TriaxialCell& cell);
+
+    // Restart mid-shear: the coupling's own state, and resumeShearing(),
+    // which replaces startShearing() when a run continues from a state that
+    // saveState() wrote (the wall controller's state is restored separately).
+    // A coupling with a fluid state of its own must override both; the
+    // default resumeShearing() refuses with a dem::Error.
+    virtual void saveState(RestartState&) const {}
+    virtual void resumeShearing(TriaxialCell& cell, double confiningStress, const RestartState& state);
 
     // The controller of the cylinder's radius during shearing.
     virtual std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) = 0;

@@ -20,6 +20,8 @@ void MeasurementSphereCoupling::startShearing(TriaxialCell& cell, double)
     active_ = true;
     cell_ = &cell;
     lastVolume_ = cell.volume();
+    solidVolume_ = 0.0;
+    for (double r : cell.world().particles.radius) solidVolume_ += 4.0/3.0*3.14159265358979323846*r*r*r;
 }
 
 std::shared_ptr<dem::WallController> MeasurementSphereCoupling::radialController(TriaxialCell& cell,
@@ -43,6 +45,7 @@ void MeasurementSphereCoupling::addForces(dem::World& world)
         const double V = cell_->volume();
         spheres_.setMeanStrainIncrement(std::log(lastVolume_/V));
         lastVolume_ = V;
+        spheres_.setPorosity(std::max(1e-3, 1.0 - solidVolume_/V));
     }
     spheres_.addForces(world);
 }

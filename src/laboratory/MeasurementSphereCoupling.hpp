@@ -15,7 +15,8 @@
 //    the confining stress (as for the drained coupling: integral action and
 //    contact mass of the heaviest ball).
 //  - volumeBalance specimen: each step the cell's volumetric strain
-//    increment ln(V_old/V) is handed to the spheres (MeasurementSpheres.hpp).
+//    increment ln(V_old/V) is handed to the spheres (MeasurementSpheres.hpp);
+//    every step the specimen's porosity 1 - V_balls/V (waterStrain pores).
 //  - porePressure(): the sphere-volume-weighted mean P of all spheres
 //    (MeasurementSpheres::meanPressure(); with equal balls the plain mean).
 #pragma once
@@ -59,5 +60,6 @@ private:
     bool active_ = false;
     const TriaxialCell* cell_ = nullptr;  // for volumeBalance specimen
     double lastVolume_ = 0.0;
+    double solidVolume_ = 0.0;  // of the balls, for the specimen's porosity (waterStrain pores)
 };
 }

@@ -50,6 +50,10 @@ class TriaxialMeasurement
 public:
     // Reference state (H0, V0) for the strains: the start of shearing.
     void setReference(const TriaxialCell& cell);
+    // Restart: the reference as saved.
+    void setReference(double h0, double v0) { h0_ = h0; v0_ = v0; }
+    double referenceHeight() const { return h0_; }
+    double referenceVolume() const { return v0_; }
 
     // The pore pressure u is supplied by the coupling (0 when dry/drained);
     // effective = total - u. Strains are 0 until setReference is called.

@@ -47,6 +47,13 @@ void StressServo::setIntegralSteps(double steps)
     if (steps == 0.0) baseRate_ = 0.0;
 }
 
+void StressServo::setState(const std::vector<double>& s)
+{
+    if (s.size() != 2) dem::fail("StressServo: a restart state has 2 values (base rate, error), got ", s.size());
+    baseRate_ = s[0];
+    lastError_ = s[1];
+}
+
 void StressServo::setContactMass(double mass)
 {
     if (!(mass >= 0.0) || !std::isfinite(mass)) dem::fail("StressServo: contact mass must be >= 0, got ", mass);
@@ -108,6 +115,13 @@ ConstantVolumeRadius::ConstantVolumeRadius(const TriaxialCell& cell)
     : cell_(cell), volume_(cell.volume())
 {
     if (!(volume_ > 0.0)) dem::fail("ConstantVolumeRadius: the cell volume must be positive, got ", volume_);
+}
+
+void ConstantVolumeRadius::setState(const std::vector<double>& s)
+{
+    if (s.size() != 1 || !(s[0] > 0.0))
+        dem::fail("ConstantVolumeRadius: a restart state is one positive volume, got ", s.size(), " values");
+    volume_ = s[0];
 }
 
 void ConstantVolumeRadius::update(dem::Wall& wall, double, double dt)

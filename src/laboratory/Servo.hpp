@@ -4,6 +4,7 @@
 #include "laboratory/TriaxialCell.hpp"
 
 #include <functional>
+#include <vector>
 
 namespace lab
 {
@@ -68,6 +69,9 @@ public:
     // at alpha = 0.8; the paper's specimens shear smoothly with 10 or more.
     void setIntegralSteps(double steps);
     double integralSteps() const { return integralSteps_; }
+    // Restart: {base rate of the integral action, last relative error}.
+    std::vector<double> state() const override { return {baseRate_, lastError_}; }
+    void setState(const std::vector<double>& s) override;
 
 private:
     std::function<double()> stress_, area_;
@@ -94,6 +98,9 @@ class ConstantVolumeRadius : public dem::WallController
 public:
     explicit ConstantVolumeRadius(const TriaxialCell& cell);
     void update(dem::Wall& wall, double time, double dt) override;
+    // Restart: {the volume held}.
+    std::vector<double> state() const override { return {volume_}; }
+    void setState(const std::vector<double>& s) override;
 
 private:
     const TriaxialCell& cell_;

@@ -68,6 +68,36 @@ void ConsolidationStage::start()
     done_ = false;
 }
 
+void ConsolidationStage::saveState(RestartState& s) const
+{
+    if (!bottomServo_) dem::fail("isotropicConsolidation: saveState() before start()");
+    s["startTime"] = startTime_;
+    s["steps"] = static_cast<double>(steps_);
+    s["maxError"] = maxError_;
+    s["unbalancedForceRatio"] = ufr_;
+    s["done"] = done_ ? 1.0 : 0.0;
+    saveController(s, "bottomServo", bottomServo_.get());
+    saveController(s, "topServo", topServo_.get());
+    saveController(s, "radialServo", radialServo_.get());
+}
+
+void ConsolidationStage::resume(const RestartState& s)
+{
+    // The coupling's fluid state of an undrained loading is not written yet.
+    if (!spec_.drained)
+        dem::fail("isotropicConsolidation with drained no cannot continue from a restart (the coupling's fluid "
+                  "state is not written yet); restart from a time before this stage");
+    start();
+    startTime_ = restartValue(s, "startTime");
+    steps_ = static_cast<std::size_t>(restartValue(s, "steps"));
+    maxError_ = restartValue(s, "maxError");
+    ufr_ = restartValue(s, "unbalancedForceRatio");
+    done_ = restartValue(s, "done") != 0.0;
+    restoreController(s, "bottomServo", *bottomServo_);
+    restoreController(s, "topServo", *topServo_);
+    restoreController(s, "radialServo", *radialServo_);
+}
+
 double ConsolidationStage::maxError() const
 {
     return std::max({std::abs(bottomServo_->error()), std::abs(topServo_->error()),
@@ -173,6 +203,36 @@ void ShearStage::start()
     h0_ = cell_.height();
     coupling_.startShearing(cell_, spec_.confiningStress);
     cell_.cylinder().setController(coupling_.radialController(cell_, spec_.confiningStress));
+    started_ = true;
+}
+
+void ShearStage::saveState(RestartState& s) const
+{
+    if (!started_) dem::fail("triaxialShear: saveState() before start()");
+    s["h0"] = h0_;
+    s["referenceHeight"] = measurement_.referenceHeight();
+    s["referenceVolume"] = measurement_.referenceVolume();
+    saveController(s, "cylinderController", cell_.cylinder().controller());
+    RestartState c;
+    coupling_.saveState(c);
+    for (const auto& [key, value] : c) s["coupling." + key] = value;
+}
+
+void ShearStage::resume(const RestartState& s)
+{
+    // As start(), with the references of the original start and the wall
+    // rates as restored.
+    cell_.bottom().setController(std::make_shared<dem::ConstantRate>(0.0));
+    cell_.top().setController(std::make_shared<dem::ConstantRate>(spec_.axialRate));
+    measurement_.setReference(restartValue(s, "referenceHeight"), restartValue(s, "referenceVolume"));
+    h0_ = restartValue(s, "h0");
+    RestartState c;
+    for (const auto& [key, value] : s)
+        if (key.rfind("coupling.", 0) == 0) c[key.substr(9)] = value;
+    coupling_.resumeShearing(cell_, spec_.confiningStress, c);
+    auto controller = coupling_.radialController(cell_, spec_.confiningStress);
+    restoreController(s, "cylinderController", *controller);
+    cell_.cylinder().setController(controller);
     started_ = true;
 }
 

@@ -52,6 +52,12 @@ public:
     virtual std::string status() const = 0;
     // Fraction done in [0, 1] (an estimate for consolidation), for ETAs.
     virtual double progress() const = 0;
+    // Restart: the state of a started stage (counters, references, its wall
+    // controllers), and resume(), which replaces start() when a run
+    // continues from such a state: the world (particles, walls, contacts)
+    // must have been restored first (dem/Restart.hpp).
+    virtual void saveState(RestartState& state) const = 0;
+    virtual void resume(const RestartState& state) = 0;
 };
 
 struct ConsolidationSpec
@@ -77,6 +83,8 @@ public:
     bool step() override;
     std::string status() const override;
     double progress() const override;
+    void saveState(RestartState& state) const override;
+    void resume(const RestartState& state) override;
 
     double voidRatio() const;  // e0 when finished
     bool drained() const { return spec_.drained; }
@@ -123,6 +131,8 @@ public:
     bool step() override;
     std::string status() const override;
     double progress() const override;
+    void saveState(RestartState& state) const override;
+    void resume(const RestartState& state) override;
 
     // The state now (strains from the start of this stage). For a coupling
     // whose walls feel the contacts only (constantVolume) the wall stresses

@@ -63,6 +63,35 @@ MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string&
     return SM::velocityFit;
 }
 
+const std::vector<std::string>& waterStrainNames()
+{
+    static const std::vector<std::string> names{"sphere", "pores"};
+    return names;
+}
+
+MeasurementSphereParameters::WaterStrain parseWaterStrain(const std::string& name)
+{
+    using WS = MeasurementSphereParameters::WaterStrain;
+    if (name == "sphere") return WS::sphere;
+    if (name == "pores") return WS::pores;
+    std::string valid;
+    for (const auto& n : waterStrainNames()) valid += " " + n;
+    dem::fail("measurement spheres: unknown waterStrain '", name, "'; valid:", valid);
+    return WS::sphere;
+}
+
+void MeasurementSpheres::setPorosity(double n)
+{
+    if (!(n > 0.0 && n <= 1.0)) dem::fail("measurement spheres: porosity must be in (0, 1], got ", n);
+    porosity_ = n;
+}
+
+double MeasurementSpheres::waterStiffness() const
+{
+    return p_.waterStrain == MeasurementSphereParameters::WaterStrain::pores ? p_.waterModulus/porosity_
+                                                                            : p_.waterModulus;
+}
+
 const std::vector<std::string>& volumeBalanceNames()
 {
     static const std::vector<std::string> names{"none", "specimen"};
@@ -291,7 +320,7 @@ void MeasurementSpheres::balanceVolume()
     for (std::size_t a = 0; a < dEpsV_.size(); ++a)
     {
         dEpsV_[a] += shift;
-        P_[a] += p_.waterModulus*shift;
+        P_[a] += waterStiffness()*shift;
     }
 }
 
@@ -330,7 +359,7 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, doub
         rank_.assign(n, 3);
         elements_.assign(n, 0);
         solidFractionStrain(particles);
-        for (std::size_t a = 0; a < n; ++a) P_[a] += p_.waterModulus*dEpsV_[a];
+        for (std::size_t a = 0; a < n; ++a) P_[a] += waterStiffness()*dEpsV_[a];
         return;
     }
     acc_.assign(n, StrainRateAccumulator());
@@ -353,7 +382,7 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, doub
         dEpsV_[a] = -f.volumetricRate()*dt;  // compression positive
         rank_[a] = f.rank;
         elements_[a] = f.elements;
-        P_[a] += p_.waterModulus*dEpsV_[a];
+        P_[a] += waterStiffness()*dEpsV_[a];
     }
 }
 

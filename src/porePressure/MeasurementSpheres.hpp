@@ -97,6 +97,15 @@ struct MeasurementSphereParameters
     //             differences that drive the Darcy exchange are kept.
     enum class VolumeBalance { none, specimen };
     VolumeBalance volumeBalance = VolumeBalance::none;
+    // Whose volumetric strain Ew multiplies in dP = Ew d_eps (eqs 5-6):
+    //   sphere  the sphere's (skeleton's) strain, as eq 6 is written;
+    //   pores   the water's: solids are rigid, so the pores lose the
+    //           sphere's volume change out of a volume n V, dP = Ew d_eps_v / n
+    //           (n: setPorosity, the specimen's, from the coupling). This is
+    //           the water's bulk modulus acting on the water, as in the mesh
+    //           coupling's storage term (n/Kf) dp/dt = -eps_v_dot.
+    enum class WaterStrain { sphere, pores };
+    WaterStrain waterStrain = WaterStrain::sphere;
     // Which balls belong to sphere A (eq 1 fit and eq 6 forces): true, those
     // that intersect it (|x_B - x_A| < R_A + r_B, the issue's "balls
     // intersecting the sphere"); false, those whose centre lies inside it
@@ -114,6 +123,9 @@ MeasurementSphereParameters::WallElements parseWallElements(const std::string& n
 // "velocityFit", "solidFraction"
 const std::vector<std::string>& strainMeasureNames();
 MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string& name);
+// "sphere", "pores"
+const std::vector<std::string>& waterStrainNames();
+MeasurementSphereParameters::WaterStrain parseWaterStrain(const std::string& name);
 // "none", "specimen"
 const std::vector<std::string>& volumeBalanceNames();
 MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name);
@@ -168,6 +180,10 @@ public:
     // VolumeBalance specimen: the volumetric strain increment (compression
     // positive) of the specimen for the next update(); used once.
     void setMeanStrainIncrement(double dEpsV) { meanTarget_ = dEpsV; hasMeanTarget_ = true; }
+    // WaterStrain pores: the porosity n in dP = Ew d_eps_v / n (default 1).
+    void setPorosity(double n);
+    // dP / d_eps_v: Ew, or Ew / n for WaterStrain pores.
+    double waterStiffness() const;
 
     // Mean P weighted by sphere volume (the specimen's pore pressure).
     double meanPressure() const;
@@ -204,6 +220,7 @@ private:
     MeasurementSphereParameters p_;
     std::vector<dem::ParticleId> ids_;
     std::vector<double> P_, R_, dEpsV_;
+    double porosity_ = 1.0;
     double meanTarget_ = 0.0;
     bool hasMeanTarget_ = false;
     void balanceVolume();

@@ -7,6 +7,9 @@
 //   volumeBalance   with random (non-affine) velocities the volume-weighted
 //                   mean strain increment equals the specimen's to 1e-12,
 //                   the pressure differences between spheres are unchanged
+//   waterStrain     pores: the same non-affine step gives n^-1 times the
+//                   pressure of `sphere` (n = 0.4), and a porosity outside
+//                   (0, 1] is refused
 //   names           unknown names are refused, listing the valid ones
 #include "porePressure/MeasurementSpheres.hpp"
 
@@ -132,6 +135,31 @@ TEST(StrainReadings, VolumeBalanceSetsTheMeanAndKeepsDifferences)
     EXPECT_NEAR(balanced.pressure()[5] - plain.pressure()[5], shift, 1e-9*std::abs(shift));
 }
 
+TEST(StrainReadings, PoreStrainDividesByPorosity)
+{
+    std::mt19937_64 gen(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    dem::Particles p;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) p.add(1.9*r*dem::Vec3(i, j, k), r, density);
+    for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = -0.5*p.x[i] + 0.01*dem::Vec3(u(gen), u(gen), u(gen));
+    Walls walls;
+    porePressure::MeasurementSphereParameters par;
+    par.drained = false;
+    porePressure::MeasurementSpheres sphere(par);
+    par.waterStrain = porePressure::MeasurementSphereParameters::WaterStrain::pores;
+    porePressure::MeasurementSpheres pores(par);
+    pores.setPorosity(0.4);
+    EXPECT_DOUBLE_EQ(pores.waterStiffness(), par.waterModulus/0.4);
+    sphere.update(p, walls, 1e-5);
+    pores.update(p, walls, 1e-5);
+    for (std::size_t a = 0; a < p.size(); ++a)
+        EXPECT_NEAR(pores.pressure()[a], sphere.pressure()[a]/0.4, 1e-12*std::abs(sphere.pressure()[a]/0.4)) << a;
+    EXPECT_THROW(pores.setPorosity(0.0), dem::Error);
+    EXPECT_THROW(pores.setPorosity(1.5), dem::Error);
+}
+
 TEST(StrainReadings, UnknownNamesListTheValidOnes)
 {
     try
@@ -145,6 +173,7 @@ TEST(StrainReadings, UnknownNamesListTheValidOnes)
     }
     EXPECT_THROW(porePressure::parseWallElements("frictional"), dem::Error);
     EXPECT_THROW(porePressure::parseVolumeBalance("global"), dem::Error);
+    EXPECT_THROW(porePressure::parseWaterStrain("skeleton"), dem::Error);
     EXPECT_EQ(porePressure::parseVolumeBalance("specimen"),
               porePressure::MeasurementSphereParameters::VolumeBalance::specimen);
 }
