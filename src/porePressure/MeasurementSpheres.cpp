@@ -29,6 +29,23 @@ void MeasurementSphereParameters::check() const
         dem::fail("measurement spheres: rankTolerance must be in (0, 1), got ", rankTolerance);
 }
 
+namespace
+{
+// The enum value at the position of `name` in `names` (same order as the
+// enum's values); dem::Error listing the valid names otherwise.
+template<class E>
+E parseChoice(const char* entry, const std::string& name, const std::vector<std::string>& names)
+{
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return static_cast<E>(i);
+    std::string valid;
+    for (const auto& n : names) valid += " " + n;
+    dem::fail("measurement spheres: unknown ", entry, " '", name, "'; valid:", valid);
+    return E{};
+}
+}
+
+// Name lists in the order of the enums' values (parseChoice relies on it).
 const std::vector<std::string>& wallElementNames()
 {
     static const std::vector<std::string> names{"wallVelocity", "none"};
@@ -37,13 +54,7 @@ const std::vector<std::string>& wallElementNames()
 
 MeasurementSphereParameters::WallElements parseWallElements(const std::string& name)
 {
-    using WE = MeasurementSphereParameters::WallElements;
-    if (name == "wallVelocity") return WE::wallVelocity;
-    if (name == "none") return WE::none;
-    std::string valid;
-    for (const auto& n : wallElementNames()) valid += " " + n;
-    dem::fail("measurement spheres: unknown wallElements '", name, "'; valid:", valid);
-    return WE::wallVelocity;
+    return parseChoice<MeasurementSphereParameters::WallElements>("wallElements", name, wallElementNames());
 }
 
 const std::vector<std::string>& strainMeasureNames()
@@ -54,13 +65,7 @@ const std::vector<std::string>& strainMeasureNames()
 
 MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string& name)
 {
-    using SM = MeasurementSphereParameters::StrainMeasure;
-    if (name == "velocityFit") return SM::velocityFit;
-    if (name == "solidFraction") return SM::solidFraction;
-    std::string valid;
-    for (const auto& n : strainMeasureNames()) valid += " " + n;
-    dem::fail("measurement spheres: unknown strainMeasure '", name, "'; valid:", valid);
-    return SM::velocityFit;
+    return parseChoice<MeasurementSphereParameters::StrainMeasure>("strainMeasure", name, strainMeasureNames());
 }
 
 const std::vector<std::string>& waterStrainNames()
@@ -71,13 +76,18 @@ const std::vector<std::string>& waterStrainNames()
 
 MeasurementSphereParameters::WaterStrain parseWaterStrain(const std::string& name)
 {
-    using WS = MeasurementSphereParameters::WaterStrain;
-    if (name == "sphere") return WS::sphere;
-    if (name == "pores") return WS::pores;
-    std::string valid;
-    for (const auto& n : waterStrainNames()) valid += " " + n;
-    dem::fail("measurement spheres: unknown waterStrain '", name, "'; valid:", valid);
-    return WS::sphere;
+    return parseChoice<MeasurementSphereParameters::WaterStrain>("waterStrain", name, waterStrainNames());
+}
+
+const std::vector<std::string>& volumeBalanceNames()
+{
+    static const std::vector<std::string> names{"none", "specimen"};
+    return names;
+}
+
+MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name)
+{
+    return parseChoice<MeasurementSphereParameters::VolumeBalance>("volumeBalance", name, volumeBalanceNames());
 }
 
 void MeasurementSpheres::setPorosity(double n)
@@ -90,23 +100,6 @@ double MeasurementSpheres::waterStiffness() const
 {
     return p_.waterStrain == MeasurementSphereParameters::WaterStrain::pores ? p_.waterModulus/porosity_
                                                                             : p_.waterModulus;
-}
-
-const std::vector<std::string>& volumeBalanceNames()
-{
-    static const std::vector<std::string> names{"none", "specimen"};
-    return names;
-}
-
-MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name)
-{
-    using VB = MeasurementSphereParameters::VolumeBalance;
-    if (name == "none") return VB::none;
-    if (name == "specimen") return VB::specimen;
-    std::string valid;
-    for (const auto& n : volumeBalanceNames()) valid += " " + n;
-    dem::fail("measurement spheres: unknown volumeBalance '", name, "'; valid:", valid);
-    return VB::none;
 }
 
 double ballVolumeInSphere(double R, double r, double d)
