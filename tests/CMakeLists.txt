@@ -64,6 +64,16 @@ set_tests_properties(tutorial.triaxialConstantVolume PROPERTIES FIXTURES_SETUP c
 add_test(NAME app.poroDemFoam.restartShear
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartShear "${scratch}/triaxialConstantVolume" "${scratch}/restartShear")
 set_tests_properties(app.poroDemFoam.restartShear PROPERTIES FIXTURES_REQUIRED consolidatedCase TIMEOUT 600)
+# startFrom latestTime: the tutorial stopped in consolidation and in shearing
+# and continued twice ends bit-identical to the uninterrupted run (restart files).
+add_test(NAME app.poroDemFoam.restartExact
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartExact "${scratch}/triaxialConstantVolume" "${scratch}/restartExact")
+set_tests_properties(app.poroDemFoam.restartExact PROPERTIES FIXTURES_REQUIRED consolidatedCase TIMEOUT 600)
+# The same for a free run (settlingBox, no stages): stopped at 0.5 s, continued
+# to 1 s (fixture settledBox: set up below for tools.paraviewCloud).
+add_test(NAME app.poroDemFoam.restartFreeRun
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartFreeRun "${scratch}/dem/settlingBox" "${scratch}/restartFreeRun")
+set_tests_properties(app.poroDemFoam.restartFreeRun PROPERTIES FIXTURES_REQUIRED settledBox TIMEOUT 600)
 
 # ParaView's OpenFOAM reader (paraFoam) and foamToVTK on the settled box:
 # particle count, cloud and cell fields, a rendered PNG (bin/paraviewCheck).
@@ -102,7 +112,20 @@ set_tests_properties(app.poroDemFoam.meshDarcyBadInput PROPERTIES TIMEOUT 300)
 # porosity, epsilonDot, Us and the cloud's pore pressure p at the latest time.
 set_property(TEST tutorial.undrainedTriaxial APPEND PROPERTY FIXTURES_SETUP undrainedTriaxialCase)
 add_test(NAME tools.paraviewMeshDarcy
-    COMMAND $ENV{PORODEM_DIR}/bin/paraviewCheck "${scratch}/undrainedTriaxial" --particles 493
+    COMMAND $ENV{PORODEM_DIR}/bin/paraviewCheck "${scratch}/undrainedTriaxial" --particles 475
         --cell-field p --cell-field porosity --cell-field epsilonDot --cell-field Us
         --cloud-field p --color-by p --png "${scratch}/undrainedTriaxial/p.png")
 set_tests_properties(tools.paraviewMeshDarcy PROPERTIES FIXTURES_REQUIRED undrainedTriaxialCase TIMEOUT 300)
+
+# Skempton's B with meshDarcy (issue 5): drained K_skel and undrained
+# isotropic loading of the 493-ball specimen for Kf = 2.1e6, 2.1e7, 2.1e8 Pa.
+add_test(NAME tutorial.skemptonB
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB")
+set_tests_properties(tutorial.skemptonB PROPERTIES TIMEOUT 300)
+
+# meshDarcy in a static scene (a box of plane walls named like the patches):
+# uniform gradient -> forces on the balls and walls; closed box compressed by
+# its plate -> the water's mass balance (tests/foam/meshDarcySceneCase).
+add_test(NAME coupling.meshDarcyScene
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/meshDarcyScene "${CMAKE_CURRENT_SOURCE_DIR}/foam/meshDarcySceneCase" "${scratch}/meshDarcyScene")
+set_tests_properties(coupling.meshDarcyScene PROPERTIES TIMEOUT 300)

@@ -66,12 +66,6 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
             << "couplingModel meshDarcy solves the pore pressure on a background mesh:"
             << " the case needs constant/polyMesh (run blockMesh)" << exit(FatalIOError);
     }
-    if (!cell)
-    {
-        FatalIOErrorInFunction(dict)
-            << "couplingModel meshDarcy couples the shearing stage of a triaxial test:"
-            << " demProperties needs a wall of type triaxialCell" << exit(FatalIOError);
-    }
     if (!dict.isDict("meshDarcyCoeffs"))
     {
         FatalIOErrorInFunction(dict)
@@ -81,7 +75,7 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
     }
     return std::make_unique<meshDarcyCoupling>
     (
-        runTime, *mesh, dict.subDict("meshDarcyCoeffs"), world, *cell
+        runTime, *mesh, dict.subDict("meshDarcyCoeffs"), world, cell
     );
 }
 

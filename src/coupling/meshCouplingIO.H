@@ -41,8 +41,9 @@ wordList couplingModelNames();
 bool couplingNeedsFvMesh(const Time& runTime);
 
 //- The coupling of constant/couplingProperties (none if absent).
-//  meshDarcy needs the fvMesh and the triaxial cell; mesh and cell may be
-//  null for the other models.
+//  meshDarcy needs the fvMesh; with a triaxial cell it couples the
+//  undrained stages, without one (cell null: a static scene of plane walls)
+//  it is active from the first step. mesh may be null for the other models.
 std::unique_ptr<lab::PorePressureCoupling> readCoupling
 (
     Time& runTime,

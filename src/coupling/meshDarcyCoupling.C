@@ -22,7 +22,7 @@ namespace poroDem
 namespace
 {
 // Our own entries of meshDarcyCoeffs; the rest belongs to particleMeshMap.
-const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity"};
+const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity", "solidAdvection"};
 const wordList mapEntries{"mapping", "subParticleCoeffs", "particleForce", "darcyCoeffs",
                           "pressureInterpolation"};
 
@@ -94,7 +94,7 @@ meshDarcyCoupling::meshDarcyCoupling
     fvMesh& mesh,
     const dictionary& coeffs,
     const dem::World& world,
-    const lab::TriaxialCell& cell
+    const lab::TriaxialCell* cell
 )
 :
     runTime_(runTime),
@@ -105,13 +105,15 @@ meshDarcyCoupling::meshDarcyCoupling
     couplingInterval_(coeffs.get<label>("couplingInterval")),
     forceInterval_(coeffs.getOrDefault<bool>("forceCouplingInterval", false)),
     minPorosity_(coeffs.getOrDefault<scalar>("minPorosity", 0.01)),
+    solidAdvection_(coeffs.getOrDefault<bool>("solidAdvection", false)),
     points0_(mesh.points()),
     radius0_(0),
     z0_(GREAT),
     z1_(-GREAT),
-    bottomPatch_(patchOf(mesh, "bottom")),
-    topPatch_(patchOf(mesh, "top")),
-    cylinderPatch_(patchOf(mesh, "cylinder"))
+    cell_(cell),
+    lo0_(point::uniform(GREAT)),
+    hi0_(point::uniform(-GREAT)),
+    lastMap_(6, GREAT)
 {
     if (couplingInterval_ < 1)
     {
@@ -125,6 +127,35 @@ meshDarcyCoupling::meshDarcyCoupling
             << "minPorosity " << minPorosity_ << " in " << coeffs.name()
             << " must lie in (0, 1)" << exit(FatalIOError);
     }
+    for (const point& x : points0_)
+    {
+        lo0_ = min(lo0_, x);
+        hi0_ = max(hi0_, x);
+    }
+    if (!cell_)
+    {
+        matchSceneWalls(world);
+        Info<< "meshDarcy: static scene, " << mesh.nCells() << " cells (bounds " << lo0_
+            << " to " << hi0_ << " m), Kf " << fluid_.fluidBulkModulus() << " Pa, k "
+            << fluid_.permeability() << " m/s, couplingInterval " << couplingInterval_
+            << " DEM steps; active from the first step (p = 0 on the initial state)" << nl;
+        moveMesh(world);
+        return;
+    }
+    for (const char* name : {"bottom", "top", "cylinder"})
+    {
+        loadPatches_.append(patchOf(mesh, name));
+    }
+    for (const dem::Wall* w : {static_cast<const dem::Wall*>(&cell->bottom()),
+                               static_cast<const dem::Wall*>(&cell->top()),
+                               static_cast<const dem::Wall*>(&cell->cylinder())})
+    {
+        for (std::size_t i = 0; i < world.walls.size(); ++i)
+        {
+            if (world.walls[i].get() == w) loadWalls_.push_back(i);
+        }
+    }
+    loads_.resize(3);
     scalar rMax = 0;
     for (const point& x : points0_)
     {
@@ -150,8 +181,8 @@ meshDarcyCoupling::meshDarcyCoupling
 
     Info<< "meshDarcy: " << mesh.nCells() << " cells (blockMesh radius " << rMax
         << " m, of equal area " << radius0_
-        << " m, z " << z0_ << " to " << z1_ << " m; triaxial cell radius " << cell.radius()
-        << " m, z " << cell.bottomZ() << " to " << cell.topZ() << " m), Kf "
+        << " m, z " << z0_ << " to " << z1_ << " m; triaxial cell radius " << cell->radius()
+        << " m, z " << cell->bottomZ() << " to " << cell->topZ() << " m), Kf "
         << fluid_.fluidBulkModulus() << " Pa, k " << fluid_.permeability()
         << " m/s, couplingInterval " << couplingInterval_ << " DEM steps" << nl
         << "meshDarcy: inactive until shearing starts (drained consolidation); the mesh then"
@@ -159,7 +190,7 @@ meshDarcyCoupling::meshDarcyCoupling
 
     // Start-up estimate on the generated specimen, the mesh on the walls
     // (decided again on the consolidated state at startShearing).
-    moveMesh(cell);
+    moveMesh(world);
     scalarField Vvoid;
     mapSolid(world.particles, Vvoid);
     setPorosity(Vvoid);
@@ -176,14 +207,93 @@ meshDarcyCoupling::meshDarcyCoupling
 }
 
 
-void meshDarcyCoupling::moveMesh(const lab::TriaxialCell& cell)
+void meshDarcyCoupling::matchSceneWalls(const dem::World& world)
 {
-    const scalar fr = cell.radius()/radius0_;
-    const scalar zb = cell.bottomZ(), fz = (cell.topZ() - zb)/(z1_ - z0_);
+    for (label d = 0; d < 3; ++d) boundWall_[d][0] = boundWall_[d][1] = -1;
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    wordList unmatched;
+    for (std::size_t i = 0; i < world.walls.size(); ++i)
+    {
+        const dem::Wall& w = *world.walls[i];
+        const label patchi = pbm.findPatchID(w.name());
+        if (patchi < 0)
+        {
+            unmatched.append(w.name());
+            continue;
+        }
+        const auto* plane = dynamic_cast<const dem::PlaneWall*>(&w);
+        if (!plane)
+        {
+            FatalErrorInFunction
+                << "couplingModel meshDarcy in a static scene: wall '" << w.name()
+                << "' of demProperties (type " << w.type() << ") has a patch of the same"
+                << " name, but only plane walls are coupled to patches" << exit(FatalError);
+        }
+        loadPatches_.append(patchi);
+        loadWalls_.push_back(i);
+        // A wall normal to an axis bounds the box along it: lower if its
+        // normal points along +e (particles above it), upper if along -e.
+        for (label d = 0; d < 3; ++d)
+        {
+            const scalar c = plane->normal()[d];
+            if (c > 1 - 1e-9) boundWall_[d][0] = label(i);
+            if (c < -1 + 1e-9) boundWall_[d][1] = label(i);
+        }
+    }
+    loads_.resize(loadWalls_.size());
+    wordList noWall;
+    for (const polyPatch& pp : pbm)
+    {
+        if (!loadPatches_.found(pp.index())) noWall.append(pp.name());
+    }
+    Info<< "meshDarcy: patches loading the walls of the same name:";
+    for (const label patchi : loadPatches_) Info<< ' ' << pbm[patchi].name();
+    Info<< nl;
+    if (!noWall.empty()) Info<< "meshDarcy: patches without a wall " << noWall << nl;
+    if (!unmatched.empty())
+    {
+        Info<< "meshDarcy: walls without a patch (the water does not push on them) " << unmatched << nl;
+    }
+}
+
+
+void meshDarcyCoupling::moveMesh(const dem::World& world)
+{
     pointField x(points0_);
+    if (cell_)
+    {
+        const lab::TriaxialCell& cell = *cell_;
+        const scalar fr = cell.radius()/radius0_;
+        const scalar zb = cell.bottomZ(), fz = (cell.topZ() - zb)/(z1_ - z0_);
+        forAll(x, i)
+        {
+            x[i] = point(fr*points0_[i].x(), fr*points0_[i].y(), zb + fz*(points0_[i].z() - z0_));
+        }
+        mesh_.movePoints(x);
+        return;
+    }
+    // Scene: each axis from the mesh bounds onto its bounding walls (if any)
+    scalarField map(6);
+    for (label d = 0; d < 3; ++d)
+    {
+        map[2*d] = lo0_[d];
+        map[2*d + 1] = hi0_[d];
+        for (label side = 0; side < 2; ++side)
+        {
+            const label wi = boundWall_[d][side];
+            if (wi < 0) continue;
+            map[2*d + side] = static_cast<const dem::PlaneWall&>(*world.walls[wi]).point()[d];
+        }
+    }
+    if (map == lastMap_) return;   // the walls have not moved: the mesh stays
+    lastMap_ = map;
     forAll(x, i)
     {
-        x[i] = point(fr*points0_[i].x(), fr*points0_[i].y(), zb + fz*(points0_[i].z() - z0_));
+        for (label d = 0; d < 3; ++d)
+        {
+            const scalar f = (map[2*d + 1] - map[2*d])/(hi0_[d] - lo0_[d]);
+            x[i][d] = map[2*d] + f*(points0_[i][d] - lo0_[d]);
+        }
     }
     mesh_.movePoints(x);
 }
@@ -336,9 +446,19 @@ void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
 
 void meshDarcyCoupling::startShearing(lab::TriaxialCell& cell, double)
 {
-    cell_ = &cell;
-    dem::World& world = cell.world();
-    moveMesh(cell);
+    activate(cell.world(), "shearing");
+}
+
+
+void meshDarcyCoupling::startUndrainedLoading(lab::TriaxialCell& cell)
+{
+    activate(cell.world(), "undrained isotropic loading");
+}
+
+
+void meshDarcyCoupling::activate(dem::World& world, const char* what)
+{
+    moveMesh(world);
     mapSolid(world.particles, Vvoid_);
     setPorosity(Vvoid_);
 
@@ -347,14 +467,42 @@ void meshDarcyCoupling::startShearing(lab::TriaxialCell& cell, double)
     p.correctBoundaryConditions();
     fluid_.epsilonDot().primitiveFieldRef() = 0;
     fluid_.epsilonDot().correctBoundaryConditions();
-    computeWallLoads();
+    computeWallLoads(world);
     computeParticleForces(world.particles);
 
-    Info<< "meshDarcy: shearing starts with p = 0 on the consolidated state: mesh radius "
-        << cell.radius() << " m, z " << cell.bottomZ() << " to " << cell.topZ()
-        << " m, mesh volume " << gSum(mesh_.V().field()) << " m3 (cell "
-        << cell.volume() << " m3), void volume " << gSum(Vvoid_) << " m3, porosity "
-        << gSum(Vvoid_)/gSum(mesh_.V().field()) << nl;
+    if (cell_)
+    {
+        const lab::TriaxialCell& cell = *cell_;
+        Info<< "meshDarcy: " << what << " starts with p = 0 on the consolidated state: mesh radius "
+            << cell.radius() << " m, z " << cell.bottomZ() << " to " << cell.topZ()
+            << " m, mesh volume " << gSum(mesh_.V().field()) << " m3 (cell "
+            << cell.volume() << " m3), void volume " << gSum(Vvoid_) << " m3, porosity "
+            << gSum(Vvoid_)/gSum(mesh_.V().field()) << nl;
+    }
+    else
+    {
+        Info<< "meshDarcy: " << what << " starts with p = 0 at t = " << world.time()
+            << " s: mesh volume " << gSum(mesh_.V().field()) << " m3, void volume "
+            << gSum(Vvoid_) << " m3, porosity " << gSum(Vvoid_)/gSum(mesh_.V().field()) << nl;
+    }
+    // The time series of the coupled stage (one file per run: a second
+    // activation appends)
+    if (!table_)
+    {
+        const fileName dir(runTime_.path()/"postProcessing"/"meshDarcy"/"0");
+        mkDir(dir);
+        table_.reset(new OFstream(dir/"meshDarcy.dat"));
+        table_().precision(12);
+        table_()
+            << "# time pMean pVoidMean voidVolume meshVolume";
+        for (const std::size_t wi : loadWalls_) table_() << " load_" << world.walls[wi]->name().c_str();
+        for (const std::size_t wi : loadWalls_) table_() << " position_" << world.walls[wi]->name().c_str();
+        table_()
+            << nl << "# pMean volume-weighted, pVoidMean void-weighted mean excess pressure [Pa];"
+            << " volumes [m3]; load_<wall>: the water's compressive normal force on the wall [N];"
+            << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m]" << nl;
+    }
+    writeSceneRow(world);
 
     applyLimits(world, stiffness(world));
     lastUpdate_ = world.time();
@@ -423,25 +571,60 @@ double meshDarcyCoupling::porePressure(const lab::TriaxialCell&) const
 void meshDarcyCoupling::update(dem::World& world)
 {
     const scalar dtf = world.time() - lastUpdate_;
-    moveMesh(*cell_);
+    moveMesh(world);
+    const scalarField VsOld(Vs_);
     scalarField Vvoid;
     mapSolid(world.particles, Vvoid);
     const scalarField& V = mesh_.V().field();
     volScalarField& epsDot = fluid_.epsilonDot();
+    scalarField dVvoid(Vvoid - Vvoid_);
+    if (solidAdvection_)
+    {
+        // The water the solid carries across the faces of the (affinely
+        // moving) cells when the skeleton does not deform like the mesh:
+        // with the solid's volume balance dVs = -sum (1 - n)(v_s - v_mesh).S dt
+        // it is sum n (v_s - v_mesh).S dt = -n/(1 - n) dVs. Without it a cell
+        // whose skeleton is at rest but whose faces move loses n dV_face of
+        // void, i.e. the source follows the mesh's mean strain, not the
+        // skeleton's local one (1D consolidation decays ~2.6x too fast).
+        // Off by default: it multiplies the mapping noise by n/(1 - n) (up
+        // to 9), which with `deposit cell` collapses the undrained triaxial
+        // tutorial (doc/meshDarcy.md).
+        // Internal faces cancel and no solid crosses the walls: the net is
+        // removed so that the closed specimen's water balance stays exact.
+        const scalarField n(min(max(Vvoid/V, scalar(0)), scalar(0.9)));
+        scalarField advected(-n/(1 - n)*(Vs_ - VsOld));
+        advected -= V*gSum(advected)/gSum(V);
+        dVvoid += advected;
+    }
     // Mass of water in a cell ~ Vvoid (1 + p/Kf): with the factor
     // (1 + p_old/Kf) on the void change, the implicit storage step conserves
     // sum Vvoid (1 + p/Kf) exactly (impermeable walls), not only to first
     // order; without it sum p_old dVvoid pumps p up in a deforming specimen.
     const scalar Kf = fluid_.fluidBulkModulus();
-    epsDot.primitiveFieldRef() = (Vvoid - Vvoid_)*(1 + fluid_.p().primitiveField()/Kf)/(dtf*V);
+    epsDot.primitiveFieldRef() = dVvoid*(1 + fluid_.p().primitiveField()/Kf)/(dtf*V);
     epsDot.correctBoundaryConditions();
     setPorosity(Vvoid);
     fluid_.solve(dtf);
     Vvoid_ = Vvoid;
     lastUpdate_ = world.time();
     ++fluidSteps_;
-    computeWallLoads();
+    computeWallLoads(world);
     computeParticleForces(world.particles);
+    if (table_) writeSceneRow(world);
+}
+
+
+void meshDarcyCoupling::writeSceneRow(const dem::World& world)
+{
+    const scalarField& V = mesh_.V().field();
+    const scalarField& p = fluid_.p().primitiveField();
+    OFstream& os = table_();
+    os  << world.time() << ' ' << gSum(V*p)/gSum(V) << ' '
+        << gSum(Vvoid_*p)/max(gSum(Vvoid_), VSMALL) << ' ' << gSum(Vvoid_) << ' ' << gSum(V);
+    for (const wallLoad& l : loads_) os << ' ' << l.normal;
+    for (const std::size_t wi : loadWalls_) os << ' ' << world.walls[wi]->position();
+    os  << nl;
 }
 
 
@@ -452,14 +635,13 @@ void meshDarcyCoupling::computeParticleForces(const dem::Particles& particles)
 }
 
 
-void meshDarcyCoupling::computeWallLoads()
+void meshDarcyCoupling::computeWallLoads(const dem::World& world)
 {
     const volScalarField& p = fluid_.p();
-    const label patches[3] = {bottomPatch_, topPatch_, cylinderPatch_};
-    const dem::Wall* walls[3] = {&cell_->bottom(), &cell_->top(), &cell_->cylinder()};
-    for (int w = 0; w < 3; ++w)
+    forAll(loadPatches_, w)
     {
-        const label patchi = patches[w];
+        const label patchi = loadPatches_[w];
+        const dem::Wall* wall = world.walls[loadWalls_[w]].get();
         loads_[w].force = toVec3(particleMeshMap::patchForce(p, patchi));
         // Compressive normal component: along the wall's normal into the specimen
         const vectorField& Sf = mesh_.Sf().boundaryField()[patchi];
@@ -468,8 +650,14 @@ void meshDarcyCoupling::computeWallLoads()
         double normal = 0;
         forAll(Sf, f)
         {
-            const dem::Vec3 nIn = walls[w]->closestPoint(toVec3(Cf[f])).normal;
+            const dem::Vec3 nIn = wall->closestPoint(toVec3(Cf[f])).normal;
             normal -= pf[f]*toVec3(Sf[f]).dot(nIn);
+        }
+        if (!cell_)
+        {
+            // Scene: the patch is the wall's face of the box
+            loads_[w].normal = normal;
+            continue;
         }
         // The patch is a polygon (plates) or prism (cylinder) of the
         // cell's volume: scale its load to the wall's true area, so that a
@@ -485,7 +673,12 @@ void meshDarcyCoupling::computeWallLoads()
 
 void meshDarcyCoupling::addForces(dem::World& world)
 {
-    if (!active_) return;
+    if (!active_)
+    {
+        // A static scene couples from its first step.
+        if (cell_) return;
+        activate(world, "static scene");
+    }
     // A fluid step once couplingInterval DEM steps have passed (positions at
     // world.time() now, before this step's integration).
     if (world.time() - lastUpdate_ > (couplingInterval_ - 0.5)*world.timeStep())
@@ -509,11 +702,11 @@ void meshDarcyCoupling::addForces(dem::World& world)
         forceIds_ = P.id;
     }
     for (std::size_t i = 0; i < P.size(); ++i) P.force[i] += forces_[i];
-    dem::Wall* walls[3] = {&cell_->bottom(), &cell_->top(), &cell_->cylinder()};
-    for (int w = 0; w < 3; ++w)
+    forAll(loadPatches_, w)
     {
-        walls[w]->force += loads_[w].force;
-        walls[w]->normalForce += loads_[w].normal;
+        dem::Wall& wall = *world.walls[loadWalls_[w]];
+        wall.force += loads_[w].force;
+        wall.normalForce += loads_[w].normal;
     }
 }
 
@@ -521,6 +714,7 @@ void meshDarcyCoupling::addForces(dem::World& world)
 void meshDarcyCoupling::writeFields(const dem::Particles& particles) const
 {
     if (!active_) return;
+    if (table_) table_().flush();
     fluid_.p().write();
     fluid_.porosity().write();
     fluid_.epsilonDot().write();

@@ -8,9 +8,11 @@ Description
     and walls (particleMeshMap), behind lab::PorePressureCoupling.
 
     - Consolidation: inactive (no fluid forces, u = 0): drained.
-    - startShearing: the mesh is stretched onto the walls, the solid volume
-      mapped, p = 0 on the consolidated configuration; the coupling switches
-      on. The fluid's stiffness and the stability limits follow from it.
+    - startShearing, or startUndrainedLoading (an isotropicConsolidation
+      stage with `drained no;`: undrained isotropic loading, Skempton's B):
+      the mesh is stretched onto the walls, the solid volume mapped, p = 0 on
+      the current (consolidated) configuration; the coupling switches on.
+      The fluid's stiffness and the stability limits follow from it.
     - Every DEM step (addForces): the forces of the last fluid step (held
       between fluid steps, matched to the particles by id):
       -V_p grad(p)/(1 - n) (or buoyancy) on the particles and, on each wall,
@@ -59,12 +61,29 @@ Description
         couplingInterval        10;         // DEM steps per fluid step
         forceCouplingInterval   no;         // optional: keep it (and deltaT) even if unstable
         minPorosity             0.01;       // optional: clamp of n in the storage term
+        solidAdvection          no;         // optional: + water carried across the cell faces
+                                            // by the solid's motion relative to the mesh
+                                            // (needed for consolidation; doc/meshDarcy.md)
         mapping                 subParticle;// particleMeshMap entries
         particleForce           darcy;
     }
     \endverbatim
     The mesh needs patches bottom, top and cylinder (the walls of the
     triaxialCell); fields in 0/ (p), constant/transportProperties.
+
+    Static scenes (no triaxialCell, e.g. a box of plane walls): the
+    coupling is active from the first DEM step (p = 0 on the initial state,
+    stability limits applied then). Each mesh patch named after a plane wall
+    of demProperties loads that wall (sum p_f Sf, no area scaling: the patch
+    is the wall's face of the box); patches without a wall (or walls without
+    a patch) are listed in the log. The mesh is an axis-aligned box: along
+    each axis bounded by such a wall (normal +e or -e), the blockMesh points
+    are stretched affinely from the mesh bounds onto the wall positions, so
+    the mesh only moves when those walls move. The time series
+    postProcessing/meshDarcy/0/meshDarcy.dat holds, every fluid step, the
+    volume- and void-weighted mean p, the void and mesh volumes and each
+    wall's compressive normal load from the water and its position (also
+    written in a triaxial test, from the start of the coupled stage).
 
 SourceFiles
     meshDarcyCoupling.C
@@ -77,6 +96,8 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "dictionary.H"
+#include "OFstream.H"
+#include "autoPtr.H"
 
 #include "darcyPressure.H"
 #include "particleMeshMap.H"
@@ -123,13 +144,23 @@ private:
     label couplingInterval_;
     bool forceInterval_;
     scalar minPorosity_;
+    bool solidAdvection_;       //!< the water carried by the solid across moving faces
 
     //- The blockMesh geometry the stretch starts from
     pointField points0_;
     scalar radius0_, z0_, z1_;
-    label bottomPatch_, topPatch_, cylinderPatch_;
 
-    const lab::TriaxialCell* cell_ = nullptr;
+    //- Triaxial cell (null: a static scene of plane walls)
+    const lab::TriaxialCell* cell_;
+    //- The patches that load walls and the walls' indices in world.walls
+    labelList loadPatches_;
+    std::vector<std::size_t> loadWalls_;
+    //- Scene: mesh bounds and, per axis, the lower/upper bounding wall (-1: none)
+    point lo0_, hi0_;
+    label boundWall_[3][2];
+    scalarField lastMap_;       //!< the last stretch (lo, hi per axis)
+    mutable autoPtr<OFstream> table_;   //!< postProcessing/meshDarcy/0/meshDarcy.dat
+
     bool active_ = false;
     scalar lastUpdate_ = 0;     //!< world time of the last fluid step
     label fluidSteps_ = 0;
@@ -139,14 +170,18 @@ private:
 
     //- Wall loads of the current p: force and compressive normal force
     struct wallLoad { dem::Vec3 force = dem::Vec3::Zero(); double normal = 0; };
-    wallLoad loads_[3];
+    std::vector<wallLoad> loads_;
 
     //- Fluid force on each particle at the last fluid step, and their ids
     std::vector<dem::Vec3> forces_;
     std::vector<dem::ParticleId> forceIds_;
 
-    //- Stretch the mesh onto the cell's walls
-    void moveMesh(const lab::TriaxialCell& cell);
+    //- Stretch the mesh onto the cell's walls (or the scene's bounding walls)
+    void moveMesh(const dem::World& world);
+    //- Scene: match patches to plane walls by name, find the bounding walls
+    void matchSceneWalls(const dem::World& world);
+    //- Scene: one row of the time series
+    void writeSceneRow(const dem::World& world);
     //- Vs_ and the void volume per cell for the current particles
     void mapSolid(const dem::Particles& particles, scalarField& Vvoid);
     //- Clamped porosity from a void volume field
@@ -154,10 +189,12 @@ private:
     //- One fluid step over deltaT_f
     void update(dem::World& world);
     //- loads_ and forces_ from the current p
-    void computeWallLoads();
+    void computeWallLoads(const dem::World& world);
     void computeParticleForces(const dem::Particles& particles);
     //- Apply the stability limits (startShearing)
     void applyLimits(dem::World& world, const fluidStiffness& s);
+    //- Switch the fluid on with p = 0 on the current state (`what` for the log)
+    void activate(dem::World& world, const char* what);
 
 public:
 
@@ -167,12 +204,14 @@ public:
         fvMesh& mesh,
         const dictionary& coeffs,
         const dem::World& world,
-        const lab::TriaxialCell& cell
+        const lab::TriaxialCell* cell
     );
 
     const char* type() const override { return "meshDarcy"; }
 
     void startShearing(lab::TriaxialCell& cell, double confiningStress) override;
+    bool couplesIsotropicLoading() const override { return true; }
+    void startUndrainedLoading(lab::TriaxialCell& cell) override;
     std::shared_ptr<dem::WallController> radialController
     (
         lab::TriaxialCell& cell,

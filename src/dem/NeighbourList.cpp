@@ -230,3 +230,106 @@ void NeighbourList::buildWallContacts(const Particles& p, const std::vector<std:
 }
 
 }
+
+namespace dem
+{
+
+NeighbourListState NeighbourList::state(const Particles& p) const
+{
+    NeighbourListState s;
+    s.valid = valid_ && rowStart.size() == p.size() + 1 && xRef_.size() == p.size();
+    s.builds = builds_;
+    if (!s.valid) return s;
+    s.referenceId = p.id;
+    s.referencePosition = xRef_;
+    s.wallPositionReference = wallPositionRef_;
+    s.pairs.reserve(partner.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (Index k = rowStart[i]; k < rowStart[i + 1]; ++k)
+            s.pairs.push_back({p.id[i], p.id[partner[k]], history[k]});
+    s.wallPairs.reserve(wallContacts.size());
+    for (const auto& wc : wallContacts) s.wallPairs.push_back({p.id[wc.particle], wc.wall, wc.history});
+    return s;
+}
+
+void NeighbourList::restore(const NeighbourListState& s, const Particles& p, std::size_t nWalls)
+{
+    builds_ = s.builds;
+    oldRowStart_.clear();
+    oldPartner_.clear();
+    oldHistory_.clear();
+    if (!s.valid)
+    {
+        valid_ = false;
+        rowStart.clear(); partner.clear(); history.clear(); wallContacts.clear();
+        xRef_.clear(); wallPositionRef_.clear(); oldId_.clear();
+        return;
+    }
+    const std::size_t n = p.size();
+    if (s.referenceId.size() != n || s.referencePosition.size() != n)
+        fail("neighbour list state: ", s.referenceId.size(), " reference positions for ", n, " particles");
+    if (s.wallPositionReference.size() != nWalls)
+        fail("neighbour list state: ", s.wallPositionReference.size(), " wall references for ", nWalls, " walls");
+
+    std::unordered_map<ParticleId, Index> indexOf;
+    indexOf.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!indexOf.emplace(p.id[i], static_cast<Index>(i)).second) fail("particle id ", p.id[i], " is not unique");
+    auto index = [&](ParticleId id) {
+        const auto it = indexOf.find(id);
+        if (it == indexOf.end()) fail("neighbour list state: no particle with id ", id);
+        return it->second;
+    };
+
+    xRef_.assign(n, Vec3::Zero());
+    std::vector<bool> seen(n, false);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        const Index i = index(s.referenceId[k]);
+        if (seen[i]) fail("neighbour list state: particle ", s.referenceId[k], " listed twice");
+        seen[i] = true;
+        xRef_[i] = s.referencePosition[k];
+    }
+    wallPositionRef_ = s.wallPositionReference;
+
+    // Rows in the current particle order, each row's entries in the order of
+    // the state (a stable counting sort by row).
+    rowStart.assign(n + 1, 0);
+    std::vector<Index> rowOf(s.pairs.size()), partnerOf(s.pairs.size());
+    for (std::size_t q = 0; q < s.pairs.size(); ++q)
+    {
+        const auto& pr = s.pairs[q];
+        if (!(pr.a < pr.b)) fail("neighbour list state: pair (", pr.a, ", ", pr.b, ") is not ordered by id");
+        rowOf[q] = index(pr.a);
+        partnerOf[q] = index(pr.b);
+        ++rowStart[rowOf[q] + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) rowStart[i + 1] += rowStart[i];
+    partner.assign(s.pairs.size(), 0);
+    history.assign(s.pairs.size(), ContactHistory{});
+    {
+        std::vector<Index> fill(rowStart.begin(), rowStart.end() - 1);
+        for (std::size_t q = 0; q < s.pairs.size(); ++q)
+        {
+            const Index k = fill[rowOf[q]]++;
+            partner[k] = partnerOf[q];
+            history[k] = s.pairs[q].history;
+        }
+    }
+
+    wallContacts.clear();
+    wallContacts.reserve(s.wallPairs.size());
+    for (const auto& wp : s.wallPairs)
+    {
+        if (wp.wall >= nWalls) fail("neighbour list state: wall index ", wp.wall, " for ", nWalls, " walls");
+        if (!wallContacts.empty() && wp.wall < wallContacts.back().wall)
+            fail("neighbour list state: particle-wall contacts are not grouped by wall");
+        wallContacts.push_back({index(wp.particle), wp.wall, wp.history});
+    }
+
+    // As after a build: the next build carries the history over from here.
+    oldId_ = p.id;
+    valid_ = true;
+}
+
+}

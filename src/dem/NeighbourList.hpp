@@ -29,6 +29,37 @@ struct WallContact
     ContactHistory history;
 };
 
+// Everything a NeighbourList carries from one step to the next, keyed by
+// particle ids (restart files, PackingIO.hpp). Restoring it into a list of
+// the same particles in the same storage order gives back the same list,
+// entry for entry, so a restarted run is bit-identical; in another order the
+// rows follow the new order (same pairs and histories, different summation
+// order: identical to round-off).
+struct NeighbourListState
+{
+    bool valid = false;        // false: never built (the next step builds)
+    std::size_t builds = 0;    // sets the phase of the spatial sort
+    // Positions at the last build (rebuild criterion), by particle id.
+    std::vector<ParticleId> referenceId;
+    std::vector<Vec3> referencePosition;
+    std::vector<double> wallPositionReference;  // per wall, in world order
+    // Candidate pairs in list order; a < b, history acts on a.
+    struct Pair
+    {
+        ParticleId a, b;
+        ContactHistory history;
+    };
+    std::vector<Pair> pairs;
+    // Candidate particle-wall contacts in list order (grouped by wall).
+    struct WallPair
+    {
+        ParticleId particle;
+        Index wall;
+        ContactHistory history;
+    };
+    std::vector<WallPair> wallPairs;
+};
+
 class NeighbourList
 {
 public:
@@ -47,6 +78,12 @@ public:
     void invalidate() { valid_ = false; }
 
     std::size_t builds() const { return builds_; }
+
+    // Restart: the list's state by ids, and its restoration for `p` (the
+    // same set of particles, any order) and `nWalls` walls. Throws dem::Error
+    // if the state does not fit the particles.
+    NeighbourListState state(const Particles& p) const;
+    void restore(const NeighbourListState& s, const Particles& p, std::size_t nWalls);
     std::size_t pairCount() const { return partner.size(); }
 
     // Candidate pairs: row i spans [rowStart[i], rowStart[i+1]) of partner/history.

@@ -3,12 +3,34 @@
 
 #include <cmath>
 #include <cstdio>
+#include <charconv>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 namespace dem
 {
+
+namespace
+{
+// A double of a restart file: std::from_chars, exact (correctly rounded,
+// subnormals included, so every value written with 17 digits reads back
+// bit for bit) and independent of the locale; out of range is an error.
+struct Exact
+{
+    double& x;
+};
+std::istream& operator>>(std::istream& is, Exact&& e)
+{
+    std::string token;
+    if (!(is >> token)) return is;
+    const char* end = token.data() + token.size();
+    const auto r = std::from_chars(token.data(), end, e.x);
+    if (r.ec != std::errc() || r.ptr != end) is.setstate(std::ios::failbit);
+    return is;
+}
+Exact exact(double& x) { return Exact{x}; }
+}
 
 std::vector<SphereSpec> readPacking(const std::string& path)
 {
@@ -83,10 +105,12 @@ std::vector<ParticleState> readParticleStates(const std::string& path)
         std::istringstream is(line);
         ParticleState s;
         double f[3];
-        if (!(is >> s.id >> s.x.x() >> s.x.y() >> s.x.z() >> s.radius
-                 >> s.v.x() >> s.v.y() >> s.v.z() >> s.omega.x() >> s.omega.y() >> s.omega.z()
-                 >> f[0] >> f[1] >> f[2]))
+        if (!(is >> s.id >> exact(s.x.x()) >> exact(s.x.y()) >> exact(s.x.z()) >> exact(s.radius)
+                 >> exact(s.v.x()) >> exact(s.v.y()) >> exact(s.v.z())
+                 >> exact(s.omega.x()) >> exact(s.omega.y()) >> exact(s.omega.z())
+                 >> exact(f[0]) >> exact(f[1]) >> exact(f[2])))
             fail(path, ":", lineNo, ": expected `id x y z radius vx vy vz wx wy wz fx fy fz`");
+        s.force = Vec3(f[0], f[1], f[2]);
         if (!(s.radius > 0.0)) fail(path, ":", lineNo, ": radius must be positive");
         states.push_back(s);
     }
@@ -100,10 +124,13 @@ void writeWallStates(const std::string& path, const std::vector<std::unique_ptr<
     {
         std::ofstream out(tmp);
         if (!out) fail("cannot write wall states to '", tmp, "'");
-        out << "# name type position rate (plane: offset along the normal; cylinder: radius)\n"
+        out << "# name type position rate fx fy fz normalForce contacts"
+               " (plane: offset along the normal; cylinder: radius; forces of the last step)\n"
             << std::setprecision(17);
         for (const auto& w : walls)
-            out << w->name() << ' ' << w->type() << ' ' << w->position() << ' ' << w->rate() << '\n';
+            out << w->name() << ' ' << w->type() << ' ' << w->position() << ' ' << w->rate() << ' '
+                << w->force.x() << ' ' << w->force.y() << ' ' << w->force.z() << ' ' << w->normalForce << ' '
+                << w->contacts << '\n';
         if (!out) fail("error while writing wall states to '", tmp, "'");
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '", tmp, "' to '", path, "'");
@@ -123,8 +150,16 @@ void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>&
         std::istringstream is(line);
         std::string name, type;
         double position, rate;
-        if (!(is >> name >> type >> position >> rate))
-            fail(path, ":", lineNo, ": expected `name type position rate`");
+        if (!(is >> name >> type >> exact(position) >> exact(rate)))
+            fail(path, ":", lineNo, ": expected `name type position rate [fx fy fz normalForce contacts]`");
+        Vec3 force = Vec3::Zero();
+        double normalForce = 0.0;
+        std::size_t contacts = 0;
+        if (is >> exact(force.x()))
+        {
+            if (!(is >> exact(force.y()) >> exact(force.z()) >> exact(normalForce) >> contacts))
+                fail(path, ":", lineNo, ": expected `name type position rate [fx fy fz normalForce contacts]`");
+        }
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (walls[w]->name() == name)
             {
@@ -132,11 +167,202 @@ void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>&
                     fail(path, ":", lineNo, ": wall ", name, " is a ", walls[w]->type(), ", not a ", type);
                 walls[w]->setPosition(position);
                 walls[w]->setRate(rate);
+                walls[w]->force = force;
+                walls[w]->normalForce = normalForce;
+                walls[w]->contacts = contacts;
                 found[w] = true;
             }
     }
     for (std::size_t w = 0; w < walls.size(); ++w)
         if (!found[w]) fail("wall state file '", path, "' has no entry for wall ", walls[w]->name());
+}
+
+}
+
+namespace dem
+{
+
+namespace
+{
+void writeHistory(std::ostream& out, const ContactHistory& h)
+{
+    out << ' ' << h.shear.x() << ' ' << h.shear.y() << ' ' << h.shear.z()
+        << ' ' << h.rolling.x() << ' ' << h.rolling.y() << ' ' << h.rolling.z() << '\n';
+}
+
+// Line reader of the contact state file: skips comments, counts lines.
+class StateReader
+{
+public:
+    explicit StateReader(const std::string& path) : path_(path), in_(path)
+    {
+        if (!in_) fail("cannot open contact state file '", path, "'");
+    }
+    // The next non-comment line as a stream; fails at the end of the file.
+    std::istringstream& next(const char* what)
+    {
+        std::string line;
+        while (std::getline(in_, line))
+        {
+            ++lineNo_;
+            if (line.empty() || line[0] == '#') continue;
+            is_.clear();
+            is_.str(line);
+            return is_;
+        }
+        fail(path_, ": unexpected end of file, expected ", what);
+    }
+    // A `keyword count` line.
+    std::size_t section(const char* keyword)
+    {
+        std::istringstream& is = next(keyword);
+        std::string k;
+        std::size_t n;
+        if (!(is >> k >> n) || k != keyword) bad(std::string("`") + keyword + " <count>`");
+        return n;
+    }
+    [[noreturn]] void bad(const std::string& expected) const
+    {
+        fail(path_, ":", lineNo_, ": expected ", expected);
+    }
+    void history(std::istringstream& is, ContactHistory& h, const char* what)
+    {
+        if (!(is >> exact(h.shear.x()) >> exact(h.shear.y()) >> exact(h.shear.z())
+                 >> exact(h.rolling.x()) >> exact(h.rolling.y()) >> exact(h.rolling.z())))
+            bad(what);
+    }
+
+private:
+    std::string path_;
+    std::ifstream in_;
+    std::istringstream is_;
+    std::size_t lineNo_ = 0;
+};
+}
+
+void writeContactStates(const std::string& path, const World& world)
+{
+    const NeighbourListState s = world.neighbours().state(world.particles);
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        if (!out) fail("cannot write contact states to '", tmp, "'");
+        out << std::setprecision(17)
+            << "# poroDEM contact state (restart): world time and step count, the neighbour list\n"
+               "# (reference positions of its last build, candidate pairs in list order) and the\n"
+               "# contact histories: tangential spring force and rolling moment on the first body\n"
+            << "time " << world.time() << '\n'
+            << "steps " << world.stepCount() << '\n'
+            << "timeStep " << world.timeStep() << '\n'
+            << "valid " << (s.valid ? 1 : 0) << '\n'
+            << "builds " << s.builds << '\n'
+            << "# id x y z: positions at the last build\n"
+            << "reference " << s.referenceId.size() << '\n';
+        for (std::size_t k = 0; k < s.referenceId.size(); ++k)
+        {
+            const Vec3& x = s.referencePosition[k];
+            out << s.referenceId[k] << ' ' << x.x() << ' ' << x.y() << ' ' << x.z() << '\n';
+        }
+        out << "# name position: wall positions at the last build\n"
+            << "wallReference " << s.wallPositionReference.size() << '\n';
+        for (std::size_t w = 0; w < s.wallPositionReference.size(); ++w)
+            out << world.walls[w]->name() << ' ' << s.wallPositionReference[w] << '\n';
+        out << "# idA idB shear(x y z) rolling(x y z), idA < idB\n"
+            << "pairs " << s.pairs.size() << '\n';
+        for (const auto& p : s.pairs)
+        {
+            out << p.a << ' ' << p.b;
+            writeHistory(out, p.history);
+        }
+        out << "# id wall shear(x y z) rolling(x y z)\n"
+            << "wallPairs " << s.wallPairs.size() << '\n';
+        for (const auto& p : s.wallPairs)
+        {
+            out << p.particle << ' ' << world.walls[p.wall]->name();
+            writeHistory(out, p.history);
+        }
+        if (!out) fail("error while writing contact states to '", tmp, "'");
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '", tmp, "' to '", path, "'");
+}
+
+ContactStateFile readContactStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls)
+{
+    StateReader r(path);
+    ContactStateFile f;
+    NeighbourListState& s = f.neighbours;
+    auto keyValue = [&](const char* key, auto& value) {
+        std::istringstream& is = r.next(key);
+        std::string k;
+        if (!(is >> k >> value) || k != key) r.bad(std::string("`") + key + " <value>`");
+    };
+    int valid = 0;
+    {
+        std::istringstream& is = r.next("time");
+        std::string k;
+        if (!(is >> k >> exact(f.time)) || k != "time") r.bad("`time <value>`");
+    }
+    keyValue("steps", f.steps);
+    {
+        std::istringstream& is = r.next("timeStep");
+        std::string k;
+        if (!(is >> k >> exact(f.timeStep)) || k != "timeStep") r.bad("`timeStep <value>`");
+    }
+    keyValue("valid", valid);
+    keyValue("builds", s.builds);
+    s.valid = valid != 0;
+
+    auto wallIndex = [&](const std::string& name) {
+        for (std::size_t w = 0; w < walls.size(); ++w)
+            if (walls[w]->name() == name) return static_cast<Index>(w);
+        r.bad("the name of a wall of the scene, got '" + name + "'");
+    };
+
+    const std::size_t nRef = r.section("reference");
+    s.referenceId.resize(nRef);
+    s.referencePosition.resize(nRef);
+    for (std::size_t k = 0; k < nRef; ++k)
+    {
+        std::istringstream& is = r.next("a reference position");
+        Vec3& x = s.referencePosition[k];
+        if (!(is >> s.referenceId[k] >> exact(x.x()) >> exact(x.y()) >> exact(x.z()))) r.bad("`id x y z`");
+    }
+    const std::size_t nWallRef = r.section("wallReference");
+    if (s.valid) s.wallPositionReference.assign(walls.size(), 0.0);
+    std::vector<bool> found(walls.size(), false);
+    for (std::size_t k = 0; k < nWallRef; ++k)
+    {
+        std::istringstream& is = r.next("a wall reference");
+        std::string name;
+        double position;
+        if (!(is >> name >> exact(position))) r.bad("`name position`");
+        const Index w = wallIndex(name);
+        s.wallPositionReference[w] = position;
+        found[w] = true;
+    }
+    if (s.valid)
+        for (std::size_t w = 0; w < walls.size(); ++w)
+            if (!found[w]) fail(path, ": no wallReference entry for wall ", walls[w]->name());
+
+    const std::size_t nPairs = r.section("pairs");
+    s.pairs.resize(nPairs);
+    for (auto& p : s.pairs)
+    {
+        std::istringstream& is = r.next("a pair");
+        if (!(is >> p.a >> p.b)) r.bad("`idA idB sx sy sz rx ry rz`");
+        r.history(is, p.history, "`idA idB sx sy sz rx ry rz`");
+    }
+    const std::size_t nWallPairs = r.section("wallPairs");
+    s.wallPairs.resize(nWallPairs);
+    for (auto& p : s.wallPairs)
+    {
+        std::istringstream& is = r.next("a particle-wall pair");
+        std::string name;
+        if (!(is >> p.particle >> name)) r.bad("`id wall sx sy sz rx ry rz`");
+        p.wall = wallIndex(name);
+        r.history(is, p.history, "`id wall sx sy sz rx ry rz`");
+    }
+    return f;
 }
 
 }

@@ -6,6 +6,7 @@
 
 #include "dem/Particles.hpp"
 #include "dem/Walls.hpp"
+#include "dem/World.hpp"
 
 #include <memory>
 
@@ -37,13 +38,31 @@ struct ParticleState
     ParticleId id;
     Vec3 x, v, omega;
     double radius;
+    Vec3 force = Vec3::Zero();  // of the last step
 };
 // Reads a file written by writeParticleStates (errors name file and line).
 std::vector<ParticleState> readParticleStates(const std::string& path);
 
-// Wall states (name, position, rate), the walls' part of a restart.
+// Wall states (name, position, rate, and the force, normal force and contact
+// count of the last step, which the servo and the measurements read before
+// the next step), the walls' part of a restart. Files with the first four
+// columns only (older restarts) read with zero forces.
 void writeWallStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls);
 // Sets position and rate of each wall named in the file; every wall of
 // `walls` must be in it.
 void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>& walls);
+
+// Neighbour list and contact histories (NeighbourListState) plus the world's
+// time and step count: the rest of an exact restart. Text, 17 significant
+// digits (doubles round-trip exactly); walls by name. Errors name file and line.
+struct ContactStateFile
+{
+    double time = 0.0;
+    std::uint64_t steps = 0;
+    double timeStep = 0.0;  // of the run that wrote it (0 if not set)
+    NeighbourListState neighbours;
+};
+void writeContactStates(const std::string& path, const World& world);
+// Walls are matched by name to `walls`.
+ContactStateFile readContactStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls);
 }

@@ -45,6 +45,25 @@ std::size_t Particles::add(const Vec3& position, double r, double rho,
     return size() - 1;
 }
 
+std::size_t Particles::addWithId(ParticleId newId, const Vec3& position, double r, double rho,
+                                 const Vec3& velocity, const Vec3& angularVelocity)
+{
+    if (newId < 0) fail("particle id must be >= 0, got ", newId);
+    const ParticleId next = std::max(nextId_, newId + 1);
+    nextId_ = newId;  // add() takes this id
+    try
+    {
+        const std::size_t i = add(position, r, rho, velocity, angularVelocity);
+        nextId_ = next;
+        return i;
+    }
+    catch (...)
+    {
+        nextId_ = next;
+        throw;
+    }
+}
+
 void Particles::setRadius(std::size_t i, double r)
 {
     if (!(r > 0.0)) fail("particle ", id[i], ": radius must be positive, got ", r);

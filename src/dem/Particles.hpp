@@ -25,6 +25,11 @@ public:
                     const Vec3& velocity = Vec3::Zero(),
                     const Vec3& angularVelocity = Vec3::Zero());
 
+    // Add a sphere with a given id (restarts: ids are kept). The caller
+    // keeps ids unique; later add() calls continue after the largest id.
+    std::size_t addWithId(ParticleId id, const Vec3& position, double radius, double density,
+                          const Vec3& velocity, const Vec3& angularVelocity);
+
     std::size_t size() const { return x.size(); }
     bool empty() const { return x.empty(); }
 

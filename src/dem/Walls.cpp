@@ -5,6 +5,11 @@
 
 namespace dem
 {
+void WallController::setState(const std::vector<double>& s)
+{
+    if (!s.empty()) fail("wall controller: this controller has no state, got ", s.size(), " values");
+}
+
 namespace
 {
 Vec3 unitOrFail(const Vec3& v, const std::string& wall, const char* what)

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace dem
 {
@@ -21,6 +22,10 @@ class WallController
 public:
     virtual ~WallController() = default;
     virtual void update(Wall& wall, double time, double dt) = 0;
+    // Restart: the controller's internal state (integral terms, reference
+    // volumes), empty if it has none; setState takes what state() gave.
+    virtual std::vector<double> state() const { return {}; }
+    virtual void setState(const std::vector<double>& s);
 };
 
 // The wall's rate follows a constant value (the prescribed-motion case).

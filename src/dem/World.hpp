@@ -91,6 +91,7 @@ public:
     double time() const { return time_; }
     std::uint64_t stepCount() const { return steps_; }
     void setTime(double t) { time_ = t; }
+    void setStepCount(std::uint64_t n) { steps_ = n; }  // restarts
 
     // Read-only measurements at the current state (positions at t, velocities
     // at t - dt/2). They do not change the contact history.

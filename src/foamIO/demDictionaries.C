@@ -4,6 +4,7 @@
 #include "dem/Error.hpp"
 #include "demGuard.H"
 #include "dem/PackingIO.hpp"
+#include "dem/Restart.hpp"
 #include "triaxialIO.H"
 
 #include <algorithm>
@@ -125,7 +126,10 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
     if (type == "state")
     {
         // Restart: the particles written at a time directory (default: the
-        // start time), in id order so ids are kept.
+        // start time). With demContacts.dat beside them: exact (storage
+        // order, contact histories, time; buildWorld does it).
+        if (dem::hasRestart(stateDirectory(dict, runTime))) return;
+        // Older state files: in id order so ids are kept, no contact history.
         const fileName path = stateDirectory(dict, runTime)/"demParticles.dat";
         auto states = guarded(dict, [&] { return dem::readParticleStates(path); });
         std::sort(states.begin(), states.end(),
@@ -178,6 +182,12 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
                     }
         });
     }
+}
+
+
+bool continuesRun(const Time& runTime)
+{
+    return runTime.value() > 0 && dem::hasRestart(runTime.timePath()/"uniform");
 }
 
 
@@ -273,7 +283,28 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
     readWalls(demProperties.subDict("walls"), wallContact, world, scene);
 
     const dictionary& particles = demProperties.subDict("particles");
-    if (particles.get<word>("type") == "specimen")
+    const word particleType = particles.get<word>("type");
+    fileName restartDir;
+    if (particleType != "state" && continuesRun(runTime))
+    {
+        restartDir = runTime.timePath()/"uniform";
+        scene.continued = true;
+    }
+    else if (particleType == "state" && dem::hasRestart(stateDirectory(particles, runTime)))
+        restartDir = stateDirectory(particles, runTime);
+    if (!restartDir.empty())
+    {
+        // Exact restart (dem/Restart.hpp): nothing is generated or checked.
+        const scalar density = particles.get<scalar>("density");
+        scene.restartTimeStep = guarded(particles, [&] { return dem::readRestart(restartDir, world, density); });
+        scene.restarted = true;
+        Info<< "Restart from " << restartDir << ": " << label(world.particles.size())
+            << " particles, walls, " << label(world.neighbours().pairCount())
+            << " neighbour pairs with their contact histories, t = " << world.time()
+            << " s, step " << label(world.stepCount()) << nl;
+        return scene;
+    }
+    if (particleType == "specimen")
     {
         if (!scene.cell)
         {
@@ -302,6 +333,9 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
         const fileName path = stateDirectory(particles, runTime)/"demWalls.dat";
         guarded(particles, [&] { dem::readWallStates(path, world.walls); });
         Info<< "Read wall positions from " << path << nl;
+        WarningInFunction
+            << "No demContacts.dat in " << path.path() << ": the contact history starts from zero"
+            << " (not an exact restart)" << endl;
     }
 
     const scalar tolerance = demProperties.getOrDefault<scalar>("checkInitialOverlap", 0.01);
@@ -313,11 +347,22 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
 }
 
 
-void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world)
+void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world,
+                 scalar restartTimeStep)
 {
     const bool force = demProperties.getOrDefault<bool>("forceTimeStep", false);
+    scalar dt = runTime.deltaTValue();
+    if (restartTimeStep > 0)
+    {
+        if (mag(dt - restartTimeStep) <= 1e-9*restartTimeStep) dt = restartTimeStep;
+        else
+        {
+            Info<< "deltaT " << dt << " s differs from the restart's time step " << restartTimeStep
+                << " s: the run continues with deltaT (not an exact continuation)" << nl;
+        }
+    }
     // The offending entry is controlDict's deltaT: report it there.
-    guarded(runTime.controlDict(), [&] { world.setTimeStep(runTime.deltaTValue(), force); });
+    guarded(runTime.controlDict(), [&] { world.setTimeStep(dt, force); });
     Info<< "DEM time step " << world.timeStep() << " s = "
         << world.timeStep()/world.criticalTimeStep() << " x sqrt(m_min/k_max)"
         << (force ? " (forced)" : "") << nl;

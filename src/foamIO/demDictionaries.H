@@ -66,6 +66,15 @@ struct demScene
     std::unique_ptr<lab::TriaxialCell> cell;
     //- Set if the particles were generated as a specimen
     bool generated = false;
+    //- Set if the world was restored exactly from <time>/uniform
+    //  (dem/Restart.hpp): particles, walls, contacts, time and step count
+    bool restarted = false;
+    //- Set if the run continues where an earlier one stopped (restarted
+    //  because the start time holds the restart files, not because of
+    //  `particles { type state; }`): the loading stages continue too
+    bool continued = false;
+    //- The DEM time step of the run that wrote the restart files
+    scalar restartTimeStep = 0;
     lab::GenerationReport generation;
 };
 
@@ -88,6 +97,12 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
 //- The uniform/ directory of the time a `type state` restart reads from.
 fileName stateDirectory(const dictionary& particles, const Time& runTime);
 
+//- True if the run continues from the start time's uniform/ directory:
+//  the start time is not 0 and it holds the three restart files
+//  (demParticles.dat, demWalls.dat, demContacts.dat). Then buildWorld reads
+//  them whatever `particles { type ...; }` says (no generation).
+bool continuesRun(const Time& runTime);
+
 //- Add the walls described by dict (one sub-dictionary per wall; a
 //  `type triaxialCell` entry adds the three walls of scene.cell).
 void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact,
@@ -101,7 +116,11 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
 
 //- Set the DEM time step from controlDict's deltaT, checking the stability
 //  limit (demProperties: forceTimeStep yes overrides the check).
-void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world);
+//  A restart (scene.restartTimeStep > 0) keeps the time step of the run
+//  that wrote it, to the last bit, when deltaT equals it to 1e-9 (deltaT as
+//  printed); a deliberately changed deltaT is used as given.
+void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world,
+                 scalar restartTimeStep = 0);
 
 inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
 inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }

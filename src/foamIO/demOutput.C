@@ -5,6 +5,7 @@
 #include "passiveParticleCloud.H"
 
 #include "dem/PackingIO.hpp"
+#include "dem/Restart.hpp"
 
 #include <algorithm>
 
@@ -37,8 +38,9 @@ void demOutput::writeFields() const
 {
     const fileName uniformDir = runTime_.timePath()/"uniform";
     mkDir(uniformDir);
-    dem::writeParticleStates(uniformDir/"demParticles.dat", world_.particles, world_.time());
-    dem::writeWallStates(uniformDir/"demWalls.dat", world_.walls);
+    // demParticles.dat, demWalls.dat, demContacts.dat: an exact restart
+    dem::writeRestart(uniformDir, world_);
+    if (stateWriter_) stateWriter_(uniformDir);
     if (fieldWriter_) fieldWriter_();
 
     if (!mesh_) return;

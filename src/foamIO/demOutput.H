@@ -6,8 +6,11 @@ Description
     Writes a DEM run the OpenFOAM way:
     - at write times, the particles as a lagrangian cloud (positions, d, U,
       omega, F, origId) that paraFoam/ParaView opens, when the case has a mesh;
-    - at write times, the full particle state as text in <time>/uniform/
-      (demParticles.dat: `id x y z radius v omega f`, for restarts and scripts);
+    - at write times, the full state as text in <time>/uniform/ for exact
+      restarts (dem/Restart.hpp): demParticles.dat (`id x y z radius v omega
+      f`, also for scripts), demWalls.dat, demContacts.dat (neighbour list,
+      contact histories, time, step count), and what setStateWriter adds
+      (the stages' state);
     - every call of writeLog(), one row of postProcessing/dem/<startTime>/dem.dat
       (time, kinetic energy, contacts, max speed, wall normal forces), flushed
       so the data stay readable if a run stops early;
@@ -51,6 +54,7 @@ class demOutput
     label stepsAtStart_;
     std::function<bool(std::vector<double>&)> particlePressure_;
     std::function<void()> fieldWriter_;
+    std::function<void(const fileName&)> stateWriter_;
 
 public:
 
@@ -67,6 +71,10 @@ public:
 
     //- Called by writeFields(): a coupling's own fields of the current time.
     void setFieldWriter(std::function<void()> f) { fieldWriter_ = std::move(f); }
+
+    //- Called by writeFields() with <time>/uniform: the application's own
+    //  restart state (loading stages).
+    void setStateWriter(std::function<void(const fileName&)> f) { stateWriter_ = std::move(f); }
 
     //- Write particle state files for the current time.
     void writeFields() const;

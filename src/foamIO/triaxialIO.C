@@ -95,26 +95,19 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     p.gravity = c.get<scalar>("gravity");
     p.radiusRatio = c.get<scalar>("radiusRatio");
     p.intersectingBalls = c.getOrDefault<bool>("intersectingBalls", p.intersectingBalls);
-    if (c.found("waterStrain"))
+    // Optional named readings: parse(name) throws dem::Error listing the valid names
+    auto readChoice = [&c](const char* entry, auto& field, auto parse)
     {
-        const word w = c.get<word>("waterStrain");
-        p.waterStrain = guarded(c, [&] { return porePressure::parseWaterStrain(w); });
-    }
-    if (c.found("volumeBalance"))
-    {
-        const word w = c.get<word>("volumeBalance");
-        p.volumeBalance = guarded(c, [&] { return porePressure::parseVolumeBalance(w); });
-    }
-    if (c.found("strainMeasure"))
-    {
-        const word w = c.get<word>("strainMeasure");
-        p.strainMeasure = guarded(c, [&] { return porePressure::parseStrainMeasure(w); });
-    }
-    if (c.found("wallElements"))
-    {
-        const word w = c.get<word>("wallElements");
-        p.wallElements = guarded(c, [&] { return porePressure::parseWallElements(w); });
-    }
+        if (c.found(entry))
+        {
+            const word w = c.get<word>(entry);
+            field = guarded(c, [&] { return parse(w); });
+        }
+    };
+    readChoice("waterStrain", p.waterStrain, porePressure::parseWaterStrain);
+    readChoice("volumeBalance", p.volumeBalance, porePressure::parseVolumeBalance);
+    readChoice("strainMeasure", p.strainMeasure, porePressure::parseStrainMeasure);
+    readChoice("wallElements", p.wallElements, porePressure::parseWallElements);
     guarded(c, [&] { p.check(); return 0; });
     return p;
 }
@@ -174,11 +167,11 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
                 << exit(FatalIOError);
         }
         const dictionary& s = e.dict();
-        const word type = readModelName(s, "type", {"isotropicConsolidation", "triaxialShear"});
-        if (type == "isotropicConsolidation")
+        const word type = readModelName(s, "type", {"isotropicConsolidation", "oedometricLoading", "triaxialShear"});
+        if (type == "isotropicConsolidation" || type == "oedometricLoading")
         {
             checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate", "drained"});
+                "servoAlpha", "maxWallRate", "drained", "minTime"});
             lab::ConsolidationSpec c;
             c.stress = s.get<scalar>("stress");
             c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
@@ -188,6 +181,9 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
             // drained no: undrained isotropic loading, the coupling's fluid on (meshDarcy)
             c.drained = s.getOrDefault<bool>("drained", c.drained);
+            // oedometricLoading: bottom plate and cylinder fixed, the top plate servo-controlled
+            c.oedometric = type == "oedometricLoading";
+            c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
             stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c, &coupling); }));
         }
         else
@@ -218,8 +214,10 @@ void writeStageProgress(const fileName& uniformDir, const stageProgress& p)
             << " demParticles.dat, demWalls.dat, demContacts.dat)" << nl;
         os.writeEntry("stage", p.stage);
         os.writeEntry("started", p.started);
+        if (!p.stageType.empty()) os.writeEntry("stageType", p.stageType);
         os.writeEntry("done", p.done);
         os.writeEntry("nextOutput", p.nextOutput);
+        os.writeEntry("tableRows", p.tableRows);
         os.writeEntry("voidRatioPacked", p.voidRatioPacked);
         os.writeEntry("voidRatioInitial", p.voidRatioInitial);
         os.writeEntry("wallClockConsolidation", p.wallClockConsolidation);
@@ -244,8 +242,10 @@ bool readStageProgress(const fileName& uniformDir, stageProgress& p)
     const dictionary d(is);
     p.stage = d.get<label>("stage");
     p.started = d.get<bool>("started");
+    p.stageType = d.getOrDefault<word>("stageType", word::null);
     p.done = d.get<bool>("done");
     p.nextOutput = d.get<scalar>("nextOutput");
+    p.tableRows = d.get<label>("tableRows");
     p.voidRatioPacked = d.get<scalar>("voidRatioPacked");
     p.voidRatioInitial = d.get<scalar>("voidRatioInitial");
     p.wallClockConsolidation = d.get<scalar>("wallClockConsolidation");
@@ -256,7 +256,7 @@ bool readStageProgress(const fileName& uniformDir, stageProgress& p)
 }
 
 
-triaxialOutput::triaxialOutput(const Time& runTime, scalar restartTime)
+triaxialOutput::triaxialOutput(const Time& runTime, label keepRows)
 :
     runTime_(runTime),
     dir_(runTime.path()/"postProcessing"/"triaxial")
@@ -268,8 +268,13 @@ triaxialOutput::triaxialOutput(const Time& runTime, scalar restartTime)
     // after it, from a run that went further, are dropped as OpenFOAM
     // truncates a time series).
     std::vector<std::string> kept;
-    if (restartTime >= 0 && isFile(path))
+    if (keepRows > 0)
     {
+        if (!isFile(path))
+        {
+            FatalErrorInFunction << "The run continues after " << keepRows << " rows of " << path
+                << ", which does not exist" << exit(FatalError);
+        }
         std::ifstream in(path);
         std::string line;
         while (std::getline(in, line))
@@ -284,12 +289,16 @@ triaxialOutput::triaxialOutput(const Time& runTime, scalar restartTime)
                 FatalErrorInFunction << "Cannot read row '" << line.c_str() << "' of " << path
                     << exit(FatalError);
             }
-            if (s.time >= restartTime - 0.5*runTime.deltaTValue()) break;
             kept.push_back(line);
             history_.push_back(s);
+            if (label(kept.size()) == keepRows) break;
         }
-        Info<< "Continuing " << path << " after its " << label(kept.size()) << " rows before t = "
-            << restartTime << " s" << nl;
+        if (label(kept.size()) < keepRows)
+        {
+            FatalErrorInFunction << path << " has " << label(kept.size()) << " rows, the run continues"
+                << " after " << keepRows << exit(FatalError);
+        }
+        Info<< "Continuing " << path << " after its first " << keepRows << " rows" << nl;
     }
 
     table_.reset(new OFstream(path));

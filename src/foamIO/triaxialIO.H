@@ -12,8 +12,10 @@ Description
     - constant/couplingProperties selects the pore-pressure coupling
       (`couplingModel none | constantVolume;`);
     - constant/loadingProperties lists the stages (isotropicConsolidation,
-      triaxialShear) and the output interval of
-      postProcessing/triaxial/0/triaxial.dat; a summary dictionary
+      triaxialShear; isotropicConsolidation with `drained no;` is an
+      undrained isotropic loading with the coupling's fluid on) and the
+      output interval of postProcessing/triaxial/0/triaxial.dat (the end of
+      each consolidation stage: consolidation.dat); a summary dictionary
       postProcessing/triaxial/summary is written at the end.
 
 SourceFiles
@@ -60,20 +62,67 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
     lab::PorePressureCoupling& coupling
 );
 
+//- Where a run of loading stages is, for a restart: written with the world's
+//  restart files as <time>/uniform/poroDemStages (a dictionary, 17 digits).
+struct stageProgress
+{
+    //- Index of the stage being run (the number of stages when all are done)
+    label stage = 0;
+    //- The stage has started (its state is in stageState)
+    bool started = false;
+    //- Its type (checked against loadingProperties on a restart)
+    word stageType;
+    //- The stage's step() has returned true (its last table row and
+    //  end-of-stage output are still to come)
+    bool done = false;
+    //- Time of the next row of the triaxial table
+    scalar nextOutput = 0;
+    //- Rows of the triaxial table written so far (kept on a restart)
+    label tableRows = 0;
+    //- For the summary
+    scalar voidRatioPacked = -1;
+    scalar voidRatioInitial = -1;
+    scalar wallClockConsolidation = 0;
+    scalar wallClockShear = 0;
+    lab::RestartState stageState;
+};
+
+void writeStageProgress(const fileName& uniformDir, const stageProgress& p);
+
+//- False if <uniformDir>/poroDemStages does not exist.
+bool readStageProgress(const fileName& uniformDir, stageProgress& p);
+
 //- postProcessing/triaxial: the table of the shearing stage and the summary.
+//  A run that continues from a written time keeps the first keepRows rows
+//  of 0/triaxial.dat (those written before that time; keepRows >= 0) and
+//  appends to it, so the table stays one file over restarts.
 class triaxialOutput
 {
     const Time& runTime_;
     fileName dir_;
     autoPtr<OFstream> table_;
+    autoPtr<OFstream> consolidation_;
     std::vector<lab::TriaxialState> history_;
 
 public:
 
-    explicit triaxialOutput(const Time& runTime);
+    explicit triaxialOutput(const Time& runTime, label keepRows = -1);
+
+    //- Rows written so far (including those kept)
+    label rows() const { return label(history_.size()); }
 
     //- Append one row (and keep it for the summary).
     void write(const lab::TriaxialState& s);
+
+    //- One row of postProcessing/triaxial/0/consolidation.dat: the state
+    //  at the end of isotropicConsolidation stage number `stage` (volume,
+    //  void ratio, porosity, wall stresses, pore pressure) at full precision
+    void writeConsolidation
+    (
+        label stage,
+        const lab::ConsolidationStage& c,
+        const lab::TriaxialCell& cell
+    );
 
     //- Write the summary dictionary.
     void writeSummary

@@ -36,6 +36,8 @@ ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSp
     if (!(spec_.unbalancedForceRatio > 0.0))
         dem::fail("isotropicConsolidation: unbalancedForceRatio must be positive, got ", spec_.unbalancedForceRatio);
     if (!(spec_.maxTime > 0.0)) dem::fail("isotropicConsolidation: maxTime must be positive, got ", spec_.maxTime);
+    if (!(spec_.minTime >= 0.0 && spec_.minTime < spec_.maxTime))
+        dem::fail("isotropicConsolidation: minTime must lie in [0, maxTime), got ", spec_.minTime);
     if (spec_.checkInterval == 0) dem::fail("isotropicConsolidation: checkInterval must be at least 1");
 }
 
@@ -59,6 +61,15 @@ void ConsolidationStage::start()
     cell_.bottom().setController(bottomServo_);
     cell_.top().setController(topServo_);
     cell_.cylinder().setController(radialServo_);
+    if (spec_.oedometric)
+    {
+        // Rigid ring on a fixed base: only the top plate moves
+        for (dem::Wall* w : {static_cast<dem::Wall*>(&cell_.bottom()), static_cast<dem::Wall*>(&cell_.cylinder())})
+        {
+            w->setController(std::make_shared<dem::ConstantRate>(0.0));
+            w->setRate(0.0);
+        }
+    }
     if (!spec_.drained) coupling_->startUndrainedLoading(cell_);
 
     startTime_ = cell_.world().time();
@@ -100,6 +111,7 @@ void ConsolidationStage::resume(const RestartState& s)
 
 double ConsolidationStage::maxError() const
 {
+    if (spec_.oedometric) return std::abs(topServo_->error());
     return std::max({std::abs(bottomServo_->error()), std::abs(topServo_->error()),
                      std::abs(radialServo_->error())});
 }
@@ -117,7 +129,8 @@ bool ConsolidationStage::step()
     if (steps_ % spec_.checkInterval == 0)
     {
         ufr_ = lab::unbalancedForceRatio(world);
-        if (maxError_ < spec_.tolerance && ufr_ < spec_.unbalancedForceRatio)
+        if (maxError_ < spec_.tolerance && ufr_ < spec_.unbalancedForceRatio
+            && world.time() - startTime_ >= spec_.minTime)
         {
             done_ = true;
             return true;

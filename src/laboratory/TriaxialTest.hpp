@@ -70,6 +70,12 @@ struct ConsolidationSpec
     double maxWallRate = 0.05;         // [m/s]
     std::size_t checkInterval = 50;    // steps between unbalanced-force checks (O(N) each)
     bool drained = true;               // false: undrained, the coupling active (see above)
+    // Oedometric (type oedometricLoading): the bottom plate and the cylinder
+    // are fixed (rigid ring), only the top plate is servo-controlled to
+    // `stress`; with drained = false and a drained patch the water
+    // consolidates the specimen 1D (Terzaghi).
+    bool oedometric = false;
+    double minTime = 0.0;              // [s] the stage runs at least this long (consolidation to finish)
 };
 
 class ConsolidationStage : public Stage
@@ -78,7 +84,7 @@ public:
     // An undrained stage (spec.drained false) needs a coupling with
     // couplesIsotropicLoading() (dem::Error otherwise).
     ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec, PorePressureCoupling* coupling = nullptr);
-    const char* type() const override { return "isotropicConsolidation"; }
+    const char* type() const override { return spec_.oedometric ? "oedometricLoading" : "isotropicConsolidation"; }
     void start() override;
     bool step() override;
     std::string status() const override;

@@ -23,8 +23,9 @@ else
 
 dem::World world;
 demIO::demScene scene = demIO::buildWorld(demProperties, runTime, world);
-demIO::setTimeStep(demProperties, runTime, world);
-world.setTime(runTime.value());
+demIO::setTimeStep(demProperties, runTime, world, scene.restartTimeStep);
+// A restart keeps the time it wrote (17 digits), not the directory name's.
+if (!scene.restarted) world.setTime(runTime.value());
 Info<< "DEM scene: " << label(world.particles.size()) << " particles, "
     << label(world.walls.size()) << " walls" << nl << endl;
 
@@ -33,7 +34,8 @@ demIO::demOutput output
     runTime, world, meshPtr.get(),
     demProperties.getOrDefault<label>("progressInterval", 1000)
 );
-output.writeFields();
+// (a restart's files at the start time are those just read)
+if (!scene.restarted) output.writeFields();
 
 // The pore-pressure coupling adds its forces every step.
 std::shared_ptr<lab::PorePressureCoupling> coupling
@@ -43,6 +45,17 @@ std::shared_ptr<lab::PorePressureCoupling> coupling
 world.addForceContributor(coupling);
 if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
 {
+    // A static scene couples from its first step, with p = 0: continuing one
+    // would silently restart the fluid. (Remove once meshDarcyCoupling
+    // writes and reads its own state; triaxial stages refuse in
+    // PorePressureCoupling::resumeShearing.)
+    if (scene.continued && !isFile(runTime.path()/runTime.constant()/"loadingProperties"))
+    {
+        FatalErrorInFunction
+            << "couplingModel meshDarcy cannot continue a static scene from t = " << runTime.timeName()
+            << " yet (its fluid state is not part of the restart files); start from time 0"
+            << exit(FatalError);
+    }
     // p, porosity, epsilonDot, Us on the mesh and p at the particles
     output.setFieldWriter([md, &world] { md->writeFields(world.particles); });
     output.setParticlePressure
@@ -70,10 +83,59 @@ scalar outputInterval = 0;
         }
         stages = demIO::readStages(loading, *scene.cell, *coupling);
         outputInterval = loading.getOrDefault<scalar>("outputInterval", 1e-3);
-        triaxial.reset(new demIO::triaxialOutput(runTime));
     }
 }
 
-scalar voidRatioInitial = -1;
-scalar wallClockConsolidation = 0, wallClockShear = 0;
+// Where the stages are; written with the world's restart files at every
+// write time (<time>/uniform/poroDemStages), read back when the run
+// continues from such a time (startFrom latestTime, or startTime).
+demIO::stageProgress progress;
+progress.voidRatioPacked = scene.generated ? scene.generation.packedVoidRatio : -1;
+bool resumeStage = false;
+if (scene.continued && !stages.empty())
+{
+    const fileName dir = runTime.timePath()/"uniform";
+    if (!demIO::readStageProgress(dir, progress))
+    {
+        FatalErrorInFunction
+            << "Continuing from " << dir << ", which has no poroDemStages file: the state of the loading"
+            << " stages is unknown" << exit(FatalError);
+    }
+    if (progress.stage < 0 || progress.stage > label(stages.size())
+     || (progress.started && progress.stage == label(stages.size())))
+    {
+        FatalErrorInFunction
+            << dir/"poroDemStages" << " is at stage " << progress.stage + 1 << " but constant/loadingProperties"
+            << " has " << label(stages.size()) << " stages" << exit(FatalError);
+    }
+    if (progress.started && progress.stageType != stages[progress.stage]->type())
+    {
+        FatalErrorInFunction
+            << dir/"poroDemStages" << " is in stage " << progress.stage + 1 << " of type "
+            << progress.stageType << " but stage " << progress.stage + 1 << " of constant/loadingProperties"
+            << " is " << stages[progress.stage]->type() << exit(FatalError);
+    }
+    resumeStage = progress.started;
+}
+if (!stages.empty())
+{
+    triaxial.reset(new demIO::triaxialOutput(runTime, scene.continued ? progress.tableRows : -1));
+}
+output.setStateWriter
+(
+    [&stages, &progress, &triaxial](const fileName& dir)
+    {
+        if (stages.empty()) return;
+        progress.stageState.clear();
+        progress.stageType = word::null;
+        if (progress.started && progress.stage < label(stages.size()))
+        {
+            progress.stageType = stages[progress.stage]->type();
+            stages[progress.stage]->saveState(progress.stageState);
+        }
+        progress.tableRows = triaxial.valid() ? triaxial->rows() : 0;
+        demIO::writeStageProgress(dir, progress);
+    }
+);
+bool stoppedAtEndTime = false;
 const label progressInterval = demProperties.getOrDefault<label>("progressInterval", 1000);

@@ -17,8 +17,13 @@ Description
 
     One DEM step is World::step() (src/dem/World.cpp); a stage decides when
     it is finished. Output: lagrangian cloud + text state at write times and
-    at the end of every stage, postProcessing/dem/0/dem.dat,
+    at the end of every stage, postProcessing/dem/<startTime>/dem.dat,
     postProcessing/triaxial/0/triaxial.dat and postProcessing/triaxial/summary.
+
+    Restart: a run whose start time (startFrom latestTime, or startTime) is a
+    written time continues exactly from <time>/uniform (particles, contact
+    histories, walls, time, the stage and its servo state); endTime reached
+    before the last stage finished stops the run with that state written.
 
 Usage
     poroDemFoam [-case dir]
@@ -66,9 +71,22 @@ int main(int argc, char *argv[])
                 }
             }
         }
-        for (std::size_t k = 0; k < stages.size(); ++k)
+        // A continued run starts at the stage it was in.
+        for (std::size_t k = std::size_t(progress.stage); k < stages.size(); ++k)
         {
             #include "runStage.H"
+        }
+        if (stoppedAtEndTime)
+        {
+            output.writeLog();
+            output.writeFields();
+            WarningInFunction
+                << "endTime " << runTime.endTime().value() << " s reached before stage "
+                << progress.stage + 1 << " (" << stages[progress.stage]->type() << ") finished: "
+                << stages[progress.stage]->status().c_str() << nl
+                << "    The state at t = " << world.time() << " s is written to " << runTime.timeName()
+                << "/uniform; to continue, increase endTime in system/controlDict and run again"
+                << " with startFrom latestTime" << endl;
         }
     }
     catch (const dem::Error& e)
@@ -85,11 +103,11 @@ int main(int argc, char *argv[])
         triaxial->writeSummary
         (
             label(world.particles.size()),
-            scene.generated ? scene.generation.packedVoidRatio : -1,
-            voidRatioInitial,
+            progress.voidRatioPacked,
+            progress.voidRatioInitial,
             coupling->type(),
-            wallClockConsolidation,
-            wallClockShear
+            progress.wallClockConsolidation,
+            progress.wallClockShear
         );
         Info<< "Summary written to postProcessing/triaxial/summary" << nl;
     }

@@ -3,22 +3,37 @@
 {
     lab::Stage& stage = *stages[k];
     auto* shear = dynamic_cast<lab::ShearStage*>(&stage);
-    Info<< nl << "Stage " << label(k + 1) << "/" << label(stages.size())
-        << ": " << stage.type() << " from t = " << world.time() << " s" << nl;
     clockTime stageClock;
-    stage.start();
-    scalar nextOutput = world.time();
+    if (resumeStage)
+    {
+        // A continued run: the stage as it was at the restart time.
+        Info<< nl << "Stage " << label(k + 1) << "/" << label(stages.size())
+            << ": " << stage.type() << " continues at t = " << world.time() << " s" << nl;
+        stage.resume(progress.stageState);
+        resumeStage = false;
+    }
+    else
+    {
+        Info<< nl << "Stage " << label(k + 1) << "/" << label(stages.size())
+            << ": " << stage.type() << " from t = " << world.time() << " s" << nl;
+        stage.start();
+        progress.stage = label(k);
+        progress.started = true;
+        progress.done = false;
+        progress.nextOutput = world.time();
+    }
+    scalar& nextOutput = progress.nextOutput;
+    bool& done = progress.done;
 
-    bool done = false;
     label steps = 0;
     while (!done)
     {
         if (!runTime.run())
         {
-            FatalErrorInFunction
-                << "endTime " << runTime.endTime().value() << " s reached before stage "
-                << stage.type() << " finished (" << stage.status().c_str() << ")"
-                << nl << "Increase endTime in system/controlDict" << exit(FatalError);
+            // endTime before the stage finished: stop here, with the state
+            // written, so that the run can continue (startFrom latestTime).
+            stoppedAtEndTime = true;
+            break;
         }
         // (not before the first step of a restarted run: no forces known yet)
         if (shear && world.stepCount() > 0 && world.time() >= nextOutput - 0.5*world.timeStep())
@@ -44,20 +59,37 @@
             output.writeFields();
         }
     }
+    if (stoppedAtEndTime)
+    {
+        progress.wallClockConsolidation +=
+            dynamic_cast<lab::ConsolidationStage*>(&stage) ? stageClock.elapsedTime() : 0;
+        if (shear) progress.wallClockShear += stageClock.elapsedTime();
+        break;
+    }
     if (shear) triaxial->write(shear->state());
+
+    const scalar wallClock = stageClock.elapsedTime();
+    auto* consolidation = dynamic_cast<lab::ConsolidationStage*>(&stage);
+    if (consolidation)
+    {
+        progress.voidRatioInitial = consolidation->voidRatio();
+        progress.wallClockConsolidation += wallClock;
+    }
+    if (shear) progress.wallClockShear += wallClock;
+    // Written from here on: the next stage, not started yet.
+    progress.stage = label(k + 1);
+    progress.started = false;
+    progress.done = false;
 
     // The state at the end of every stage is kept (packed, consolidated, sheared).
     output.writeLog();
     output.writeFields();
 
-    const scalar wallClock = stageClock.elapsedTime();
-    if (auto* consolidation = dynamic_cast<lab::ConsolidationStage*>(&stage))
+    if (consolidation)
     {
-        voidRatioInitial = consolidation->voidRatio();
-        wallClockConsolidation += wallClock;
-        Info<< "  consolidated: e0 = " << voidRatioInitial << nl;
+        triaxial->writeConsolidation(label(k + 1), *consolidation, *scene.cell);
+        Info<< "  consolidated: e0 = " << progress.voidRatioInitial << nl;
     }
-    if (shear) wallClockShear += wallClock;
     Info<< "  stage finished at t = " << world.time() << " s after " << wallClock
         << " s wall-clock" << nl;
 }

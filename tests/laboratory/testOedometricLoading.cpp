@@ -1,0 +1,83 @@
+// The loading variants of ConsolidationStage (TriaxialTest.hpp):
+//
+//   oedometric  type oedometricLoading: after isotropic consolidation to
+//               20 kPa, a drained step to 30 kPa with the bottom plate and
+//               the cylinder fixed (their positions unchanged to the bit),
+//               the top plate servo-controlled to within the tolerance, the
+//               stage lasting at least minTime; the specimen compresses
+//               (e decreases) and the radial stress rises (K0 loading)
+//   undrained   drained = false needs a coupling that loads the walls
+//               (couplesIsotropicLoading): none, or no coupling, throws
+//   bad input   minTime outside [0, maxTime) throws
+#include "triaxialTestHelpers.hpp"
+
+#include "dem/Error.hpp"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+using labTest::Lab;
+using labTest::sigma3;
+
+TEST(OedometricLoading, OnlyTheTopPlateMoves)
+{
+    Lab L(0.753, labTest::seed);
+    L.consolidate();
+    const double zBottom = L.cell->bottomZ(), R = L.cell->radius();
+    const double e0 = L.cell->volume()/lab::solidVolume(L.world) - 1.0;
+    const double radial0 = L.cell->radialStress();
+
+    lab::ConsolidationSpec spec;
+    spec.stress = 1.5*sigma3;
+    spec.oedometric = true;
+    spec.minTime = 0.02;
+    lab::ConsolidationStage stage(*L.cell, spec);
+    EXPECT_STREQ(stage.type(), "oedometricLoading");
+    stage.start();
+    const double t0 = L.world.time();
+    while (!stage.step()) {}
+    const double e = stage.voidRatio();
+    std::printf("  %s\n  lasted %.4f s, e %.5f -> %.5f, radial %.0f -> %.0f Pa\n", stage.status().c_str(),
+                L.world.time() - t0, e0, e, radial0, L.cell->radialStress());
+    EXPECT_EQ(L.cell->bottomZ(), zBottom);
+    EXPECT_EQ(L.cell->radius(), R);
+    EXPECT_NEAR(stage.topStress(), spec.stress, spec.tolerance*spec.stress);
+    EXPECT_GE(L.world.time() - t0, spec.minTime);
+    EXPECT_LT(e, e0);
+    EXPECT_GT(L.cell->radialStress(), radial0);
+    EXPECT_DOUBLE_EQ(stage.progress(), 1.0);
+    EXPECT_EQ(stage.porePressure(), 0.0);
+}
+
+TEST(OedometricLoading, UndrainedNeedsACouplingThatLoadsTheWalls)
+{
+    Lab L(0.753, labTest::seed);
+    lab::ConsolidationSpec spec;
+    spec.drained = false;
+    EXPECT_THROW(lab::ConsolidationStage(*L.cell, spec), dem::Error);
+    auto none = lab::makeCoupling("none");
+    EXPECT_FALSE(none->couplesIsotropicLoading());
+    try
+    {
+        lab::ConsolidationStage stage(*L.cell, spec, none.get());
+        FAIL() << "an undrained stage accepted couplingModel none";
+    }
+    catch (const dem::Error& e)
+    {
+        std::printf("  message: %s\n", e.what());
+        EXPECT_NE(std::string(e.what()).find("meshDarcy"), std::string::npos);
+    }
+    EXPECT_THROW(none->startUndrainedLoading(*L.cell), dem::Error);
+}
+
+TEST(OedometricLoading, MinTimeMustLieBelowMaxTime)
+{
+    Lab L(0.753, labTest::seed);
+    lab::ConsolidationSpec spec;
+    spec.minTime = spec.maxTime;
+    EXPECT_THROW(lab::ConsolidationStage(*L.cell, spec), dem::Error);
+    spec.minTime = -1.0;
+    EXPECT_THROW(lab::ConsolidationStage(*L.cell, spec), dem::Error);
+}
+}
