@@ -23,7 +23,7 @@ namespace
 {
 // Our own entries of meshDarcyCoeffs; the rest belongs to particleMeshMap.
 const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity", "solidAdvection"};
-const wordList mapEntries{"mapping", "subParticleCoeffs", "particleForce", "darcyCoeffs",
+const wordList mapEntries{"mapping", "subParticleCoeffs", "kernelCoeffs", "particleForce", "darcyCoeffs",
                           "pressureInterpolation"};
 
 dictionary checkedCoeffs(const dictionary& coeffs)
@@ -497,10 +497,13 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
             << "# time pMean pVoidMean voidVolume meshVolume";
         for (const std::size_t wi : loadWalls_) table_() << " load_" << world.walls[wi]->name().c_str();
         for (const std::size_t wi : loadWalls_) table_() << " position_" << world.walls[wi]->name().c_str();
+        for (const std::size_t wi : loadWalls_) table_() << " contact_" << world.walls[wi]->name().c_str();
         table_()
             << nl << "# pMean volume-weighted, pVoidMean void-weighted mean excess pressure [Pa];"
             << " volumes [m3]; load_<wall>: the water's compressive normal force on the wall [N];"
-            << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m]" << nl;
+            << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m];"
+            << " contact_<wall>: the contacts' compressive normal force on the wall this DEM step [N]"
+            << " (the wall's total load is load + contact)" << nl;
     }
     writeSceneRow(world);
 
@@ -624,6 +627,8 @@ void meshDarcyCoupling::writeSceneRow(const dem::World& world)
         << gSum(Vvoid_*p)/max(gSum(Vvoid_), VSMALL) << ' ' << gSum(Vvoid_) << ' ' << gSum(V);
     for (const wallLoad& l : loads_) os << ' ' << l.normal;
     for (const std::size_t wi : loadWalls_) os << ' ' << world.walls[wi]->position();
+    // Called before this coupling adds its loads: normalForce holds the contacts'
+    for (const std::size_t wi : loadWalls_) os << ' ' << world.walls[wi]->normalForce;
     os  << nl;
 }
 

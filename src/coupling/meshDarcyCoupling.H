@@ -64,7 +64,8 @@ Description
         solidAdvection          no;         // optional: + water carried across the cell faces
                                             // by the solid's motion relative to the mesh
                                             // (needed for consolidation; doc/meshDarcy.md)
-        mapping                 subParticle;// particleMeshMap entries
+        mapping                 subParticle;// particleMeshMap entries (cellCentre | subParticle | kernel)
+        kernelCoeffs            { support 2; }  // optional, mapping kernel
         particleForce           darcy;
     }
     \endverbatim

@@ -15,6 +15,7 @@ Foam::poroDem::particleMeshMap::mappingMethodNames
 ({
     { mappingMethod::cellCentre, "cellCentre" },
     { mappingMethod::subParticle, "subParticle" },
+    { mappingMethod::kernel, "kernel" },
 });
 
 const Foam::Enum<Foam::poroDem::particleMeshMap::forceModel>
@@ -51,6 +52,24 @@ Foam::scalar sphereVolume(Foam::scalar r)
 {
     return 4.0/3.0*Foam::constant::mathematical::pi*r*r*r;
 }
+
+//- Wendland's C2 kernel (1 - q)^4 (1 + 4q) of q^2 (0 for q >= 1)
+inline Foam::scalar wendlandC2(Foam::scalar q2)
+{
+    if (q2 >= 1)
+    {
+        return 0;
+    }
+    const Foam::scalar q = std::sqrt(q2);
+    const Foam::scalar a = 1 - q;
+    return a*a*a*a*(1 + 4*q);
+}
+
+// kernel: a sphere's support radius at least this times its radius, so that
+// an isolated sphere in cells much smaller than it has a peak solid fraction
+// <= 1: V_p psi(0)/(4 pi H^3 int_0^1 psi q^2 dq) = 14 r^3/H^3 = 1 at
+// H = 14^(1/3) r = 2.41 r
+const Foam::scalar kernelParticleSupport = std::cbrt(14.0);
 }
 
 
@@ -457,6 +476,122 @@ void Foam::poroDem::particleMeshMap::depositCellPoint
 }
 
 
+void Foam::poroDem::particleMeshMap::updateKernel(const scalar rMax)
+{
+    // H_c = support h_c, h_c = 2 R_c/sqrt(3): every point of a convex cell
+    // lies within R_c < H_c of its centre, so the own cell always has a
+    // positive weight (support >= 1 > sqrt(3)/2)
+    const pointField& points = mesh_.points();
+    const vectorField& C = mesh_.cellCentres();
+    const labelListList& cellPoints = mesh_.cellPoints();
+    kernelH_.setSize(mesh_.nCells());
+    scalar Hmax = kernelParticleSupport*rMax;
+    forAll(C, celli)
+    {
+        scalar R2 = 0;
+        for (const label pointi : cellPoints[celli])
+        {
+            R2 = max(R2, magSqr(points[pointi] - C[celli]));
+        }
+        kernelH_[celli] = kernelSupport_*2/std::sqrt(3.0)*std::sqrt(R2);
+        Hmax = max(Hmax, kernelH_[celli]);
+    }
+
+    // Bins of size >= the largest support: the cells within reach of a
+    // point are in its bin and the 26 around it
+    boundBox bb(C, false);
+    binOrigin_ = bb.min();
+    binSize_ = Hmax;
+    label nTotal = 1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        nBins_[d] = max(label(1), label(std::ceil(bb.span()[d]/binSize_)));
+        nTotal *= nBins_[d];
+    }
+    labelList binOf(C.size());
+    binStart_.setSize(nTotal + 1);
+    binStart_ = 0;
+    forAll(C, celli)
+    {
+        label b = 0;
+        for (direction d = 3; d-- > 0; )
+        {
+            const label k = min(max(label((C[celli][d] - binOrigin_[d])/binSize_), label(0)), nBins_[d] - 1);
+            b = b*nBins_[d] + k;
+        }
+        binOf[celli] = b;
+        ++binStart_[b + 1];
+    }
+    for (label b = 0; b < nTotal; ++b)
+    {
+        binStart_[b + 1] += binStart_[b];
+    }
+    binCells_.setSize(C.size());
+    labelList fill(SubList<label>(binStart_, nTotal));
+    forAll(C, celli)
+    {
+        binCells_[fill[binOf[celli]]++] = celli;
+    }
+}
+
+
+void Foam::poroDem::particleMeshMap::kernelWeights
+(
+    const point& x,
+    const scalar r,
+    const label centreCell
+) const
+{
+    const vectorField& C = mesh_.cellCentres();
+    const scalarField& V = mesh_.V().field();
+    const scalar Hp = kernelParticleSupport*r;
+    kernelCells_.clear();
+    kernelWeights_.clear();
+
+    label k[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        k[d] = min(max(label((x[d] - binOrigin_[d])/binSize_), label(0)), nBins_[d] - 1);
+    }
+    scalar sum = 0;
+    for (label i2 = max(k[2] - 1, label(0)); i2 <= min(k[2] + 1, nBins_[2] - 1); ++i2)
+    {
+        for (label i1 = max(k[1] - 1, label(0)); i1 <= min(k[1] + 1, nBins_[1] - 1); ++i1)
+        {
+            for (label i0 = max(k[0] - 1, label(0)); i0 <= min(k[0] + 1, nBins_[0] - 1); ++i0)
+            {
+                const label b = (i2*nBins_[1] + i1)*nBins_[0] + i0;
+                for (label j = binStart_[b]; j < binStart_[b + 1]; ++j)
+                {
+                    const label celli = binCells_[j];
+                    const scalar H = max(kernelH_[celli], Hp);
+                    const scalar q2 = magSqr(x - C[celli])/(H*H);
+                    if (q2 < 1)
+                    {
+                        const scalar w = wendlandC2(q2)*V[celli];
+                        kernelCells_.push_back(celli);
+                        kernelWeights_.push_back(w);
+                        sum += w;
+                    }
+                }
+            }
+        }
+    }
+
+    if (!(sum > 0))
+    {
+        // Cannot happen for a centre inside a convex cell; keep the volume
+        kernelCells_.assign(1, centreCell);
+        kernelWeights_.assign(1, 1.0);
+        return;
+    }
+    for (scalar& w : kernelWeights_)
+    {
+        w /= sum;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::poroDem::particleMeshMap::particleMeshMap
@@ -468,7 +603,7 @@ Foam::poroDem::particleMeshMap::particleMeshMap
     mesh_(mesh),
     method_
     (
-        mappingMethodNames.getOrDefault("mapping", dict, mappingMethod::subParticle)
+        mappingMethodNames.getOrDefault("mapping", dict, mappingMethod::kernel)
     ),
     force_(forceModelNames.getOrDefault("particleForce", dict, forceModel::darcy)),
     interpolation_
@@ -481,6 +616,10 @@ Foam::poroDem::particleMeshMap::particleMeshMap
     deposit_(depositMethod::cell),
     maxPorosity_(0.9),
     sampleRadius_(0),
+    kernelSupport_(0),
+    binOrigin_(Zero),
+    binSize_(1),
+    nBins_{1, 1, 1},
     maxWalkSteps_(max(label(100), label(4*std::cbrt(scalar(mesh.nCells()))))),
     lastCell_(-1),
     treeChecked_(false)
@@ -500,6 +639,19 @@ Foam::poroDem::particleMeshMap::particleMeshMap
                 << nPerShell << ") even and >= 2" << exit(FatalIOError);
         }
         makeSamples(nShells, nPerShell);
+    }
+    if (method_ == mappingMethod::kernel)
+    {
+        const dictionary coeffs(dict.subOrEmptyDict("kernelCoeffs"));
+        checkCoeffs(coeffs, wordList({"support"}));
+        kernelSupport_ = coeffs.getOrDefault<scalar>("support", 2);
+        if (!(kernelSupport_ >= 1 && kernelSupport_ <= 100))
+        {
+            FatalIOErrorInFunction(dict)
+                << "kernelCoeffs.support in " << dict.name() << " must lie in"
+                << " [1, 100] (support radius / cell size), not "
+                << kernelSupport_ << exit(FatalIOError);
+        }
     }
 
     if (force_ == forceModel::darcy)
@@ -521,6 +673,10 @@ Foam::poroDem::particleMeshMap::particleMeshMap
     {
         Info<< " (" << unitSamples_.size() << " samples per particle, deposit "
             << depositMethodNames[deposit_] << ")";
+    }
+    if (method_ == mappingMethod::kernel)
+    {
+        Info<< " (Wendland C2, support " << kernelSupport_ << " cell sizes)";
     }
     Info<< ", particleForce " << forceModelNames[force_];
     if (force_ == forceModel::darcy)
@@ -551,6 +707,16 @@ void Foam::poroDem::particleMeshMap::solidVolume
     {
         sampleCell_.assign(particles.size()*nS, -1);
     }
+    if (method_ == mappingMethod::kernel)
+    {
+        scalar rMax = 0;
+        for (const double r : particles.radius)
+        {
+            rMax = max(rMax, r);
+        }
+        updateKernel(rMax);
+    }
+
     const bool smooth =
         method_ == mappingMethod::subParticle && deposit_ == depositMethod::cellPoint;
     if (smooth)
@@ -567,6 +733,15 @@ void Foam::poroDem::particleMeshMap::solidVolume
         if (method_ == mappingMethod::cellCentre)
         {
             Vs[celli] += Vp;
+            continue;
+        }
+        if (method_ == mappingMethod::kernel)
+        {
+            kernelWeights(toFoam(particles.x[i]), r, celli);
+            for (std::size_t j = 0; j < kernelCells_.size(); ++j)
+            {
+                Vs[kernelCells_[j]] += Vp*kernelWeights_[j];
+            }
             continue;
         }
 

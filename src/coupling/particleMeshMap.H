@@ -19,6 +19,21 @@ Description
                      cellPoint`: the transpose of cell-point interpolation,
                      below). Conservative by construction, any ratio
                      cell/particle.
+        kernel       each sphere's volume is spread over the cells whose
+                     centre lies within their support H_c of the sphere's
+                     centre, with weights psi(|x_c - x_p|/H_c) V_c normalised
+                     to sum 1 (exactly conservative). psi is Wendland's C2
+                     kernel (1 - q)^4 (1 + 4q): weights enter and leave at
+                     zero with two vanishing derivatives, so every cell's Vs
+                     is a C2 function of the particle positions (and of the
+                     mesh points). H_c = max(support h_c, 2.41 r_p), h_c =
+                     2 R_c/sqrt(3) (R_c: largest centre-to-point distance of
+                     the cell; h_c = edge for a cube); support >= 1 puts the
+                     own cell's centre always inside, 2.41 r_p keeps an
+                     isolated sphere's peak solid fraction <= 1 in cells much
+                     smaller than it. Cells are found on a bin grid of
+                     cell centres (bins of the largest H). Use it with
+                     stiff water: no jumps, and ~0.5 us per particle.
       deposit cellPoint: the sample's cell is split into tetrahedra (cell
       centre, face centre, two points of a face edge); the barycentric
       weights of the sample in its tetrahedron go to the cell (cell centre),
@@ -28,8 +43,9 @@ Description
       continuous in the sample position (shared faces and edges have the
       same weights from both sides), so Vs changes continuously as spheres
       move; the cost is a kernel about one cell wide and ~5x more time.
-      Samples outside the mesh (a sphere touching a wall) are given to the
-      cell of the sphere's centre, so no volume is ever lost; a centre
+      subParticle samples outside the mesh (a sphere touching a wall) are
+      given to the cell of the sphere's centre, and kernel weights are
+      normalised over the mesh's cells, so no volume is ever lost; a centre
       outside the mesh is a FatalError naming the particle.
 
     - mesh -> particles: p at the centres, and the fluid force
@@ -56,8 +72,9 @@ Description
 
     meshDarcyCoeffs entries read here (all optional):
     \verbatim
-    mapping                 subParticle;    // cellCentre | subParticle
+    mapping                 kernel;         // cellCentre | subParticle | kernel (default)
     subParticleCoeffs       { shells 4; pointsPerShell 16; deposit cell; }
+    kernelCoeffs            { support 2; }  // H_c / h_c, >= 1
     particleForce           darcy;          // darcy | buoyancy | none
     darcyCoeffs             { maxPorosity 0.9; }
     pressureInterpolation   cellPoint;      // cellPoint | cell
@@ -90,7 +107,7 @@ class particleMeshMap
 {
 public:
 
-    enum class mappingMethod { cellCentre, subParticle };
+    enum class mappingMethod { cellCentre, subParticle, kernel };
     enum class forceModel { darcy, buoyancy, none };
     enum class interpolationMethod { cell, cellPoint };
     enum class depositMethod { cell, cellPoint };
@@ -123,6 +140,18 @@ private:
     //- Sample offsets of the unit sphere (subParticle), and their max radius
     List<vector> unitSamples_;
     scalar sampleRadius_;
+
+    //- kernel: support factor, support radius H_c of each cell [m] and the
+    //  bin grid of the cell centres (rebuilt by every solidVolume call)
+    scalar kernelSupport_;
+    scalarField kernelH_;
+    point binOrigin_;
+    scalar binSize_;
+    label nBins_[3];
+    labelList binStart_;
+    labelList binCells_;
+    mutable std::vector<label> kernelCells_;
+    mutable std::vector<scalar> kernelWeights_;
 
     //- Walks longer than this fall back to the octree
     label maxWalkSteps_;
@@ -178,6 +207,13 @@ private:
         //- deposit cellPoint: share w among the cells around pt (in celli)
         void depositCellPoint(const point& pt, label celli, scalar w, scalarField& Vs) const;
 
+        //- kernel: H_c of every cell and the bin grid for spheres up to rMax
+        void updateKernel(scalar rMax);
+
+        //- kernel: the cells within reach of a sphere (centre x, radius r)
+        //  and their normalised weights in kernelCells_/kernelWeights_
+        void kernelWeights(const point& x, scalar r, label centreCell) const;
+
         void checkCoeffs(const dictionary& coeffs, const wordList& valid) const;
 
 public:
@@ -196,6 +232,10 @@ public:
         forceModel particleForce() const { return force_; }
         interpolationMethod pressureInterpolation() const { return interpolation_; }
         depositMethod deposit() const { return deposit_; }
+        scalar kernelSupport() const { return kernelSupport_; }
+
+        //- kernel: support radius H_c of each cell at the last solidVolume
+        const scalarField& kernelSupportRadius() const { return kernelH_; }
         scalar maxPorosity() const { return maxPorosity_; }
 
         //- Sample offsets for a unit radius (empty for cellCentre)

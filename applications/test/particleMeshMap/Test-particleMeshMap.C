@@ -17,13 +17,18 @@ Description
         < 10 % of V_p with subParticle (deposit cell), < 2 % with deposit
         cellPoint (and 10x smaller steps give < 0.2x the jump: continuous),
         and exactly V_p with cellCentre.
+        kernel (Wendland C2): jump < 2 %, halving the step halves the
+        largest jump and quarters the largest second difference (C2; the
+        kinks of deposit cellPoint give 1/2, printed for comparison).
     (c) void volume under a uniform 1 % compression of mesh + particles:
         sum (Vvoid_new - Vvoid_old) = exact change of the mesh volume to
         1e-10 relative; the porosity of each cell follows the affine motion
         (n_new vs 1 - Vs_old/V_new): exactly with cellCentre; subParticle
         within 0.03 (deposit cellPoint, or h/d = 3); for deposit cell at
         h/d = 1 (one sample is ~0.8 % of a cell) mean < 0.01 and no cell
-        changes by more than 10 sample weights; reported only for h/d = 0.3.
+        changes by more than 10 sample weights; kernel exactly (to 1e-10)
+        for h/d >= 1, where the supports scale with the cells; reported only
+        for h/d = 0.3.
     (d) p = p0 + G.x: force on interior particles = -V_p G/(1-n) (darcy),
         -V_p G (buoyancy) to 1e-6 relative, porosity clamping, particle
         pressure, patchForce of uniform and linear p = p A to 1e-12.
@@ -40,6 +45,7 @@ Description
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 
 using Foam::poroDem::particleMeshMap;
 
@@ -212,7 +218,45 @@ Foam::label unitSampleCount(const particleMeshMap& map)
     return Foam::max(Foam::label(1), map.unitSamples().size());
 }
 
-const Foam::wordList methods({"cellCentre", "subParticle", "subParticleCellPoint"});
+const Foam::wordList methods({"cellCentre", "subParticle", "subParticleCellPoint", "kernel"});
+
+//- Largest change of any cell's Vs (/V_p) between successive positions of
+//  one sphere moved along dir in steps ds, and the largest second difference
+//  |Vs(k+1) - 2 Vs(k) + Vs(k-1)|/V_p, over the path [c0 - L dir, c0 + L dir]
+std::pair<Foam::scalar, Foam::scalar> pathJumps
+(
+    particleMeshMap& map,
+    const Foam::point& c0,
+    const Foam::vector& dir,
+    Foam::scalar L,
+    Foam::scalar r,
+    Foam::scalar ds
+)
+{
+    dem::Particles one;
+    one.add(toDem(c0 - L*dir), r, 2650);
+    const Foam::scalar Vp = sphereVolume(r);
+    Foam::scalarField Vs, Vs1, Vs2;
+    map.solidVolume(one, Vs2);
+    Foam::scalar jump = 0, curv = 0;
+    const Foam::label nSteps = Foam::label(std::ceil(2*L/ds));
+    for (Foam::label k = 1; k <= nSteps; ++k)
+    {
+        one.x[0] = toDem(c0 + (-L + k*ds)*dir);
+        map.solidVolume(one, Vs);
+        jump = Foam::max(jump, maxAbsDiff(Vs, Vs2)/Vp);
+        if (k >= 2)
+        {
+            forAll(Vs, celli)
+            {
+                curv = Foam::max(curv, Foam::mag(Vs[celli] - 2*Vs2[celli] + Vs1[celli])/Vp);
+            }
+        }
+        Vs1 = Vs2;
+        Vs2 = Vs;
+    }
+    return {jump, curv};
+}
 
 } // End anonymous namespace
 
@@ -260,7 +304,7 @@ int main(int argc, char *argv[])
                 "sum Vs = sum V_p, " + m + ", h/d = " + std::to_string(ratio)
               + " (relative error)", err, 1e-10
             );
-            if (m != "cellCentre")
+            if (m == "subParticle" || m == "subParticleCellPoint")
             {
                 const label nOut = map.statistics().outsideSamples;
                 check(nOut > 0, "samples outside the mesh exercised (count)", nOut, 1);
@@ -344,6 +388,30 @@ int main(int argc, char *argv[])
                         VsPrev = Vs;
                     }
                     check(maxJumpFine < 0.2*maxJump, what + ", steps of 0.001 d (< 0.2 x)", maxJumpFine, 0.2*maxJump);
+
+                    // For comparison with kernel: C0 with kinks
+                    const scalar Lk = std::min(L, 1.0*d);
+                    const auto coarse = pathJumps(map, c0, dir, Lk, 0.5*d, 0.01*d);
+                    const auto fine = pathJumps(map, c0, dir, Lk, 0.5*d, 0.005*d);
+                    Info<< "INFO  " << what.c_str() << ": halving the step: jump x "
+                        << fine.first/coarse.first << ", 2nd difference x "
+                        << fine.second/coarse.second << nl;
+                }
+                else if (m == "kernel")
+                {
+                    check(maxJump < 0.02, what, maxJump, 0.02);
+
+                    // Smooth (C2 weights): on the same path, halving the
+                    // step halves the largest jump (first differences ~ ds)
+                    // and quarters the largest second difference (~ ds^2; a
+                    // kink, as in deposit cellPoint, gives ~ ds)
+                    const scalar Lk = std::min(L, 1.0*d);
+                    const auto coarse = pathJumps(map, c0, dir, Lk, 0.5*d, 0.01*d);
+                    const auto fine = pathJumps(map, c0, dir, Lk, 0.5*d, 0.005*d);
+                    const scalar rJump = fine.first/coarse.first;
+                    const scalar rCurv = fine.second/coarse.second;
+                    check(mag(rJump - 0.5) < 0.05, what + ": jump(0.005 d)/jump(0.01 d) = 1/2", rJump, 0.05);
+                    check(mag(rCurv - 0.25) < 0.05, what + ": 2nd difference(0.005 d)/(0.01 d) = 1/4", rCurv, 0.05);
                 }
                 else
                 {
@@ -555,17 +623,29 @@ int main(int argc, char *argv[])
             {
                 check(dn < 1e-12, what, dn, 1e-12);
             }
+            else if (m == "kernel" && min(map.kernelSupportRadius()) > std::cbrt(14.0)*1.2*r)
+            {
+                // Supports set by the cells (support h_c > 2.41 r_max in
+                // every cell): every |x_c - x_p|/H_c and the V_c ratios are
+                // invariant under a uniform scaling, so are the weights
+                check(dn < 1e-10, what + ", supports of the cells", dn, 1e-10);
+            }
             else if (ratio < 1)
             {
                 // Cells smaller than the spheres: a cell inside a sphere
                 // stays full (Vs = V_cell), the reference does not apply
                 Info<< "INFO  " << what.c_str() << ": " << dn
                     << "  (not asserted: reference invalid for cells inside"
-                    << " spheres; one sample = "
-                    << sphereVolume(r)/unitSampleCount(map)/gAverage(Vnew)
-                    << " of a cell)" << nl;
+                    << " spheres";
+                if (m != "kernel")
+                {
+                    Info<< "; one sample = "
+                        << sphereVolume(r)/unitSampleCount(map)/gAverage(Vnew)
+                        << " of a cell";
+                }
+                Info<< ")" << nl;
             }
-            else if (m == "subParticleCellPoint" || ratio >= 3)
+            else if (m == "subParticleCellPoint" || m == "kernel" || ratio >= 3)
             {
                 check(dn < 0.03, what, dn, 0.03);
             }
@@ -618,8 +698,8 @@ int main(int argc, char *argv[])
         check(ok, "centre outside the mesh -> FatalError naming the particle", ok, 1);
         Info<< "      message: " << msg.c_str() << nl;
 
-        dictionary bad(mapDict("kernel"));
-        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"cellCentre", "subParticle"}), msg);
+        dictionary bad(mapDict("sph"));
+        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"cellCentre", "subParticle", "kernel"}), msg);
         check(ok, "unknown mapping -> FatalIOError listing the valid names", ok, 1);
 
         bad = mapDict("subParticle", "drag");
@@ -632,6 +712,20 @@ int main(int argc, char *argv[])
         bad.add("subParticleCoeffs", coeffs);
         ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"nPoints", "shells", "pointsPerShell"}), msg);
         check(ok, "unknown entry in subParticleCoeffs -> FatalIOError listing the valid ones", ok, 1);
+
+        bad = mapDict("kernel");
+        dictionary kc;
+        kc.add("width", 2);
+        bad.add("kernelCoeffs", kc);
+        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"width", "support"}), msg);
+        check(ok, "unknown entry in kernelCoeffs -> FatalIOError listing the valid ones", ok, 1);
+
+        bad = mapDict("kernel");
+        kc.clear();
+        kc.add("support", 0.8);
+        bad.add("kernelCoeffs", kc);
+        ok = failsWith([&](){ particleMeshMap map(mesh, bad); }, wordList({"support", "0.8"}), msg);
+        check(ok, "kernelCoeffs.support < 1 -> FatalIOError", ok, 1);
     }
 
     // Timing ----------------------------------------------------------------
@@ -672,7 +766,7 @@ int main(int argc, char *argv[])
 
                     map.resetStatistics();
                     const int nCalls = 10;
-                    clock::duration warm{};
+                    clock::duration warm{}, warmMin = clock::duration::max();
                     for (int k = 0; k < nCalls; ++k)
                     {
                         for (auto& x : particles.x)
@@ -681,7 +775,9 @@ int main(int argc, char *argv[])
                         }
                         t0 = clock::now();
                         map.solidVolume(particles, Vs);
-                        warm += clock::now() - t0;
+                        const clock::duration dt = clock::now() - t0;
+                        warm += dt;
+                        warmMin = std::min(warmMin, dt);
                     }
                     const particleMeshMap::searchStatistics s = map.statistics();
 
@@ -692,8 +788,8 @@ int main(int argc, char *argv[])
 
                     Info<< "  N = " << N << ", h/d = " << ratio << ", " << m
                         << ": solidVolume cold " << cold << " ms, warm "
-                        << ms(warm)/nCalls << " ms/call ("
-                        << 1e6*ms(warm)/nCalls/N << " ns/particle; spheres in"
+                        << ms(warm)/nCalls << " ms/call, fastest " << ms(warmMin)
+                        << " ms (" << 1e6*ms(warmMin)/N << " ns/particle; spheres in"
                         << " one cell " << s.wholeInCell << ", samples "
                         << s.samples << ", walk steps " << s.walkSteps
                         << ", octree " << s.globalSearches << "); fluidForces "
