@@ -123,6 +123,13 @@ add_test(NAME tutorial.skemptonB
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB")
 set_tests_properties(tutorial.skemptonB PROPERTIES TIMEOUT 300)
 
+# Terzaghi with particles (issue 5): drained oedometric step (m_v), then the
+# same step with a drained top; c_v fitted to the mean excess pressure
+# (the issue's 10 % not met yet: a regression band, doc/meshDarcy.md).
+add_test(NAME tutorial.terzaghi.particles
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/terzaghi/particles" "${scratch}/terzaghi/particles")
+set_tests_properties(tutorial.terzaghi.particles PROPERTIES TIMEOUT 300)
+
 # meshDarcy in a static scene (a box of plane walls named like the patches):
 # uniform gradient -> forces on the balls and walls; closed box compressed by
 # its plate -> the water's mass balance (tests/foam/meshDarcySceneCase).

@@ -83,7 +83,8 @@ Description
     the mesh only moves when those walls move. The time series
     postProcessing/meshDarcy/0/meshDarcy.dat holds, every fluid step, the
     volume- and void-weighted mean p, the void and mesh volumes and each
-    wall's compressive normal load from the water and its position (also
+    wall's compressive normal load from the water, its position and the
+    contacts' normal force on it (total load = water + contacts; also
     written in a triaxial test, from the start of the coupled stage).
 
 SourceFiles
