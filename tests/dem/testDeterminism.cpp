@@ -8,6 +8,8 @@
 // measurement that writes state).
 #include "dem/World.hpp"
 
+#include "testHelpers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,22 +27,7 @@ constexpr double R = 0.05;       // cylinder radius, m
 
 std::unique_ptr<dem::World> makeColumn()
 {
-    auto world = std::make_unique<dem::World>();
-    dem::ContactModel m;
-    m.kn = 1.0e4;
-    m.tangential = dem::TangentialType::linearCoulomb;
-    m.ks = 5.0e3;
-    m.mu = 0.4;
-    m.rolling = dem::RollingType::linearSpring;
-    m.kr = 1.0e-3;
-    m.etaR = 1.0e-6;
-    m.rollingLimit = 0.1;
-    m.setDampingRatio(0.3);
-    world->particleContact = m;
-    world->gravity = Vec3(0.0, 0.0, -9.81);
-    world->addWall<dem::PlaneWall>("floor", Vec3::Zero(), Vec3::UnitZ(), m);
-    world->addWall<dem::CylinderWall>("cell", Vec3::Zero(), Vec3::UnitZ(), R,
-                                      dem::CylinderWall::Side::inside, m);
+    auto world = demTest::columnScene(R);
 
     // Jittered lattice of 300 spheres inside the cylinder, random velocities and spins.
     std::mt19937_64 rng(12345);

@@ -2,7 +2,10 @@
 // number source and the analytic linear spring-dashpot impact.
 #pragma once
 
+#include "dem/World.hpp"
+
 #include <cmath>
+#include <memory>
 #include <cstdint>
 #include <random>
 
@@ -60,5 +63,30 @@ inline Impact impactNoTension(double zeta, double omega0)
     const double d = decay*std::sin(phase)/omegaD;                             // d(t*)/v0
     const double dDot = decay*(std::cos(phase) - zeta/s*std::sin(phase));     // d'(t*)/v0 < 0
     return {-dDot, tStar + d/(-dDot)};
+}
+
+// A floor and a cylinder of radius R about the z axis (inside), gravity -z, and
+// one contact law with every axis on (linear Coulomb, rolling spring with a
+// limit, damping ratio 0.3) for particles and walls: the column scene of the
+// determinism and restart tests.
+inline std::unique_ptr<dem::World> columnScene(double R)
+{
+    auto world = std::make_unique<dem::World>();
+    dem::ContactModel m;
+    m.kn = 1.0e4;
+    m.tangential = dem::TangentialType::linearCoulomb;
+    m.ks = 5.0e3;
+    m.mu = 0.4;
+    m.rolling = dem::RollingType::linearSpring;
+    m.kr = 1.0e-3;
+    m.etaR = 1.0e-6;
+    m.rollingLimit = 0.1;
+    m.setDampingRatio(0.3);
+    world->particleContact = m;
+    world->gravity = dem::Vec3(0.0, 0.0, -9.81);
+    world->addWall<dem::PlaneWall>("floor", dem::Vec3::Zero(), dem::Vec3::UnitZ(), m);
+    world->addWall<dem::CylinderWall>("cell", dem::Vec3::Zero(), dem::Vec3::UnitZ(), R,
+                                      dem::CylinderWall::Side::inside, m);
+    return world;
 }
 }

@@ -17,6 +17,8 @@
 #include "dem/Restart.hpp"
 #include "dem/World.hpp"
 
+#include "testHelpers.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,22 +47,8 @@ constexpr double density = 2500.0;
 // The scene without particles: what the input (a case's dictionaries) sets up.
 std::unique_ptr<dem::World> makeScene()
 {
-    auto world = std::make_unique<dem::World>();
-    dem::ContactModel m;
-    m.kn = 1.0e4;
-    m.tangential = dem::TangentialType::linearCoulomb;
-    m.ks = 5.0e3;
-    m.mu = 0.4;
-    m.rolling = dem::RollingType::linearSpring;
-    m.kr = 1.0e-3;
-    m.etaR = 1.0e-6;
-    m.rollingLimit = 0.1;
-    m.setDampingRatio(0.3);
-    world->particleContact = m;
-    world->gravity = Vec3(0.0, 0.0, -9.81);
-    world->addWall<dem::PlaneWall>("floor", Vec3::Zero(), Vec3::UnitZ(), m);
-    world->addWall<dem::CylinderWall>("cell", Vec3::Zero(), Vec3::UnitZ(), R,
-                                      dem::CylinderWall::Side::inside, m);
+    auto world = demTest::columnScene(R);
+    const dem::ContactModel& m = world->particleContact;
     // A lid just above the column moving down at 1 m/s (position = offset along -z).
     auto& lid = world->addWall<dem::PlaneWall>("lid", Vec3(0.0, 0.0, 0.097), -Vec3::UnitZ(), m);
     lid.setController(std::make_shared<dem::ConstantRate>(1.0));
