@@ -320,9 +320,10 @@ void MeasurementSpheres::balanceVolume()
 void MeasurementSpheres::solidFractionStrain(const dem::Particles& particles)
 {
     const std::size_t n = particles.size();
-    std::vector<double>& Vs = rate_;  // scratch
+    std::vector<double>& Vs = rate_;   // scratch: no allocation per step
+    std::vector<double>& Vin = dP_;    // free until the exchange
     Vs.resize(n);
-    std::vector<double> Vin(n);
+    Vin.resize(n);
     for (std::size_t a = 0; a < n; ++a)
     {
         Vs[a] = 4.0/3.0*pi*particles.radius[a]*particles.radius[a]*particles.radius[a];
@@ -404,8 +405,8 @@ double MeasurementSpheres::stableTimeStep() const
     rate.assign(P_.size(), 0.0);
     for (const Pair& q : pairs_)
     {
-        rate[q.a] += p_.waterModulus*q.c/sphereVolume(q.a);
-        rate[q.b] += p_.waterModulus*q.c/sphereVolume(q.b);
+        rate[q.a] += waterStiffness()*q.c/sphereVolume(q.a);
+        rate[q.b] += waterStiffness()*q.c/sphereVolume(q.b);
     }
     const double maxRate = *std::max_element(rate.begin(), rate.end());
     return maxRate > 0.0 ? 1.0/maxRate : std::numeric_limits<double>::infinity();
@@ -435,7 +436,7 @@ void MeasurementSpheres::exchangeStep(double dt)
     for (std::size_t a = 0; a < P_.size(); ++a)
     {
         netInflow_ += dP_[a];
-        P_[a] += p_.waterModulus*dP_[a]/sphereVolume(a);
+        P_[a] += waterStiffness()*dP_[a]/sphereVolume(a);
     }
 }
 

@@ -103,7 +103,8 @@ struct MeasurementSphereParameters
     //           sphere's volume change out of a volume n V, dP = Ew d_eps_v / n
     //           (n: setPorosity, the specimen's, from the coupling). This is
     //           the water's bulk modulus acting on the water, as in the mesh
-    //           coupling's storage term (n/Kf) dp/dt = -eps_v_dot.
+    //           coupling's storage term (n/Kf) dp/dt = -eps_v_dot. The Darcy
+    //           exchange uses the same Ew/n (dP = Ew dQ/(n V), eq 9).
     enum class WaterStrain { sphere, pores };
     WaterStrain waterStrain = WaterStrain::sphere;
     // Which balls belong to sphere A (eq 1 fit and eq 6 forces): true, those
