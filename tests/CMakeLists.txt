@@ -116,6 +116,14 @@ add_test(NAME tools.paraviewMeshDarcy
         --cell-field p --cell-field porosity --cell-field epsilonDot --cell-field Us
         --cloud-field p --color-by p --png "${scratch}/undrainedTriaxial/p.png")
 set_tests_properties(tools.paraviewMeshDarcy PROPERTIES FIXTURES_REQUIRED undrainedTriaxialCase TIMEOUT 300)
+# startFrom latestTime in the middle of meshDarcy shearing (issue 5, Restart):
+# the tutorial shortened to 1 % strain, stopped at 0.1 s and continued, ends
+# bit-identical to the uninterrupted run (fluid state in uniform/meshDarcyState);
+# the same for skemptonB's undrained isotropic loading and a static scene.
+add_test(NAME app.poroDemFoam.restartMeshDarcy
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartMeshDarcy "${tutorials}/undrainedTriaxial" "${tutorials}/skemptonB"
+        "${CMAKE_CURRENT_SOURCE_DIR}/foam/meshDarcySceneCase" "${scratch}/restartMeshDarcy")
+set_tests_properties(app.poroDemFoam.restartMeshDarcy PROPERTIES TIMEOUT 300)
 
 # Skempton's B with meshDarcy (issue 5): drained K_skel and undrained
 # isotropic loading of the 493-ball specimen for Kf = 2.1e6, 2.1e7, 2.1e8 Pa.

@@ -6,12 +6,18 @@
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
 
+#include "demDictionaries.H"
+
 #include "dem/ContactKernel.hpp"
 #include "dem/World.hpp"
 #include "laboratory/Servo.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 #include <unordered_map>
 
 namespace Foam
@@ -59,6 +65,28 @@ label patchOf(const fvMesh& mesh, const word& name)
     return i;
 }
 
+// The blockMesh points of constant/polyMesh; the mesh is moved back onto
+// them if it was read at a later (stretched) time, so that everything
+// built on the mesh (map, probe) starts from the same geometry.
+pointField blockMeshPoints(fvMesh& mesh)
+{
+    const pointIOField x
+    (
+        IOobject("points", mesh.time().constant(), polyMesh::meshSubDir, mesh, IOobject::MUST_READ,
+                 IOobject::NO_WRITE, false)
+    );
+    if (x.size() != mesh.nPoints())
+    {
+        FatalErrorInFunction
+            << x.objectPath() << " has " << x.size() << " points, the mesh " << mesh.nPoints()
+            << exit(FatalError);
+    }
+    if (x != mesh.points()) mesh.movePoints(x);
+    return x;
+}
+
+const char* const stateFile = "meshDarcyState";
+
 inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
 inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
 
@@ -99,6 +127,7 @@ meshDarcyCoupling::meshDarcyCoupling
 :
     runTime_(runTime),
     mesh_(mesh),
+    points0_(blockMeshPoints(mesh)),
     mapDict_(checkedCoeffs(coeffs)),
     fluid_(mesh),
     map_(mesh, mapDict_),
@@ -106,14 +135,14 @@ meshDarcyCoupling::meshDarcyCoupling
     forceInterval_(coeffs.getOrDefault<bool>("forceCouplingInterval", false)),
     minPorosity_(coeffs.getOrDefault<scalar>("minPorosity", 0.01)),
     solidAdvection_(coeffs.getOrDefault<bool>("solidAdvection", false)),
-    points0_(mesh.points()),
     radius0_(0),
     z0_(GREAT),
     z1_(-GREAT),
     cell_(cell),
     lo0_(point::uniform(GREAT)),
     hi0_(point::uniform(-GREAT)),
-    lastMap_(6, GREAT)
+    lastMap_(6, GREAT),
+    startDir_(runTime.timePath()/"uniform")
 {
     if (couplingInterval_ < 1)
     {
@@ -140,6 +169,8 @@ meshDarcyCoupling::meshDarcyCoupling
             << fluid_.permeability() << " m/s, couplingInterval " << couplingInterval_
             << " DEM steps; active from the first step (p = 0 on the initial state)" << nl;
         moveMesh(world);
+        // A continued run reads the fluid state back at its first step
+        resumeScene_ = demIO::continuesRun(runTime);
         return;
     }
     for (const char* name : {"bottom", "top", "cylinder"})
@@ -259,17 +290,9 @@ void meshDarcyCoupling::matchSceneWalls(const dem::World& world)
 
 void meshDarcyCoupling::moveMesh(const dem::World& world)
 {
-    pointField x(points0_);
     if (cell_)
     {
-        const lab::TriaxialCell& cell = *cell_;
-        const scalar fr = cell.radius()/radius0_;
-        const scalar zb = cell.bottomZ(), fz = (cell.topZ() - zb)/(z1_ - z0_);
-        forAll(x, i)
-        {
-            x[i] = point(fr*points0_[i].x(), fr*points0_[i].y(), zb + fz*(points0_[i].z() - z0_));
-        }
-        mesh_.movePoints(x);
+        moveMeshTo(cell_->radius(), cell_->bottomZ(), cell_->topZ());
         return;
     }
     // Scene: each axis from the mesh bounds onto its bounding walls (if any)
@@ -285,8 +308,15 @@ void meshDarcyCoupling::moveMesh(const dem::World& world)
             map[2*d + side] = static_cast<const dem::PlaneWall&>(*world.walls[wi]).point()[d];
         }
     }
+    moveMeshToMap(map);
+}
+
+
+void meshDarcyCoupling::moveMeshToMap(const scalarField& map)
+{
     if (map == lastMap_) return;   // the walls have not moved: the mesh stays
     lastMap_ = map;
+    pointField x(points0_);
     forAll(x, i)
     {
         for (label d = 0; d < 3; ++d)
@@ -294,6 +324,22 @@ void meshDarcyCoupling::moveMesh(const dem::World& world)
             const scalar f = (map[2*d + 1] - map[2*d])/(hi0_[d] - lo0_[d]);
             x[i][d] = map[2*d] + f*(points0_[i][d] - lo0_[d]);
         }
+    }
+    mesh_.movePoints(x);
+}
+
+
+void meshDarcyCoupling::moveMeshTo(const scalar R, const scalar zb, const scalar zt)
+{
+    lastGeometry_[0] = R;
+    lastGeometry_[1] = zb;
+    lastGeometry_[2] = zt;
+    pointField x(points0_);
+    const scalar fr = R/radius0_;
+    const scalar fz = (zt - zb)/(z1_ - z0_);
+    forAll(x, i)
+    {
+        x[i] = point(fr*points0_[i].x(), fr*points0_[i].y(), zb + fz*(points0_[i].z() - z0_));
     }
     mesh_.movePoints(x);
 }
@@ -456,6 +502,146 @@ void meshDarcyCoupling::startUndrainedLoading(lab::TriaxialCell& cell)
 }
 
 
+void meshDarcyCoupling::openTable(const dem::World& world, const bool append, const scalar upTo)
+{
+    if (table_) return;
+    const fileName dir(runTime_.path()/"postProcessing"/"meshDarcy"/"0");
+    const fileName file(dir/"meshDarcy.dat");
+    if (append && isFile(file))
+    {
+        // Keep the header and the rows up to the restart time (a run that
+        // went further wrote more), then append.
+        std::ifstream in(file);
+        std::ostringstream kept;
+        std::string line;
+        while (std::getline(in, line))
+        {
+            if (!line.empty() && line[0] != '#' && std::stod(line) > upTo*(1 + 1e-12)) break;
+            kept << line << '\n';
+        }
+        in.close();
+        std::ofstream(file, std::ios::trunc) << kept.str();
+        table_.reset(new OFstream(file, IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true));
+        table_().precision(12);
+        return;
+    }
+    mkDir(dir);
+    table_.reset(new OFstream(file));
+    table_().precision(12);
+    table_()
+        << "# time pMean pVoidMean voidVolume meshVolume";
+    for (const std::size_t wi : loadWalls_) table_() << " load_" << world.walls[wi]->name().c_str();
+    for (const std::size_t wi : loadWalls_) table_() << " position_" << world.walls[wi]->name().c_str();
+    for (const std::size_t wi : loadWalls_) table_() << " contact_" << world.walls[wi]->name().c_str();
+    table_()
+        << nl << "# pMean volume-weighted, pVoidMean void-weighted mean excess pressure [Pa];"
+        << " volumes [m3]; load_<wall>: the water's compressive normal force on the wall [N];"
+        << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m];"
+        << " contact_<wall>: the contacts' compressive normal force on the wall this DEM step [N]"
+        << " (the wall's total load is load + contact)" << nl;
+}
+
+
+void meshDarcyCoupling::resumeShearing(lab::TriaxialCell& cell, double, const lab::RestartState&)
+{
+    resume(cell.world(), "shearing");
+}
+
+
+void meshDarcyCoupling::resumeUndrainedLoading(lab::TriaxialCell& cell)
+{
+    resume(cell.world(), "undrained isotropic loading");
+}
+
+
+void meshDarcyCoupling::resume(dem::World& world, const char* what)
+{
+    readState(world);
+    openTable(world, true, lastUpdate_);
+    Info<< "meshDarcy: " << what << " continues from " << (startDir_/stateFile)
+        << ": last fluid step at t = " << lastUpdate_ << " s (" << fluidSteps_ << " fluid steps), "
+        << "couplingInterval " << couplingInterval_ << ", DEM step " << world.timeStep()
+        << " s, void volume " << gSum(Vvoid_) << " m3" << nl;
+}
+
+
+void meshDarcyCoupling::readState(dem::World& world)
+{
+    const fileName file(startDir_/stateFile);
+    std::ifstream in(file);
+    auto bad = [&file](const std::string& what)
+    {
+        FatalErrorInFunction
+            << "couplingModel meshDarcy: cannot continue from " << file << ": " << what.c_str()
+            << exit(FatalError);
+    };
+    if (!in) bad("no such file (written at every write time of a coupled stage)");
+    auto expect = [&](const char* key)
+    {
+        std::string k;
+        if (!(in >> k) || k != key) bad(std::string("expected '") + key + "', read '" + k + "'");
+    };
+    auto sized = [&](const char* key, const std::size_t n)
+    {
+        expect(key);
+        std::size_t m = 0;
+        if (!(in >> m) || m != n)
+        {
+            bad(std::string(key) + " has " + std::to_string(m) + " entries, expected " + std::to_string(n));
+        }
+    };
+    auto field = [&](const char* key, scalarField& f)
+    {
+        sized(key, std::size_t(mesh_.nCells()));
+        f.setSize(mesh_.nCells());
+        for (scalar& v : f) if (!(in >> v)) bad(std::string("short field ") + key);
+    };
+    double dt = 0;
+    label M = 0;
+    expect("lastUpdate"); in >> lastUpdate_;
+    expect("fluidSteps"); in >> fluidSteps_;
+    expect("couplingInterval"); in >> M;
+    expect("timeStep"); in >> dt;
+    expect("geometry");
+    scalarField map(6);
+    if (cell_) in >> lastGeometry_[0] >> lastGeometry_[1] >> lastGeometry_[2];
+    else for (scalar& v : map) in >> v;
+    if (!in || M < 1 || !(dt > 0)) bad("bad header");
+    couplingInterval_ = M;
+    if (dt != world.timeStep())
+    {
+        // The stability limits of the original start lowered it
+        world.setTimeStep(dt, true);
+        runTime_.setDeltaT(dt, false);
+    }
+    // The mesh and porosity of the last fluid step
+    if (cell_) moveMeshTo(lastGeometry_[0], lastGeometry_[1], lastGeometry_[2]);
+    else moveMeshToMap(map);
+    scalarField pIn;
+    field("Vvoid", Vvoid_);
+    field("Vs", Vs_);
+    field("p", pIn);
+    setPorosity(Vvoid_);
+    volScalarField& p = fluid_.p();
+    p.primitiveFieldRef() = pIn;
+    p.correctBoundaryConditions();
+    field("epsilonDot", pIn);
+    fluid_.epsilonDot().primitiveFieldRef() = pIn;
+    fluid_.epsilonDot().correctBoundaryConditions();
+
+    sized("wallLoads", loads_.size());
+    for (wallLoad& l : loads_) in >> l.force.x() >> l.force.y() >> l.force.z() >> l.normal;
+    std::size_t n = 0;
+    expect("particleForces");
+    in >> n;
+    forces_.assign(n, dem::Vec3::Zero());
+    forceIds_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) in >> forceIds_[i] >> forces_[i].x() >> forces_[i].y() >> forces_[i].z();
+    if (!in) bad("short particleForces");
+    active_ = true;
+}
+
+
 void meshDarcyCoupling::activate(dem::World& world, const char* what)
 {
     moveMesh(world);
@@ -487,24 +673,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     }
     // The time series of the coupled stage (one file per run: a second
     // activation appends)
-    if (!table_)
-    {
-        const fileName dir(runTime_.path()/"postProcessing"/"meshDarcy"/"0");
-        mkDir(dir);
-        table_.reset(new OFstream(dir/"meshDarcy.dat"));
-        table_().precision(12);
-        table_()
-            << "# time pMean pVoidMean voidVolume meshVolume";
-        for (const std::size_t wi : loadWalls_) table_() << " load_" << world.walls[wi]->name().c_str();
-        for (const std::size_t wi : loadWalls_) table_() << " position_" << world.walls[wi]->name().c_str();
-        for (const std::size_t wi : loadWalls_) table_() << " contact_" << world.walls[wi]->name().c_str();
-        table_()
-            << nl << "# pMean volume-weighted, pVoidMean void-weighted mean excess pressure [Pa];"
-            << " volumes [m3]; load_<wall>: the water's compressive normal force on the wall [N];"
-            << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m];"
-            << " contact_<wall>: the contacts' compressive normal force on the wall this DEM step [N]"
-            << " (the wall's total load is load + contact)" << nl;
-    }
+    openTable(world, false, 0);
     writeSceneRow(world);
 
     applyLimits(world, stiffness(world));
@@ -546,6 +715,10 @@ public:
         const double kWater = water_.fluid().fluidBulkModulus()*A/max(water_.voidVolume(), VSMALL);
         wall.setRate(wall.rate()*kContacts/(kContacts + kWater));
     }
+
+    // The restart state is the inner servo's (integral term, last error)
+    std::vector<double> state() const override { return servo_->state(); }
+    void setState(const std::vector<double>& s) override { servo_->setState(s); }
 };
 }
 
@@ -682,7 +855,8 @@ void meshDarcyCoupling::addForces(dem::World& world)
     {
         // A static scene couples from its first step.
         if (cell_) return;
-        activate(world, "static scene");
+        if (resumeScene_) resume(world, "static scene");
+        else activate(world, "static scene");
     }
     // A fluid step once couplingInterval DEM steps have passed (positions at
     // world.time() now, before this step's integration).
@@ -756,6 +930,41 @@ void meshDarcyCoupling::writeFields(const dem::Particles& particles) const
         mesh_.points()
     );
     x.write();
+
+    // The exact restart state (resumeShearing reads it back)
+    const fileName dir(runTime_.timePath()/"uniform");
+    mkDir(dir);
+    std::ofstream os(dir/stateFile);
+    os  << std::setprecision(std::numeric_limits<double>::max_digits10);
+    os  << "lastUpdate " << lastUpdate_ << "\nfluidSteps " << fluidSteps_
+        << "\ncouplingInterval " << couplingInterval_ << "\ntimeStep " << runTime_.deltaTValue()
+        << "\ngeometry";
+    if (cell_) os << ' ' << lastGeometry_[0] << ' ' << lastGeometry_[1] << ' ' << lastGeometry_[2];
+    else for (const scalar v : lastMap_) os << ' ' << v;
+    os  << '\n';
+    auto field = [&os](const char* key, const scalarField& f)
+    {
+        os << key << ' ' << f.size() << '\n';
+        for (const scalar v : f) os << v << '\n';
+    };
+    field("Vvoid", Vvoid_);
+    field("Vs", Vs_);
+    field("p", fluid_.p().primitiveField());
+    field("epsilonDot", fluid_.epsilonDot().primitiveField());
+    os  << "wallLoads " << loads_.size() << '\n';
+    for (const wallLoad& l : loads_)
+    {
+        os << l.force.x() << ' ' << l.force.y() << ' ' << l.force.z() << ' ' << l.normal << '\n';
+    }
+    os  << "particleForces " << forces_.size() << '\n';
+    for (std::size_t i = 0; i < forces_.size(); ++i)
+    {
+        os << forceIds_[i] << ' ' << forces_[i].x() << ' ' << forces_[i].y() << ' ' << forces_[i].z() << '\n';
+    }
+    if (!os)
+    {
+        FatalErrorInFunction << "cannot write " << (dir/stateFile) << exit(FatalError);
+    }
 }
 
 

@@ -49,6 +49,11 @@ Description
     steps; runs with k = 1e-9 m/s (no Darcy damping) grow noisier from ~100
     and diverge at 300.
 
+    Restart: writeFields() also writes <time>/uniform/meshDarcyState (17
+    digits); resumeShearing, resumeUndrainedLoading and a continued static
+    scene read it back (p is not reset) and continue bit-identically
+    (tests/foam/restartMeshDarcy, doc/meshDarcy.md).
+
     The mesh is stretched so that its volume equals the cell's (the faceted
     cylinder patch is inscribed in its circle: the stretch uses the radius
     of equal area), so the mesh's void volume is the specimen's.
@@ -139,6 +144,10 @@ private:
 
     Time& runTime_;
     fvMesh& mesh_;
+    //- The blockMesh points (constant/polyMesh/points) the stretch starts
+    //  from; the mesh is put back onto them before the map is built (a
+    //  restart reads the stretched points of its start time)
+    pointField points0_;
     dictionary mapDict_;        //!< meshDarcyCoeffs without our own entries
     darcyPressure fluid_;
     particleMeshMap map_;
@@ -149,8 +158,9 @@ private:
     bool solidAdvection_;       //!< the water carried by the solid across moving faces
 
     //- The blockMesh geometry the stretch starts from
-    pointField points0_;
     scalar radius0_, z0_, z1_;
+    //- The cell's radius, bottom and top at the last fluid step (restart)
+    scalar lastGeometry_[3] = {0, 0, 0};
 
     //- Triaxial cell (null: a static scene of plane walls)
     const lab::TriaxialCell* cell_;
@@ -164,6 +174,8 @@ private:
     mutable autoPtr<OFstream> table_;   //!< postProcessing/meshDarcy/0/meshDarcy.dat
 
     bool active_ = false;
+    bool resumeScene_ = false;  //!< scene continued: read the state at the first step
+    fileName startDir_;         //!< <startTime>/uniform: a continued run's state
     scalar lastUpdate_ = 0;     //!< world time of the last fluid step
     label fluidSteps_ = 0;
 
@@ -180,6 +192,17 @@ private:
 
     //- Stretch the mesh onto the cell's walls (or the scene's bounding walls)
     void moveMesh(const dem::World& world);
+    //- Triaxial cell: stretch the mesh onto radius R, z from zb to zt
+    void moveMeshTo(scalar R, scalar zb, scalar zt);
+    //- Scene: stretch the mesh bounds onto map (lo, hi per axis)
+    void moveMeshToMap(const scalarField& map);
+    //- Open postProcessing/meshDarcy/0/meshDarcy.dat (append: continued
+    //  run, the rows after `upTo` dropped)
+    void openTable(const dem::World& world, bool append, scalar upTo);
+    //- <time>/uniform/meshDarcyState of the start time (resumeShearing)
+    void readState(dem::World& world);
+    //- Continue a coupled stage from that state (`what` for the log)
+    void resume(dem::World& world, const char* what);
     //- Scene: match patches to plane walls by name, find the bounding walls
     void matchSceneWalls(const dem::World& world);
     //- Scene: one row of the time series
@@ -212,8 +235,16 @@ public:
     const char* type() const override { return "meshDarcy"; }
 
     void startShearing(lab::TriaxialCell& cell, double confiningStress) override;
+    //- A continued run: the fluid as written in <time>/uniform/meshDarcyState
+    void resumeShearing
+    (
+        lab::TriaxialCell& cell,
+        double confiningStress,
+        const lab::RestartState& state
+    ) override;
     bool couplesIsotropicLoading() const override { return true; }
     void startUndrainedLoading(lab::TriaxialCell& cell) override;
+    void resumeUndrainedLoading(lab::TriaxialCell& cell) override;
     std::shared_ptr<dem::WallController> radialController
     (
         lab::TriaxialCell& cell,
@@ -237,7 +268,9 @@ public:
 
     //- At write times, when active: p, porosity, epsilonDot, the solid
     //  velocity Us (solid-volume weighted mean of the balls' velocities,
-    //  zero in empty cells) and the moved mesh points
+    //  zero in empty cells), the moved mesh points and the exact restart
+    //  state <time>/uniform/meshDarcyState (17 digits: times, counters,
+    //  per-cell void and solid volume and p, held forces and wall loads)
     void writeFields(const dem::Particles& particles) const;
 
     //- Pore pressure at each particle; false (pp untouched) when inactive

@@ -13,6 +13,12 @@ void PorePressureCoupling::startUndrainedLoading(TriaxialCell&)
               " (isotropicConsolidation with drained no): use meshDarcy");
 }
 
+void PorePressureCoupling::resumeUndrainedLoading(TriaxialCell&)
+{
+    dem::fail("couplingModel ", type(), " cannot continue an undrained isotropic loading stage from a restart"
+              " (its fluid state is not written); restart from a time before this stage");
+}
+
 namespace
 {
 constexpr double pi = 3.14159265358979323846;

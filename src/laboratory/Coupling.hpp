@@ -39,6 +39,9 @@ public:
     // The default (drained, constantVolume, measurementSphere) cannot.
     virtual bool couplesIsotropicLoading() const { return false; }
     virtual void startUndrainedLoading(TriaxialCell& cell);
+    // ... and continues it from a restart (the coupling's own state); the
+    // default refuses with a dem::Error.
+    virtual void resumeUndrainedLoading(TriaxialCell& cell);
 
     // Restart mid-shear: the coupling's own state, and resumeShearing(),
     // which replaces startShearing() when a run continues from a state that

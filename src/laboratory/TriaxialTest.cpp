@@ -70,7 +70,11 @@ void ConsolidationStage::start()
             w->setRate(0.0);
         }
     }
-    if (!spec_.drained) coupling_->startUndrainedLoading(cell_);
+    if (!spec_.drained)
+    {
+        if (resuming_) coupling_->resumeUndrainedLoading(cell_);
+        else coupling_->startUndrainedLoading(cell_);
+    }
 
     startTime_ = cell_.world().time();
     steps_ = 0;
@@ -94,11 +98,10 @@ void ConsolidationStage::saveState(RestartState& s) const
 
 void ConsolidationStage::resume(const RestartState& s)
 {
-    // The coupling's fluid state of an undrained loading is not written yet.
-    if (!spec_.drained)
-        dem::fail("isotropicConsolidation with drained no cannot continue from a restart (the coupling's fluid "
-                  "state is not written yet); restart from a time before this stage");
+    // An undrained loading: the coupling reads its own fluid state back.
+    resuming_ = true;
     start();
+    resuming_ = false;
     startTime_ = restartValue(s, "startTime");
     steps_ = static_cast<std::size_t>(restartValue(s, "steps"));
     maxError_ = restartValue(s, "maxError");

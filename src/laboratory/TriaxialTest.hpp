@@ -118,6 +118,7 @@ private:
     double ufr_ = 1.0;
     std::size_t steps_ = 0;
     bool done_ = false;
+    bool resuming_ = false;   // in resume(): the coupling resumes its undrained loading
     std::shared_ptr<StressServo> bottomServo_, topServo_, radialServo_;
 };
 

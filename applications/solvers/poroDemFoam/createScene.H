@@ -45,17 +45,9 @@ std::shared_ptr<lab::PorePressureCoupling> coupling
 world.addForceContributor(coupling);
 if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
 {
-    // A static scene couples from its first step, with p = 0: continuing one
-    // would silently restart the fluid. (Remove once meshDarcyCoupling
-    // writes and reads its own state; triaxial stages refuse in
-    // PorePressureCoupling::resumeShearing.)
-    if (scene.continued && !isFile(runTime.path()/runTime.constant()/"loadingProperties"))
-    {
-        FatalErrorInFunction
-            << "couplingModel meshDarcy cannot continue a static scene from t = " << runTime.timeName()
-            << " yet (its fluid state is not part of the restart files); start from time 0"
-            << exit(FatalError);
-    }
+    // A continued run reads the fluid state of <time>/uniform/meshDarcyState
+    // back (triaxial stages: resumeShearing / resumeUndrainedLoading; a
+    // static scene: at its first step).
     // p, porosity, epsilonDot, Us on the mesh and p at the particles
     output.setFieldWriter([md, &world] { md->writeFields(world.particles); });
     output.setParticlePressure
