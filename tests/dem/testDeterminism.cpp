@@ -30,20 +30,7 @@ std::unique_ptr<dem::World> makeColumn()
     auto world = demTest::columnScene(R);
 
     // Jittered lattice of 300 spheres inside the cylinder, random velocities and spins.
-    std::mt19937_64 rng(12345);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const double a = 2.6*rMean;
-    std::size_t n = 0;
-    for (int iz = 0; n < 300; ++iz)
-        for (int iy = -4; iy <= 4 && n < 300; ++iy)
-            for (int ix = -4; ix <= 4 && n < 300; ++ix)
-            {
-                const Vec3 x(ix*a + 0.1*rMean*u(rng), iy*a + 0.1*rMean*u(rng), 1.3*rMean + iz*a);
-                if (std::hypot(x.x(), x.y()) > R - 1.35*rMean) continue;
-                world->particles.add(x, rMean*(1.0 + 0.2*u(rng)), 2500.0,
-                                     0.3*Vec3(u(rng), u(rng), u(rng)), 20.0*Vec3(u(rng), u(rng), u(rng)));
-                ++n;
-            }
+    demTest::fillColumn(*world, rMean, R, 2500.0);
     world->neighbours().setSkin(0.2*rMean);
     world->neighbours().setSortInterval(5);
     world->setTimeStep(0.5*world->criticalTimeStep());

@@ -89,4 +89,24 @@ inline std::unique_ptr<dem::World> columnScene(double R)
                                       dem::CylinderWall::Side::inside, m);
     return world;
 }
+
+// 300 spheres (radius rMean ± 20 %) on a jittered lattice inside the column
+// scene's cylinder of radius R, with random velocities and spins (seed fixed).
+inline void fillColumn(dem::World& world, double rMean, double R, double density)
+{
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double a = 2.6*rMean;
+    std::size_t n = 0;
+    for (int iz = 0; n < 300; ++iz)
+        for (int iy = -4; iy <= 4 && n < 300; ++iy)
+            for (int ix = -4; ix <= 4 && n < 300; ++ix)
+            {
+                const dem::Vec3 x(ix*a + 0.1*rMean*u(rng), iy*a + 0.1*rMean*u(rng), 1.3*rMean + iz*a);
+                if (std::hypot(x.x(), x.y()) > R - 1.35*rMean) continue;
+                world.particles.add(x, rMean*(1.0 + 0.2*u(rng)), density,
+                                    0.3*dem::Vec3(u(rng), u(rng), u(rng)), 20.0*dem::Vec3(u(rng), u(rng), u(rng)));
+                ++n;
+            }
+}
 }

@@ -126,13 +126,15 @@ struct RadialErrors
     }
 };
 
-TEST(Shear, DrainedDenseDilatesAfterSmallContraction)
+// Consolidate, shear drained to 5 %, and check that the cylinder servo held
+// sigma3 (relative error after 0.1 % axial strain: mean < 1 %, 95 % of the
+// steps < 3 %).
+labTest::ShearRun drainedShearHoldingSigma3(Lab& L)
 {
-    Lab L(0.753, labTest::seed);
     L.consolidate();
     auto coupling = lab::makeCoupling("none");
     RadialErrors err;
-    const auto run = labTest::shear(L, *coupling, shearSpec(0.05), 0.0002, [&](const lab::ShearStage& st) {
+    auto run = labTest::shear(L, *coupling, shearSpec(0.05), 0.0002, [&](const lab::ShearStage& st) {
         if (st.axialStrain() > 0.001) err.add(L.cell->radialStress());
     });
     labTest::printHistory(run.history, 0.0025);
@@ -140,6 +142,13 @@ TEST(Shear, DrainedDenseDilatesAfterSmallContraction)
     std::printf("  sigma3 |error|: mean %.4f, 95 %% %.4f, 99 %% %.4f, max %.4f\n", mean, p95, p99, err.quantile(1.0));
     EXPECT_LT(mean, 0.01);
     EXPECT_LT(p95, 0.03);
+    return run;
+}
+
+TEST(Shear, DrainedDenseDilatesAfterSmallContraction)
+{
+    Lab L(0.753, labTest::seed);
+    const auto run = drainedShearHoldingSigma3(L);
     for (const auto& s : run.history) EXPECT_DOUBLE_EQ(s.porePressure, 0.0);
 
     const double contraction = maxOf(run.history, 0.0, 0.005, &lab::TriaxialState::volumetricStrain);
@@ -156,17 +165,7 @@ TEST(Shear, DrainedDenseDilatesAfterSmallContraction)
 TEST(Shear, DrainedLooseContracts)
 {
     Lab L(1.0, labTest::seed);
-    L.consolidate();
-    auto coupling = lab::makeCoupling("none");
-    RadialErrors err;
-    const auto run = labTest::shear(L, *coupling, shearSpec(0.05), 0.0002, [&](const lab::ShearStage& st) {
-        if (st.axialStrain() > 0.001) err.add(L.cell->radialStress());
-    });
-    labTest::printHistory(run.history, 0.0025);
-    const double mean = err.mean(), p95 = err.quantile(0.95), p99 = err.quantile(0.99);
-    std::printf("  sigma3 |error|: mean %.4f, 95 %% %.4f, 99 %% %.4f, max %.4f\n", mean, p95, p99, err.quantile(1.0));
-    EXPECT_LT(mean, 0.01);
-    EXPECT_LT(p95, 0.03);
+    const auto run = drainedShearHoldingSigma3(L);
 
     const double final = run.history.back().volumetricStrain;
     const double largest = maxOf(run.history, 0.0, 0.05, &lab::TriaxialState::volumetricStrain);
