@@ -30,6 +30,63 @@ std::istream& operator>>(std::istream& is, Exact&& e)
     return is;
 }
 Exact exact(double& x) { return Exact{x}; }
+
+// Line reader of the state files: skips blank and '#' lines, counts lines
+// for the messages (path:line: ...).
+class LineReader
+{
+public:
+    LineReader(const std::string& path, const char* kind) : path_(path), in_(path)
+    {
+        if (!in_) fail("cannot open ", kind, " file '", path, "'");
+    }
+    // The next non-comment line as a stream, or nullptr at the end of the file.
+    std::istringstream* tryNext()
+    {
+        std::string line;
+        while (std::getline(in_, line))
+        {
+            ++lineNo_;
+            if (line.empty() || line[0] == '#') continue;
+            is_.clear();
+            is_.str(line);
+            return &is_;
+        }
+        return nullptr;
+    }
+    // The next non-comment line; fails at the end of the file.
+    std::istringstream& next(const char* what)
+    {
+        if (std::istringstream* is = tryNext()) return *is;
+        fail(path_, ": unexpected end of file, expected ", what);
+    }
+    // A `keyword count` line.
+    std::size_t section(const char* keyword)
+    {
+        std::istringstream& is = next(keyword);
+        std::string k;
+        std::size_t n;
+        if (!(is >> k >> n) || k != keyword) bad(std::string("`") + keyword + " <count>`");
+        return n;
+    }
+    [[noreturn]] void bad(const std::string& expected) const { failHere("expected " + expected); }
+    [[noreturn]] void failHere(const std::string& message) const
+    {
+        fail(path_, ":", lineNo_, ": ", message);
+    }
+    void history(std::istringstream& is, ContactHistory& h, const char* what)
+    {
+        if (!(is >> exact(h.shear.x()) >> exact(h.shear.y()) >> exact(h.shear.z())
+                 >> exact(h.rolling.x()) >> exact(h.rolling.y()) >> exact(h.rolling.z())))
+            bad(what);
+    }
+
+private:
+    std::string path_;
+    std::ifstream in_;
+    std::istringstream is_;
+    std::size_t lineNo_ = 0;
+};
 }
 
 std::vector<SphereSpec> readPacking(const std::string& path)
@@ -93,25 +150,19 @@ void writeParticleStates(const std::string& path, const Particles& p, double tim
 
 std::vector<ParticleState> readParticleStates(const std::string& path)
 {
-    std::ifstream in(path);
-    if (!in) fail("cannot open particle state file '", path, "'");
+    LineReader r(path, "particle state");
     std::vector<ParticleState> states;
-    std::string line;
-    std::size_t lineNo = 0;
-    while (std::getline(in, line))
+    while (std::istringstream* is = r.tryNext())
     {
-        ++lineNo;
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream is(line);
         ParticleState s;
         double f[3];
-        if (!(is >> s.id >> exact(s.x.x()) >> exact(s.x.y()) >> exact(s.x.z()) >> exact(s.radius)
-                 >> exact(s.v.x()) >> exact(s.v.y()) >> exact(s.v.z())
-                 >> exact(s.omega.x()) >> exact(s.omega.y()) >> exact(s.omega.z())
-                 >> exact(f[0]) >> exact(f[1]) >> exact(f[2])))
-            fail(path, ":", lineNo, ": expected `id x y z radius vx vy vz wx wy wz fx fy fz`");
+        if (!(*is >> s.id >> exact(s.x.x()) >> exact(s.x.y()) >> exact(s.x.z()) >> exact(s.radius)
+                  >> exact(s.v.x()) >> exact(s.v.y()) >> exact(s.v.z())
+                  >> exact(s.omega.x()) >> exact(s.omega.y()) >> exact(s.omega.z())
+                  >> exact(f[0]) >> exact(f[1]) >> exact(f[2])))
+            r.bad("`id x y z radius vx vy vz wx wy wz fx fy fz`");
         s.force = Vec3(f[0], f[1], f[2]);
-        if (!(s.radius > 0.0)) fail(path, ":", lineNo, ": radius must be positive");
+        if (!(s.radius > 0.0)) r.failHere("radius must be positive");
         states.push_back(s);
     }
     if (states.empty()) fail("particle state file '", path, "' holds no particles");
@@ -138,33 +189,27 @@ void writeWallStates(const std::string& path, const std::vector<std::unique_ptr<
 
 void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>& walls)
 {
-    std::ifstream in(path);
-    if (!in) fail("cannot open wall state file '", path, "'");
+    LineReader r(path, "wall state");
     std::vector<bool> found(walls.size(), false);
-    std::string line;
-    std::size_t lineNo = 0;
-    while (std::getline(in, line))
+    const char* expected = "`name type position rate [fx fy fz normalForce contacts]`";
+    while (std::istringstream* in = r.tryNext())
     {
-        ++lineNo;
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream is(line);
+        std::istringstream& is = *in;
         std::string name, type;
         double position, rate;
-        if (!(is >> name >> type >> exact(position) >> exact(rate)))
-            fail(path, ":", lineNo, ": expected `name type position rate [fx fy fz normalForce contacts]`");
+        if (!(is >> name >> type >> exact(position) >> exact(rate))) r.bad(expected);
         Vec3 force = Vec3::Zero();
         double normalForce = 0.0;
         std::size_t contacts = 0;
         if (is >> exact(force.x()))
         {
-            if (!(is >> exact(force.y()) >> exact(force.z()) >> exact(normalForce) >> contacts))
-                fail(path, ":", lineNo, ": expected `name type position rate [fx fy fz normalForce contacts]`");
+            if (!(is >> exact(force.y()) >> exact(force.z()) >> exact(normalForce) >> contacts)) r.bad(expected);
         }
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (walls[w]->name() == name)
             {
                 if (type != walls[w]->type())
-                    fail(path, ":", lineNo, ": wall ", name, " is a ", walls[w]->type(), ", not a ", type);
+                    r.failHere("wall " + name + " is a " + walls[w]->type() + ", not a " + type);
                 walls[w]->setPosition(position);
                 walls[w]->setRate(rate);
                 walls[w]->force = force;
@@ -190,54 +235,6 @@ void writeHistory(std::ostream& out, const ContactHistory& h)
         << ' ' << h.rolling.x() << ' ' << h.rolling.y() << ' ' << h.rolling.z() << '\n';
 }
 
-// Line reader of the contact state file: skips comments, counts lines.
-class StateReader
-{
-public:
-    explicit StateReader(const std::string& path) : path_(path), in_(path)
-    {
-        if (!in_) fail("cannot open contact state file '", path, "'");
-    }
-    // The next non-comment line as a stream; fails at the end of the file.
-    std::istringstream& next(const char* what)
-    {
-        std::string line;
-        while (std::getline(in_, line))
-        {
-            ++lineNo_;
-            if (line.empty() || line[0] == '#') continue;
-            is_.clear();
-            is_.str(line);
-            return is_;
-        }
-        fail(path_, ": unexpected end of file, expected ", what);
-    }
-    // A `keyword count` line.
-    std::size_t section(const char* keyword)
-    {
-        std::istringstream& is = next(keyword);
-        std::string k;
-        std::size_t n;
-        if (!(is >> k >> n) || k != keyword) bad(std::string("`") + keyword + " <count>`");
-        return n;
-    }
-    [[noreturn]] void bad(const std::string& expected) const
-    {
-        fail(path_, ":", lineNo_, ": expected ", expected);
-    }
-    void history(std::istringstream& is, ContactHistory& h, const char* what)
-    {
-        if (!(is >> exact(h.shear.x()) >> exact(h.shear.y()) >> exact(h.shear.z())
-                 >> exact(h.rolling.x()) >> exact(h.rolling.y()) >> exact(h.rolling.z())))
-            bad(what);
-    }
-
-private:
-    std::string path_;
-    std::ifstream in_;
-    std::istringstream is_;
-    std::size_t lineNo_ = 0;
-};
 }
 
 void writeContactStates(const std::string& path, const World& world)
@@ -288,7 +285,7 @@ void writeContactStates(const std::string& path, const World& world)
 
 ContactStateFile readContactStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls)
 {
-    StateReader r(path);
+    LineReader r(path, "contact state");
     ContactStateFile f;
     NeighbourListState& s = f.neighbours;
     auto keyValue = [&](const char* key, auto& value) {
