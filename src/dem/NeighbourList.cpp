@@ -69,6 +69,12 @@ void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>
     // Cells at least as large as the largest cut-off; coarser if the particles
     // are so spread out that the grid would be much larger than N.
     double h = std::max(2.0*p.maxRadius() + skin_, 1e-12);
+    // Finite but absurdly spread particles (a run blowing up) would overflow
+    // the cell counts below: say so instead of trapping an FPE.
+    for (int d = 0; d < 3; ++d)
+        if (!((hi[d] - lo[d])/h < 1e12))
+            fail("particles spread over ", hi[d] - lo[d], " m along axis ", d, " (", (hi[d] - lo[d])/h,
+                 " contact ranges): the run became unstable; check the time step against the critical time step");
     const double maxCells = 4.0*static_cast<double>(n) + 64.0;
     auto cellsAlong = [&](int d) { return static_cast<long>(std::floor((hi[d] - lo[d])/h)) + 1; };
     while (static_cast<double>(cellsAlong(0))*cellsAlong(1)*cellsAlong(2) > maxCells) h *= 1.25;

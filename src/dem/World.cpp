@@ -25,15 +25,24 @@ double World::criticalTimeStep() const
     auto dampingRatio = [](const ContactModel& m, double mEff) {
         return dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
     };
-    auto consider = [&](const ContactModel& m, double mEff) {
+    double rollingDashpotStep = std::numeric_limits<double>::infinity();
+    auto consider = [&](const ContactModel& m, double mEff, double iEff) {
         if (m.normal == NormalType::none) return;
         kn = std::max(kn, m.kn);
         zeta = std::max(zeta, dampingRatio(m, mEff));
         if (m.hasTangential()) ks = std::max(ks, m.ks);
-        if (m.hasRolling()) kr = std::max(kr, m.kr);
+        if (m.hasRolling())
+        {
+            kr = std::max(kr, m.kr);
+            // The rolling dashpot etaR damps the rotation like the normal one
+            // the translation: its ratio etaR/(2 sqrt(I kr)) counts too (a
+            // rolling dashpot not scaled with the balls made small balls blow up).
+            if (m.kr > 0.0) zeta = std::max(zeta, m.etaR/(2.0*std::sqrt(iEff*m.kr)));
+            else if (m.etaR > 0.0) rollingDashpotStep = std::min(rollingDashpotStep, iEff/m.etaR);
+        }
     };
-    consider(particleContact, 0.5*mMin);
-    for (const auto& w : walls) consider(w->contact(), mMin);
+    consider(particleContact, 0.5*mMin, 0.5*iMin);
+    for (const auto& w : walls) consider(w->contact(), mMin, iMin);
 
     double dt = std::numeric_limits<double>::infinity();
     if (kn > 0.0) dt = std::min(dt, std::sqrt(mMin/kn));
@@ -43,7 +52,7 @@ double World::criticalTimeStep() const
     if (kr > 0.0) dt = std::min(dt, std::sqrt(iMin/kr));
     // An explicit dashpot shrinks the stable step of a damped oscillator by
     // sqrt(1 + zeta^2) - zeta (0.41 at critical damping).
-    return dt*(std::sqrt(1.0 + zeta*zeta) - zeta);
+    return std::min(dt*(std::sqrt(1.0 + zeta*zeta) - zeta), rollingDashpotStep);
 }
 
 void World::setTimeStep(double dt, bool force)

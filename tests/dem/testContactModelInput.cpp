@@ -235,6 +235,29 @@ TEST(ContactModelInput, criticalTimeStepAllAxes)
     EXPECT_NEAR(w.criticalTimeStep()/std::sqrt(m/1e5), 1.0, 1e-12);
 }
 
+// The rolling dashpot counts like the normal one: with damping ratio
+// zeta_r = etaR/(2 sqrt(I_eff kr)) (I_eff = I/2 between two balls) the limit
+// is sqrt(I/kr)(sqrt(1 + zeta_r^2) - zeta_r); a dashpot without a spring
+// limits the step to I_eff/etaR. (Before, a rolling dashpot not scaled down
+// with 5 mm balls passed the check and blew the specimen up.)
+TEST(ContactModelInput, criticalTimeStepRollingDashpot)
+{
+    World w;
+    w.particles.add(Vec3::Zero(), radius, density);
+    const double m = sphereMass(radius), I = 0.4*m*radius*radius;
+    ContactModel& c = w.particleContact;
+    c.kn = 1e3;
+    c.rolling = RollingType::linearSpring;
+    c.kr = 1e-2;
+    const double zetaR = 0.8;
+    c.etaR = zetaR*2.0*std::sqrt(0.5*I*c.kr);
+    EXPECT_NEAR(w.criticalTimeStep()/(std::sqrt(I/1e-2)*(std::sqrt(1.0 + zetaR*zetaR) - zetaR)), 1.0, 1e-12);
+    c.kr = 0.0;
+    c.etaR = 1e-6;
+    ASSERT_LT(0.5*I/1e-6, std::sqrt(m/1e3));
+    EXPECT_NEAR(w.criticalTimeStep()/(0.5*I/1e-6), 1.0, 1e-12);
+}
+
 // A time step above 0.5 sqrt(m/k) is refused with a message that states the
 // limit; forcing it is allowed; at or below the limit it is accepted.
 TEST(ContactModelInput, timeStepLimit)

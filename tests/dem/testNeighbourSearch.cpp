@@ -10,6 +10,7 @@
 //   - contact history survives a rebuild with reordering, keyed by ids.
 // All comparisons are exact (set equality, bitwise history): the list must not
 // lose or invent a single pair.
+#include "dem/Error.hpp"
 #include "dem/World.hpp"
 
 #include <gtest/gtest.h>
@@ -424,4 +425,25 @@ TEST(ContactHistory, SurvivesRebuildWithReordering)
     std::printf("  max position difference after 100 more steps: %.3e m\n", maxDiff);
     EXPECT_LT(maxDiff, 1.0e-9*0.01);
 }
+}
+
+// A blown-up run can leave finite but absurd positions (1e200 m): the list
+// must say the run became unstable, not overflow its cell counts (an FPE
+// under OpenFOAM's trap).
+TEST(NeighbourList, AbsurdSpreadIsAClearError)
+{
+    dem::Particles p;
+    p.add(Vec3::Zero(), 0.01, 2650.0);
+    p.add(Vec3(1e200, 0.0, 0.0), 0.01, 2650.0);
+    dem::NeighbourList list(0.001);
+    std::vector<std::unique_ptr<dem::Wall>> walls;
+    try
+    {
+        list.update(p, walls, true);
+        FAIL() << "no error for particles 1e200 m apart";
+    }
+    catch (const dem::Error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("became unstable"), std::string::npos) << e.what();
+    }
 }
