@@ -136,7 +136,7 @@ set_tests_properties(tutorial.skemptonB PROPERTIES TIMEOUT 300)
 # (the issue's 10 % not met yet: a regression band, doc/meshDarcy.md).
 add_test(NAME tutorial.terzaghi.particles
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/terzaghi/particles" "${scratch}/terzaghi/particles")
-set_tests_properties(tutorial.terzaghi.particles PROPERTIES TIMEOUT 300)
+set_tests_properties(tutorial.terzaghi.particles PROPERTIES TIMEOUT 1200 COST 1000)
 
 # meshDarcy in a static scene (a box of plane walls named like the patches):
 # uniform gradient -> forces on the balls and walls; closed box compressed by

@@ -498,7 +498,7 @@ void meshDarcyCoupling::startShearing(lab::TriaxialCell& cell, double)
 
 void meshDarcyCoupling::startUndrainedLoading(lab::TriaxialCell& cell)
 {
-    activate(cell.world(), "undrained isotropic loading");
+    activate(cell.world(), "undrained (drained no) loading");
 }
 
 
@@ -550,7 +550,7 @@ void meshDarcyCoupling::resumeShearing(lab::TriaxialCell& cell, double, const la
 
 void meshDarcyCoupling::resumeUndrainedLoading(lab::TriaxialCell& cell)
 {
-    resume(cell.world(), "undrained isotropic loading");
+    resume(cell.world(), "undrained (drained no) loading");
 }
 
 

@@ -183,8 +183,13 @@ double ConsolidationStage::progress() const
     // Stress error on a log scale from 100 % down to the tolerance; held
     // below 1 while the unbalanced force is still too high.
     const double e = std::clamp(maxError_, spec_.tolerance, 1.0);
-    const double p = std::log(e)/std::log(spec_.tolerance);
-    return std::clamp(ufr_ < spec_.unbalancedForceRatio ? p : std::min(p, 0.95), 0.0, 1.0);
+    double p = std::log(e)/std::log(spec_.tolerance);
+    if (!(ufr_ < spec_.unbalancedForceRatio)) p = std::min(p, 0.95);
+    // A stage held for minTime (a consolidation running its course) is as
+    // far as its clock, whatever the stresses say
+    if (spec_.minTime > 0.0)
+        p = std::min(p, std::min((cell_.world().time() - startTime_)/spec_.minTime, 0.99));
+    return std::clamp(p, 0.0, 1.0);
 }
 
 double ConsolidationStage::voidRatio() const

@@ -36,7 +36,11 @@ TEST(OedometricLoading, OnlyTheTopPlateMoves)
     EXPECT_STREQ(stage.type(), "oedometricLoading");
     stage.start();
     const double t0 = L.world.time();
-    while (!stage.step()) {}
+    // While minTime runs, the progress follows the clock (not 100 %)
+    double progressAtHalf = -1.0;
+    while (!stage.step())
+        if (progressAtHalf < 0.0 && L.world.time() - t0 >= 0.5*spec.minTime) progressAtHalf = stage.progress();
+    EXPECT_NEAR(progressAtHalf, 0.5, 0.01);
     const double e = stage.voidRatio();
     std::printf("  %s\n  lasted %.4f s, e %.5f -> %.5f, radial %.0f -> %.0f Pa\n", stage.status().c_str(),
                 L.world.time() - t0, e0, e, radial0, L.cell->radialStress());
