@@ -303,7 +303,7 @@ std::unique_ptr<dem::World> makeCluster()
     m.mu = 0.5;
     m.rolling = dem::RollingType::linearSpring;
     m.kr = 2.0;
-    m.etaR = 1.0e-3;
+    m.etaR = 2.5e-4;  // rolling damping ratio 0.19 < the normal 0.2: the step is set by the latter
     m.setDampingRatio(0.2);
     world->particleContact = m;
     world->addWall<dem::PlaneWall>("floor", Vec3::Zero(), Vec3::UnitZ(), m);
