@@ -277,8 +277,13 @@ void MeasurementSpheres::findElements(const dem::Particles& particles, const std
     for (const auto& ab : candidates_)
     {
         const std::size_t a = ab.first, b = ab.second;
-        const double L = (particles.x[b] - particles.x[a]).norm();
-        if (!(L < R_[a] + R_[b]) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
+        // Most candidates are out of reach: reject them on the squared distance
+        // (with a margin, so that the exact test below decides every pair in)
+        const double L2 = (particles.x[b] - particles.x[a]).squaredNorm();
+        const double reach = R_[a] + R_[b];
+        if (!(L2 < 1.000001*reach*reach)) continue;
+        const double L = std::sqrt(L2);
+        if (!(L < reach) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
         const double rab = 0.5*(particles.radius[a] + particles.radius[b]);
         const double c = p_.conductivity*pi*rab*rab/(p_.waterDensity*p_.gravity*L);
         const double reachA = p_.intersectingBalls ? R_[a] + particles.radius[b] : R_[a];
@@ -401,14 +406,17 @@ void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std:
 double MeasurementSpheres::stableTimeStep() const
 {
     if (!p_.drained || pairs_.empty() || !(p_.conductivity > 0.0)) return std::numeric_limits<double>::infinity();
+    // Sum of the conductances per sphere, then one scaling per sphere (this
+    // runs every step: no division per pair)
     std::vector<double>& rate = rate_;
     rate.assign(P_.size(), 0.0);
     for (const Pair& q : pairs_)
     {
-        rate[q.a] += waterStiffness()*q.c/sphereVolume(q.a);
-        rate[q.b] += waterStiffness()*q.c/sphereVolume(q.b);
+        rate[q.a] += q.c;
+        rate[q.b] += q.c;
     }
-    const double maxRate = *std::max_element(rate.begin(), rate.end());
+    double maxRate = 0.0;
+    for (std::size_t a = 0; a < rate.size(); ++a) maxRate = std::max(maxRate, waterStiffness()*rate[a]/sphereVolume(a));
     return maxRate > 0.0 ? 1.0/maxRate : std::numeric_limits<double>::infinity();
 }
 
