@@ -24,6 +24,30 @@ StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
     const Eigen::Matrix3d C = svx_ - n_*vm*xm.transpose();
     M = 0.5*(M + M.transpose());  // exact symmetry for the eigen-solver
 
+    // Well conditioned (the usual sphere): lambda_min/lambda_max >= det/tr^3
+    // (lambda_max <= tr, lambda_min >= det/lambda_max^2), so det/tr^3 above
+    // the tolerance means full rank and the pseudo-inverse is the inverse:
+    // the adjugate, without an eigen-decomposition (a third of the coupling's
+    // time). Equal to the eigen path to round-off.
+    const double tr = M.trace();
+    const double det = M.determinant();
+    if (tr > 0.0 && det > rankTolerance*tr*tr*tr)
+    {
+        Eigen::Matrix3d adj;
+        adj(0, 0) = M(1, 1)*M(2, 2) - M(1, 2)*M(2, 1);
+        adj(0, 1) = M(0, 2)*M(2, 1) - M(0, 1)*M(2, 2);
+        adj(0, 2) = M(0, 1)*M(1, 2) - M(0, 2)*M(1, 1);
+        adj(1, 1) = M(0, 0)*M(2, 2) - M(0, 2)*M(2, 0);
+        adj(1, 2) = M(0, 2)*M(1, 0) - M(0, 0)*M(1, 2);
+        adj(2, 2) = M(0, 0)*M(1, 1) - M(0, 1)*M(1, 0);
+        adj(1, 0) = adj(0, 1);
+        adj(2, 0) = adj(0, 2);
+        adj(2, 1) = adj(1, 2);
+        f.rank = 3;
+        f.gradient = C*(adj/det);
+        return f;
+    }
+
     // Pseudo-inverse of the symmetric M (see header): exact inverse at full rank
     // Closed form for 3x3 (no iterations); the QR iteration only as a
     // fallback should it ever return a non-finite result.
