@@ -171,7 +171,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
         if (type == "isotropicConsolidation" || type == "oedometricLoading")
         {
             checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate", "drained", "minTime"});
+                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate"});
             lab::ConsolidationSpec c;
             c.stress = s.get<scalar>("stress");
             c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
@@ -184,6 +184,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             // oedometricLoading: bottom plate and cylinder fixed, the top plate servo-controlled
             c.oedometric = type == "oedometricLoading";
             c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
+            c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
             stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c, &coupling); }));
         }
         else

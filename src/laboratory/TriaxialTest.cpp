@@ -39,6 +39,23 @@ ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSp
     if (!(spec_.minTime >= 0.0 && spec_.minTime < spec_.maxTime))
         dem::fail("isotropicConsolidation: minTime must lie in [0, maxTime), got ", spec_.minTime);
     if (spec_.checkInterval == 0) dem::fail("isotropicConsolidation: checkInterval must be at least 1");
+    if (!(spec_.loadRate >= 0.0) || !std::isfinite(spec_.loadRate))
+        dem::fail("isotropicConsolidation: loadRate must be >= 0 (0: a step), got ", spec_.loadRate);
+}
+
+bool ConsolidationStage::rampTargets(double t)
+{
+    if (!(spec_.loadRate > 0.0)) return true;
+    bool reached = true;
+    StressServo* servos[3] = {bottomServo_.get(), topServo_.get(), radialServo_.get()};
+    // oedometric: only the top plate is servo-controlled
+    for (int k = spec_.oedometric ? 1 : 0; k < (spec_.oedometric ? 2 : 3); ++k)
+    {
+        const double gap = spec_.stress - rampFrom_[k], step = spec_.loadRate*t;
+        if (std::abs(gap) > step) reached = false;
+        servos[k]->setTarget(std::abs(gap) <= step ? spec_.stress : rampFrom_[k] + std::copysign(step, gap));
+    }
+    return reached;
 }
 
 void ConsolidationStage::start()
@@ -81,6 +98,10 @@ void ConsolidationStage::start()
     maxError_ = 1.0;
     ufr_ = 1.0;
     done_ = false;
+    rampFrom_[0] = bottomStress();
+    rampFrom_[1] = topStress();
+    rampFrom_[2] = cell_.radialStress();
+    rampTargets(0.0);
 }
 
 void ConsolidationStage::saveState(RestartState& s) const
@@ -91,6 +112,8 @@ void ConsolidationStage::saveState(RestartState& s) const
     s["maxError"] = maxError_;
     s["unbalancedForceRatio"] = ufr_;
     s["done"] = done_ ? 1.0 : 0.0;
+    if (spec_.loadRate > 0.0)
+        for (int k = 0; k < 3; ++k) s["rampFrom." + std::to_string(k)] = rampFrom_[k];
     saveController(s, "bottomServo", bottomServo_.get());
     saveController(s, "topServo", topServo_.get());
     saveController(s, "radialServo", radialServo_.get());
@@ -107,6 +130,11 @@ void ConsolidationStage::resume(const RestartState& s)
     maxError_ = restartValue(s, "maxError");
     ufr_ = restartValue(s, "unbalancedForceRatio");
     done_ = restartValue(s, "done") != 0.0;
+    if (spec_.loadRate > 0.0)
+    {
+        for (int k = 0; k < 3; ++k) rampFrom_[k] = restartValue(s, "rampFrom." + std::to_string(k));
+        rampTargets(cell_.world().time() - startTime_);
+    }
     restoreController(s, "bottomServo", *bottomServo_);
     restoreController(s, "topServo", *topServo_);
     restoreController(s, "radialServo", *radialServo_);
@@ -124,6 +152,7 @@ bool ConsolidationStage::step()
     if (!bottomServo_) dem::fail("isotropicConsolidation: step() before start()");
     if (done_) return true;
     dem::World& world = cell_.world();
+    const bool ramped = rampTargets(world.time() - startTime_);
     world.step();
     ++steps_;
     maxError_ = maxError();
@@ -132,7 +161,7 @@ bool ConsolidationStage::step()
     if (steps_ % spec_.checkInterval == 0)
     {
         ufr_ = lab::unbalancedForceRatio(world);
-        if (maxError_ < spec_.tolerance && ufr_ < spec_.unbalancedForceRatio
+        if (ramped && maxError_ < spec_.tolerance && ufr_ < spec_.unbalancedForceRatio
             && world.time() - startTime_ >= spec_.minTime)
         {
             done_ = true;
@@ -189,6 +218,14 @@ double ConsolidationStage::progress() const
     // far as its clock, whatever the stresses say
     if (spec_.minTime > 0.0)
         p = std::min(p, std::min((cell_.world().time() - startTime_)/spec_.minTime, 0.99));
+    if (spec_.loadRate > 0.0)
+    {
+        // and a ramp as far as its targets
+        const double t = cell_.world().time() - startTime_;
+        for (int k = spec_.oedometric ? 1 : 0; k < (spec_.oedometric ? 2 : 3); ++k)
+            if (std::abs(spec_.stress - rampFrom_[k]) > 0.0)
+                p = std::min(p, std::min(spec_.loadRate*t/std::abs(spec_.stress - rampFrom_[k]), 0.99));
+    }
     return std::clamp(p, 0.0, 1.0);
 }
 

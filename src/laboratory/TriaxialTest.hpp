@@ -76,6 +76,10 @@ struct ConsolidationSpec
     // consolidates the specimen 1D (Terzaghi).
     bool oedometric = false;
     double minTime = 0.0;              // [s] the stage runs at least this long (consolidation to finish)
+    // Load-controlled ramp [Pa/s]: each servo's target moves from the wall's
+    // stress at the start towards `stress` at this rate (0: a step, the
+    // targets are `stress` at once). The stage ends only after the ramp.
+    double loadRate = 0.0;
 };
 
 class ConsolidationStage : public Stage
@@ -120,6 +124,11 @@ private:
     bool done_ = false;
     bool resuming_ = false;   // in resume(): the coupling resumes its undrained loading
     std::shared_ptr<StressServo> bottomServo_, topServo_, radialServo_;
+    double rampFrom_[3] = {0.0, 0.0, 0.0};  // loadRate: the stresses (bottom, top, radial) at the start
+
+    // loadRate: set the servos' targets for the time t since the start;
+    // true once every target has reached spec_.stress
+    bool rampTargets(double t);
 };
 
 struct ShearSpec

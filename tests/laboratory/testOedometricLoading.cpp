@@ -54,6 +54,40 @@ TEST(OedometricLoading, OnlyTheTopPlateMoves)
     EXPECT_EQ(stage.porePressure(), 0.0);
 }
 
+// loadRate: the top plate's stress follows the ramp sigma0 + rate t within
+// 5 % of sigma (a proportional servo lags a moving target by about rate x
+// its response time: 3.5 %, ~1.5 ms, at this fast 500 kPa/s ramp), the stage
+// lasts at least (sigma - sigma0)/rate and ends at the target.
+TEST(OedometricLoading, LoadRateRampsTheTarget)
+{
+    Lab L(0.753, labTest::seed);
+    L.consolidate();
+    lab::ConsolidationSpec spec;
+    spec.stress = 1.5*sigma3;
+    spec.oedometric = true;
+    spec.loadRate = 0.5*sigma3/0.02;   // the step in 0.02 s
+    lab::ConsolidationStage stage(*L.cell, spec);
+    stage.start();
+    const double t0 = L.world.time(), s0 = stage.topStress();
+    double worst = 0.0, progressAtHalf = -1.0;
+    while (!stage.step())
+    {
+        const double t = L.world.time() - t0;
+        if (t > 0.005 && t < 0.02)
+            worst = std::max(worst, std::abs(stage.topStress() - (s0 + spec.loadRate*t))/spec.stress);
+        if (progressAtHalf < 0.0 && t >= 0.01) progressAtHalf = stage.progress();
+    }
+    std::printf("  ramp %.0f -> %.0f Pa in %.4f s, worst |sigma - ramp|/sigma %.4f, progress at half %.3f\n",
+                s0, stage.topStress(), L.world.time() - t0, worst, progressAtHalf);
+    EXPECT_LT(worst, 0.05);
+    EXPECT_GE(L.world.time() - t0, 0.02);
+    EXPECT_NEAR(stage.topStress(), spec.stress, spec.tolerance*spec.stress);
+    EXPECT_NEAR(progressAtHalf, 0.5, 0.05);
+    lab::ConsolidationSpec bad;
+    bad.loadRate = -1.0;
+    EXPECT_THROW(lab::ConsolidationStage(*L.cell, bad), dem::Error);
+}
+
 TEST(OedometricLoading, UndrainedNeedsACouplingThatLoadsTheWalls)
 {
     Lab L(0.753, labTest::seed);
