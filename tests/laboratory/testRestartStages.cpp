@@ -140,4 +140,40 @@ TEST(RestartStages, ConsolidationAndShearContinueBitIdentical)
     std::printf("  without the servo's integral term: |dR| = %.3g m after 1500 steps\n", dR);
     EXPECT_GT(dR, 1e-10);
 }
+
+// A load ramp (loadRate) resumed in its middle: the ramp's start stresses
+// are restart state. Resumed as written it finishes bit-identically; with
+// the start stresses lost (taken from the restarted walls instead) the
+// targets differ and so does the result.
+TEST(RestartStages, LoadRampContinuesBitIdentical)
+{
+    labTest::Lab L(0.80, labTest::seed);
+    L.world.neighbours().setSortInterval(20);
+    L.consolidate();
+    lab::ConsolidationSpec cs;
+    cs.stress = 1.5*labTest::sigma3;
+    cs.loadRate = 0.5*labTest::sigma3/0.01;   // the ramp lasts 0.01 s
+    lab::ConsolidationStage ramp(*L.cell, cs);
+    ramp.start();
+    for (int k = 0; k < 600; ++k) ASSERT_FALSE(ramp.step());
+    const std::string dir = scratch("ramp");
+    dem::writeRestart(dir, L.world);
+    lab::RestartState state;
+    ramp.saveState(state);
+    ASSERT_EQ(state.count("rampFrom.1"), 1u);
+
+    Scene B(L.world), C(L.world);
+    dem::readRestart(dir, B.world, labTest::density);
+    dem::readRestart(dir, C.world, labTest::density);
+    removeScratch(dir);
+    lab::ConsolidationStage rampB(*B.cell, cs), rampC(*C.cell, cs);
+    rampB.resume(state);
+    lab::RestartState lost = state;
+    for (const char* k : {"rampFrom.0", "rampFrom.1", "rampFrom.2"}) lost[k] = C.cell->radialStress();
+    rampC.resume(lost);
+    for (int k = 0; k < 600; ++k) { ramp.step(); rampB.step(); rampC.step(); }
+    std::printf("  ramp: 1200 steps, %s\n", ramp.status().c_str());
+    EXPECT_TRUE(sameWorld(L.world, B.world));
+    EXPECT_FALSE(sameWorld(L.world, C.world));
+}
 }
