@@ -48,8 +48,7 @@ bool ConsolidationStage::rampTargets(double t)
     if (!(spec_.loadRate > 0.0)) return true;
     bool reached = true;
     StressServo* servos[3] = {bottomServo_.get(), topServo_.get(), radialServo_.get()};
-    // oedometric: only the top plate is servo-controlled
-    for (int k = spec_.oedometric ? 1 : 0; k < (spec_.oedometric ? 2 : 3); ++k)
+    for (int k = firstRamped(); k < endRamped(); ++k)
     {
         const double gap = spec_.stress - rampFrom_[k], step = spec_.loadRate*t;
         if (std::abs(gap) > step) reached = false;
@@ -222,7 +221,7 @@ double ConsolidationStage::progress() const
     {
         // and a ramp as far as its targets
         const double t = cell_.world().time() - startTime_;
-        for (int k = spec_.oedometric ? 1 : 0; k < (spec_.oedometric ? 2 : 3); ++k)
+        for (int k = firstRamped(); k < endRamped(); ++k)
             if (std::abs(spec_.stress - rampFrom_[k]) > 0.0)
                 p = std::min(p, std::min(spec_.loadRate*t/std::abs(spec_.stress - rampFrom_[k]), 0.99));
     }

@@ -129,6 +129,9 @@ private:
     // loadRate: set the servos' targets for the time t since the start;
     // true once every target has reached spec_.stress
     bool rampTargets(double t);
+    // The ramped servos, indices into rampFrom_ (oedometric: only the top plate's)
+    int firstRamped() const { return spec_.oedometric ? 1 : 0; }
+    int endRamped() const { return spec_.oedometric ? 2 : 3; }
 };
 
 struct ShearSpec
