@@ -1,6 +1,7 @@
 #include "particleMeshMap.H"
 
 #include "fvcGrad.H"
+#include "fvcSnGrad.H"
 #include "interpolationCellPoint.H"
 #include "mathematicalConstants.H"
 
@@ -31,6 +32,7 @@ Foam::poroDem::particleMeshMap::interpolationMethodNames
 ({
     { interpolationMethod::cell, "cell" },
     { interpolationMethod::cellPoint, "cellPoint" },
+    { interpolationMethod::faceGradient, "faceGradient" },
 });
 
 const Foam::Enum<Foam::poroDem::particleMeshMap::depositMethod>
@@ -842,17 +844,22 @@ void Foam::poroDem::particleMeshMap::fluidForces
     const tmp<volVectorField> tgradP(fvc::grad(p));
     const volVectorField& gradP = tgradP();
     autoPtr<interpolationCellPoint<vector>> interp;
+    tmp<surfaceScalarField> tsn;
     if (interpolation_ == interpolationMethod::cellPoint)
     {
         interp.reset(new interpolationCellPoint<vector>(gradP));
+    }
+    else if (interpolation_ == interpolationMethod::faceGradient)
+    {
+        tsn = fvc::snGrad(p);
     }
 
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const label celli = centreCell_[i];
         const vector g =
-            interp.valid()
-          ? interp->interpolate(toFoam(particles.x[i]), celli)
+            tsn.valid() ? faceGradient(tsn(), toFoam(particles.x[i]), celli)
+          : interp.valid() ? interp->interpolate(toFoam(particles.x[i]), celli)
           : gradP[celli];
 
         scalar factor = 1;
@@ -866,6 +873,51 @@ void Foam::poroDem::particleMeshMap::fluidForces
         const vector f = -sphereVolume(particles.radius[i])*factor*g;
         F[i] = dem::Vec3(f.x(), f.y(), f.z());
     }
+}
+
+
+Foam::vector Foam::poroDem::particleMeshMap::faceGradient
+(
+    const surfaceScalarField& sn,
+    const point& x,
+    const label celli
+) const
+{
+    const surfaceVectorField& Sf = mesh_.Sf();
+    const surfaceVectorField& Cf = mesh_.Cf();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    // Distances below this fraction of the cell size count as on the face
+    const scalar tiny = 1e-6*Foam::cbrt(mesh_.V()[celli]);
+
+    symmTensor T(Zero);
+    vector v(Zero);
+    for (const label facei : mesh_.cells()[celli])
+    {
+        vector S;
+        point c;
+        scalar g;
+        if (facei < mesh_.nInternalFaces())
+        {
+            S = Sf[facei];
+            c = Cf[facei];
+            g = sn[facei];
+        }
+        else
+        {
+            const label patchi = patches.whichPatch(facei);
+            const fvsPatchScalarField& snp = sn.boundaryField()[patchi];
+            if (snp.empty()) continue;      // empty patches (2D)
+            const label local = facei - patches[patchi].start();
+            S = Sf.boundaryField()[patchi][local];
+            c = Cf.boundaryField()[patchi][local];
+            g = snp[local];
+        }
+        const scalar magS = mag(S);
+        const scalar w = 1/max(mag((x - c) & S)/magS, tiny);
+        T += (w/magS)*sqr(S);
+        v += w*S*g;
+    }
+    return inv(T) & v;
 }
 
 

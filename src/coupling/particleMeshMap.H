@@ -55,7 +55,13 @@ Description
         none      no force
       grad(p) = fvc::grad(p) (system/fvSchemes `grad(p)`), p and grad(p)
       taken at the centre by `pressureInterpolation cellPoint` (default,
-      continuous across faces) or `cell` (the value of the centre's cell).
+      continuous across faces) or `cell` (the value of the centre's cell);
+      or `faceGradient`: grad(p) from the compact face-normal gradients
+      snGrad(p) of the centre's cell, weighted by 1/(distance to each face's
+      plane) (linear between opposite faces of a hex, the face's own
+      snGrad on the face), so that the force sees the odd-even pressure
+      mode that fvc::grad misses and matches the Darcy fluxes (p itself
+      is then interpolated cellPoint).
       n is the porosity of the centre's cell, clamped to
       [0, darcyCoeffs.maxPorosity] (default 0.9, i.e. at most 10 V_p |grad p|)
       so that a nearly empty cell cannot make 1/(1-n) blow up.
@@ -77,7 +83,7 @@ Description
     kernelCoeffs            { support 2; }  // H_c / h_c, >= 1
     particleForce           darcy;          // darcy | buoyancy | none
     darcyCoeffs             { maxPorosity 0.9; }
-    pressureInterpolation   cellPoint;      // cellPoint | cell
+    pressureInterpolation   cellPoint;      // cellPoint | cell | faceGradient
     \endverbatim
 
 SourceFiles
@@ -109,7 +115,7 @@ public:
 
     enum class mappingMethod { cellCentre, subParticle, kernel };
     enum class forceModel { darcy, buoyancy, none };
-    enum class interpolationMethod { cell, cellPoint };
+    enum class interpolationMethod { cell, cellPoint, faceGradient };
     enum class depositMethod { cell, cellPoint };
 
     static const Enum<mappingMethod> mappingMethodNames;
@@ -136,6 +142,16 @@ private:
     interpolationMethod interpolation_;
     depositMethod deposit_;
     scalar maxPorosity_;
+
+    //- grad(p) at x in cell celli from the face-normal gradients sn
+    //  (faceGradient): (sum w S S/|S|)^-1 sum w S sn, w = 1/distance to the
+    //  face plane; exact for a uniform gradient
+    vector faceGradient
+    (
+        const surfaceScalarField& sn,
+        const point& x,
+        const label celli
+    ) const;
 
     //- Sample offsets of the unit sphere (subParticle), and their max radius
     List<vector> unitSamples_;

@@ -465,7 +465,7 @@ int main(int argc, char *argv[])
         n[cellHigh] = 0.99;
         n[cellLow] = -0.2;
 
-        for (const word& interp : wordList({"cell", "cellPoint"}))
+        for (const word& interp : wordList({"cell", "cellPoint", "faceGradient"}))
         {
             for (const word& model : wordList({"darcy", "buoyancy", "none"}))
             {
@@ -516,9 +516,9 @@ int main(int argc, char *argv[])
                         word(interp) == "cell" ? mesh.C()[search.findCell(x)] : x;
                     err = max(err, mag(pp[i] - (p0 + (G & xRef)))/(mag(G)*h));
                 }
-                // cellPoint is exact for a linear field only where the
+                // cellPoint (also faceGradient's p) is exact for a linear field only where the
                 // inverse-distance point weights are symmetric (uniform cells)
-                const scalar tol = (word(interp) == "cellPoint" && !uniformCells) ? 0.02 : 1e-6;
+                const scalar tol = (word(interp) != "cell" && !uniformCells) ? 0.02 : 1e-6;
                 check
                 (
                     err < tol,
@@ -526,6 +526,59 @@ int main(int argc, char *argv[])
                     err, tol
                 );
             }
+        }
+
+        // The odd-even mode p = +-1 from cell to cell along x, which the
+        // central gradient fvc::grad (and so cellPoint) does not see:
+        // faceGradient interpolates the face-normal gradients linearly
+        // between the two x faces, g_x = (2 s/hx)(1 - 2 xi), s = p of the
+        // cell, xi the fraction of the cell's width from its -x face
+        bool axisAligned = true;       // every face normal along an axis
+        for (const vector& S : mesh.faceAreas())
+        {
+            axisAligned = axisAligned && cmptMax(cmptMag(S)) > (1 - 1e-12)*mag(S);
+        }
+        if (uniformCells && axisAligned)
+        {
+            const scalar hx = bb.span().x()/std::round(bb.span().x()/h);
+            volScalarField pOddEven("pOddEven", 0*p);
+            forAll(pOddEven, celli)
+            {
+                const label ix = std::lround((mesh.C()[celli].x() - bb.min().x())/hx - 0.5);
+                pOddEven[celli] = (ix % 2 == 0) ? 1 : -1;
+            }
+            pOddEven.correctBoundaryConditions();
+            // Particles at a quarter of an interior cell's width from its -x
+            // face, two cells away from the boundary (whose values are 0)
+            dem::Particles quarter;
+            std::vector<scalar> sign;
+            for (std::size_t i = 0; i < particles.size(); ++i)
+            {
+                const point x = toFoam(particles.x[i]);
+                const vector toMin = x - bb.min(), toMax = bb.max() - x;
+                if (min(cmptMin(toMin), cmptMin(toMax)) < 2.5*hMax) continue;
+                const label celli = search.findCell(x);
+                dem::Vec3 xq = particles.x[i];
+                xq.x() = mesh.C()[celli].x() - 0.25*hx;
+                quarter.add(xq, particles.radius[i], 2650);
+                sign.push_back(pOddEven[celli]);
+            }
+            particleMeshMap faceMap(mesh, mapDict("subParticle", "buoyancy", "faceGradient"));
+            particleMeshMap pointMap(mesh, mapDict("subParticle", "buoyancy", "cellPoint"));
+            std::vector<dem::Vec3> Fface, Fpoint;
+            faceMap.fluidForces(pOddEven, n, quarter, Fface);
+            pointMap.fluidForces(pOddEven, n, quarter, Fpoint);
+            scalar errFace = 0, maxPoint = 0;
+            for (std::size_t i = 0; i < quarter.size(); ++i)
+            {
+                const scalar scale = sphereVolume(quarter.radius[i])*2/hx;
+                const vector Fexp(-sphereVolume(quarter.radius[i])*(2*sign[i]/hx)*0.5, 0, 0);
+                errFace = max(errFace, mag(toFoam(Fface[i]) - Fexp)/scale);
+                maxPoint = max(maxPoint, mag(toFoam(Fpoint[i]))/scale);
+            }
+            check(quarter.size() > 0, "odd-even p: interior particles (count)", quarter.size(), 1);
+            check(errFace < 1e-9, "odd-even p: faceGradient force = -V_p (2 s/hx)(1 - 2 xi) at xi = 1/4 (max error/(V_p 2/hx))", errFace, 1e-9);
+            check(maxPoint < 1e-9, "odd-even p: cellPoint force is blind to it (max |F|/(V_p 2/hx))", maxPoint, 1e-9);
         }
 
         // patchForce on the axis-aligned rectangular patches
@@ -807,7 +860,14 @@ int main(int argc, char *argv[])
     Info<< nl << "Test-particleMeshMap: " << nChecks << " checks, " << nFailed
         << " failed" << nl << endl;
 
-    return nFailed == 0 ? 0 : 1;
+    // A plain `return 1` from main came out as exit code 0 here (OpenFOAM's
+    // exit path): a failed check must stop with a FatalError (code 1)
+    if (nFailed > 0)
+    {
+        FatalErrorInFunction
+            << nFailed << " of " << nChecks << " checks failed" << exit(FatalError);
+    }
+    return 0;
 }
 
 
