@@ -883,8 +883,8 @@ Foam::vector Foam::poroDem::particleMeshMap::faceGradient
     const label celli
 ) const
 {
-    const surfaceVectorField& Sf = mesh_.Sf();
-    const surfaceVectorField& Cf = mesh_.Cf();
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
     // Distances below this fraction of the cell size count as on the face
     const scalar tiny = 1e-6*Foam::cbrt(mesh_.V()[celli]);
@@ -893,13 +893,9 @@ Foam::vector Foam::poroDem::particleMeshMap::faceGradient
     vector v(Zero);
     for (const label facei : mesh_.cells()[celli])
     {
-        vector S;
-        point c;
         scalar g;
         if (facei < mesh_.nInternalFaces())
         {
-            S = Sf[facei];
-            c = Cf[facei];
             g = sn[facei];
         }
         else
@@ -907,15 +903,12 @@ Foam::vector Foam::poroDem::particleMeshMap::faceGradient
             const label patchi = patches.whichPatch(facei);
             const fvsPatchScalarField& snp = sn.boundaryField()[patchi];
             if (snp.empty()) continue;      // empty patches (2D)
-            const label local = facei - patches[patchi].start();
-            S = Sf.boundaryField()[patchi][local];
-            c = Cf.boundaryField()[patchi][local];
-            g = snp[local];
+            g = snp[facei - patches[patchi].start()];
         }
-        const scalar magS = mag(S);
-        const scalar w = 1/max(mag((x - c) & S)/magS, tiny);
-        T += (w/magS)*sqr(S);
-        v += w*S*g;
+        const scalar magS = mag(Sf[facei]);
+        const scalar w = 1/max(mag((x - Cf[facei]) & Sf[facei])/magS, tiny);
+        T += (w/magS)*sqr(Sf[facei]);
+        v += w*Sf[facei]*g;
     }
     return inv(T) & v;
 }
