@@ -28,7 +28,9 @@ namespace poroDem
 namespace
 {
 // Our own entries of meshDarcyCoeffs; the rest belongs to particleMeshMap.
-const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity", "solidAdvection"};
+const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity", "solidAdvection",
+                          "sourceParticles", "skeletonMinContacts"};
+const wordList sourceParticlesNames{"all", "skeleton"};
 const wordList mapEntries{"mapping", "subParticleCoeffs", "kernelCoeffs", "particleForce", "darcyCoeffs",
                           "pressureInterpolation"};
 
@@ -135,6 +137,8 @@ meshDarcyCoupling::meshDarcyCoupling
     forceInterval_(coeffs.getOrDefault<bool>("forceCouplingInterval", false)),
     minPorosity_(coeffs.getOrDefault<scalar>("minPorosity", 0.01)),
     solidAdvection_(coeffs.getOrDefault<bool>("solidAdvection", false)),
+    skeletonSource_(coeffs.getOrDefault<word>("sourceParticles", "all") == "skeleton"),
+    skeletonMinContacts_(coeffs.getOrDefault<label>("skeletonMinContacts", 2)),
     radius0_(0),
     z0_(GREAT),
     z1_(-GREAT),
@@ -150,6 +154,19 @@ meshDarcyCoupling::meshDarcyCoupling
             << "couplingInterval " << couplingInterval_ << " in " << coeffs.name()
             << " must be at least 1 (DEM steps per fluid step)" << exit(FatalIOError);
     }
+    const word source(coeffs.getOrDefault<word>("sourceParticles", "all"));
+    if (!sourceParticlesNames.found(source))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Unknown sourceParticles '" << source << "' in " << coeffs.name() << nl
+            << "Valid sourceParticles are " << sourceParticlesNames << exit(FatalIOError);
+    }
+    if (skeletonMinContacts_ < 1)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "skeletonMinContacts " << skeletonMinContacts_ << " in " << coeffs.name()
+            << " must be at least 1" << exit(FatalIOError);
+    }
     if (!(minPorosity_ > 0 && minPorosity_ < 1))
     {
         FatalIOErrorInFunction(coeffs)
@@ -160,6 +177,12 @@ meshDarcyCoupling::meshDarcyCoupling
     {
         lo0_ = min(lo0_, x);
         hi0_ = max(hi0_, x);
+    }
+    if (skeletonSource_)
+    {
+        Info<< "meshDarcy: sourceParticles skeleton: the storage source from the displacements of"
+            << " the balls with >= " << skeletonMinContacts_ << " contacts (rattlers follow the"
+            << " skeleton around them)" << nl;
     }
     if (!cell_)
     {
@@ -638,6 +661,17 @@ void meshDarcyCoupling::readState(dem::World& world)
     forceIds_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) in >> forceIds_[i] >> forces_[i].x() >> forces_[i].y() >> forces_[i].z();
     if (!in) bad("short particleForces");
+    if (skeletonSource_)
+    {
+        // sourceParticles skeleton: the skeleton's solid volume and the
+        // rattlers of the last fluid step
+        field("VsSkeleton", VsSkeleton_);
+        expect("rattlers");
+        in >> n;
+        rattlerIds_.assign(n, 0);
+        for (dem::ParticleId& id : rattlerIds_) in >> id;
+        if (!in) bad("short rattlers (sourceParticles skeleton)");
+    }
     active_ = true;
 }
 
@@ -647,6 +681,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     moveMesh(world);
     mapSolid(world.particles, Vvoid_);
     setPorosity(Vvoid_);
+    if (skeletonSource_) startSkeleton(world);
 
     volScalarField& p = fluid_.p();
     p.primitiveFieldRef() = 0;
@@ -754,6 +789,14 @@ void meshDarcyCoupling::update(dem::World& world)
     const scalarField& V = mesh_.V().field();
     volScalarField& epsDot = fluid_.epsilonDot();
     scalarField dVvoid(Vvoid - Vvoid_);
+    scalarField dVs(Vs_ - VsOld);
+    if (skeletonSource_)
+    {
+        // dVvoid = dV - dVs with the skeleton's dVs instead of all balls'
+        const tmp<scalarField> tdVs(skeletonSolidChange(world, dVs));
+        dVvoid += dVs - tdVs();
+        dVs = tdVs;
+    }
     if (solidAdvection_)
     {
         // The water the solid carries across the faces of the (affinely
@@ -769,7 +812,7 @@ void meshDarcyCoupling::update(dem::World& world)
         // Internal faces cancel and no solid crosses the walls: the net is
         // removed so that the closed specimen's water balance stays exact.
         const scalarField n(min(max(Vvoid/V, scalar(0)), scalar(0.9)));
-        scalarField advected(-n/(1 - n)*(Vs_ - VsOld));
+        scalarField advected(-n/(1 - n)*dVs);
         advected -= V*gSum(advected)/gSum(V);
         dVvoid += advected;
     }
@@ -788,6 +831,117 @@ void meshDarcyCoupling::update(dem::World& world)
     computeWallLoads(world);
     computeParticleForces(world.particles);
     if (table_) writeSceneRow(world);
+}
+
+
+std::vector<char> meshDarcyCoupling::rattlerMask(const dem::World& world) const
+{
+    std::vector<label> contacts(world.particles.size(), 0);
+    world.forEachContact
+    (
+        [&contacts](const dem::ContactRecord& c)
+        {
+            ++contacts[c.a];
+            if (!c.wall) ++contacts[c.b];
+        }
+    );
+    std::vector<char> rattler(contacts.size());
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+    {
+        rattler[i] = contacts[i] < skeletonMinContacts_;
+    }
+    return rattler;
+}
+
+
+std::vector<char> meshDarcyCoupling::lastRattlers(const dem::Particles& particles) const
+{
+    std::vector<char> mask(particles.size());
+    for (std::size_t i = 0; i < mask.size(); ++i)
+    {
+        mask[i] = std::binary_search(rattlerIds_.begin(), rattlerIds_.end(), particles.id[i]);
+    }
+    return mask;
+}
+
+
+namespace
+{
+std::vector<dem::ParticleId> idsOf(const dem::Particles& particles, const std::vector<char>& mask)
+{
+    std::vector<dem::ParticleId> ids;
+    for (std::size_t i = 0; i < mask.size(); ++i) if (mask[i]) ids.push_back(particles.id[i]);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+}
+}
+
+
+void meshDarcyCoupling::startSkeleton(const dem::World& world)
+{
+    const std::vector<char> rattler(rattlerMask(world));
+    scalarField Vr;
+    map_.solidVolume(world.particles, Vr, &rattler);
+    VsSkeleton_ = Vs_ - Vr;
+    rattlerIds_ = idsOf(world.particles, rattler);
+}
+
+
+tmp<scalarField> meshDarcyCoupling::skeletonSolidChange
+(
+    const dem::World& world,
+    const scalarField& dVsAll
+)
+{
+    // A rattler (a ball held by fewer contacts) moves within the cage of
+    // skeleton balls around it, pushed by the seepage force: it does not
+    // change the cage's pore volume, so its own displacement is no source
+    // of the macroscopic storage equation; counted, the rattlers drifting
+    // up the 1D column removed the storage of its lower fifth
+    // (doc/meshDarcy.md). The change of the balls that were the skeleton at
+    // the last fluid step, scaled by Vs/Vs_skeleton: the rattlers follow it.
+    // Only the rattlers are mapped (Vs_skeleton = Vs - Vs_rattlers), and of
+    // those that changed class only the difference.
+    const dem::Particles& P = world.particles;
+    const std::vector<char> was(lastRattlers(P));
+    const std::vector<char> is(rattlerMask(world));
+    scalarField Vr;
+    map_.solidVolume(P, Vr, &was);
+    const scalarField VsSkeleton(Vs_ - Vr);
+
+    tmp<scalarField> tdVs(new scalarField(dVsAll));
+    scalarField& dVs = tdVs.ref();
+    forAll(dVs, celli)
+    {
+        // A cell with (almost) no skeleton keeps all balls' change
+        if (VsSkeleton[celli] > 0.1*Vs_[celli])
+        {
+            dVs[celli] = (VsSkeleton[celli] - VsSkeleton_[celli])*Vs_[celli]/VsSkeleton[celli];
+        }
+    }
+    // The solid's volume is conserved: no net change
+    const scalarField& V = mesh_.V().field();
+    dVs -= V*gSum(dVs)/gSum(V);
+
+    // The skeleton of this step for the next one
+    std::vector<char> joined(P.size()), left(P.size());
+    bool changed = false;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        joined[i] = is[i] && !was[i];
+        left[i] = was[i] && !is[i];
+        changed = changed || joined[i] || left[i];
+    }
+    VsSkeleton_ = VsSkeleton;
+    if (changed)
+    {
+        scalarField VrJoined, VrLeft;
+        map_.solidVolume(P, VrJoined, &joined);
+        map_.solidVolume(P, VrLeft, &left);
+        VsSkeleton_ += VrLeft - VrJoined;
+        rattlerIds_ = idsOf(P, is);
+    }
+    return tdVs;
 }
 
 
@@ -960,6 +1114,12 @@ void meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     for (std::size_t i = 0; i < forces_.size(); ++i)
     {
         os << forceIds_[i] << ' ' << forces_[i].x() << ' ' << forces_[i].y() << ' ' << forces_[i].z() << '\n';
+    }
+    if (skeletonSource_)
+    {
+        field("VsSkeleton", VsSkeleton_);
+        os  << "rattlers " << rattlerIds_.size() << '\n';
+        for (const dem::ParticleId id : rattlerIds_) os << id << '\n';
     }
     if (!os)
     {

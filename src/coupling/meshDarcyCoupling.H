@@ -31,7 +31,12 @@ Description
       the storage equation, and the factor (1 + p_old/Kf) makes the step
       conserve the water's mass sum Vvoid (1 + p/Kf) exactly, so that in a
       closed specimen the void-weighted mean p = Kf (Vvoid_0/Vvoid - 1);
-      then darcyPressure::solve(deltaT_f).
+      then darcyPressure::solve(deltaT_f). With `sourceParticles skeleton`
+      the solid's change in it is that of the skeleton of the last fluid
+      step (the balls with at least skeletonMinContacts contacts then;
+      Vs_skeleton = Vs - Vs_rattlers, only the rattlers mapped) scaled by
+      Vs/Vs_skeleton: a rattler moving inside its cage does not change the
+      cage's pore volume.
     - porePressure(): the volume-weighted mean p over the cells (the mesh is
       the specimen).
 
@@ -69,6 +74,10 @@ Description
         solidAdvection          no;         // optional: + water carried across the cell faces
                                             // by the solid's motion relative to the mesh
                                             // (needed for consolidation; doc/meshDarcy.md)
+        sourceParticles         all;        // optional: all | skeleton (the source from the balls
+                                            // with >= skeletonMinContacts contacts; the others,
+                                            // rattlers, follow the skeleton; doc/meshDarcy.md)
+        skeletonMinContacts     2;          // optional, sourceParticles skeleton
         mapping                 subParticle;// particleMeshMap entries (cellCentre | subParticle | kernel)
         kernelCoeffs            { support 2; }  // optional, mapping kernel
         particleForce           darcy;
@@ -156,6 +165,15 @@ private:
     bool forceInterval_;
     scalar minPorosity_;
     bool solidAdvection_;       //!< the water carried by the solid across moving faces
+    //- sourceParticles skeleton: the source from the displacements of the
+    //  balls with at least skeletonMinContacts contacts (walls included);
+    //  the others (rattlers) are taken to move with the skeleton around them
+    bool skeletonSource_;
+    label skeletonMinContacts_;
+    //- skeleton: the ids of the rattlers (fewer contacts) at the last fluid
+    //  step, sorted, and the solid volume per cell of the other balls then
+    std::vector<dem::ParticleId> rattlerIds_;
+    scalarField VsSkeleton_;
 
     //- The blockMesh geometry the stretch starts from
     scalar radius0_, z0_, z1_;
@@ -209,6 +227,18 @@ private:
     void writeSceneRow(const dem::World& world);
     //- Vs_ and the void volume per cell for the current particles
     void mapSolid(const dem::Particles& particles, scalarField& Vvoid);
+    //- skeleton source: mask of the rattlers, the balls with fewer than
+    //  skeletonMinContacts contacts (walls included)
+    std::vector<char> rattlerMask(const dem::World& world) const;
+    //- skeleton source: mask of the balls whose ids are in rattlerIds_
+    std::vector<char> lastRattlers(const dem::Particles& particles) const;
+    //- skeleton source: start rattlerIds_ and VsSkeleton_ on the current
+    //  state (Vs_ mapped)
+    void startSkeleton(const dem::World& world);
+    //- skeleton source: the solid volume change per cell since the last
+    //  fluid step of the balls that were the skeleton then (scaled by
+    //  Vs/Vs_skeleton: rattlers follow it); updates rattlerIds_, VsSkeleton_
+    tmp<scalarField> skeletonSolidChange(const dem::World& world, const scalarField& dVsAll);
     //- Clamped porosity from a void volume field
     void setPorosity(const scalarField& Vvoid);
     //- One fluid step over deltaT_f

@@ -698,6 +698,23 @@ void Foam::poroDem::particleMeshMap::solidVolume
     scalarField& Vs
 )
 {
+    solidVolume(particles, Vs, nullptr);
+}
+
+
+void Foam::poroDem::particleMeshMap::solidVolume
+(
+    const dem::Particles& particles,
+    scalarField& Vs,
+    const std::vector<char>* include
+)
+{
+    if (include && include->size() != particles.size())
+    {
+        FatalErrorInFunction
+            << "include sized " << include->size() << " for " << particles.size() << " particles"
+            << abort(FatalError);
+    }
     Vs.setSize(mesh_.nCells());
     Vs = 0;
 
@@ -728,6 +745,8 @@ void Foam::poroDem::particleMeshMap::solidVolume
 
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
+        if (include && !(*include)[i]) continue;
+        const point centre = toFoam(particles.x[i]);
         const label celli = locateCentre(particles, i);
         const scalar r = particles.radius[i];
         const scalar Vp = sphereVolume(r);
@@ -739,7 +758,7 @@ void Foam::poroDem::particleMeshMap::solidVolume
         }
         if (method_ == mappingMethod::kernel)
         {
-            kernelWeights(toFoam(particles.x[i]), r, celli);
+            kernelWeights(centre, r, celli);
             for (std::size_t j = 0; j < kernelCells_.size(); ++j)
             {
                 Vs[kernelCells_[j]] += Vp*kernelWeights_[j];
@@ -748,7 +767,6 @@ void Foam::poroDem::particleMeshMap::solidVolume
         }
 
         label* cache = sampleCell_.data() + i*nS;
-        const point centre = toFoam(particles.x[i]);
 
         // All samples inside the centre's cell: one addition, same result
         if (!smooth && insideDistance(centre, celli) > sampleRadius_*r)

@@ -268,6 +268,15 @@ public:
         //  mesh motion.
         void solidVolume(const dem::Particles& particles, scalarField& Vs);
 
+        //- The same for the particles with include[i] != 0 only (one entry
+        //  per particle): meshDarcy's rattlers
+        void solidVolume
+        (
+            const dem::Particles& particles,
+            scalarField& Vs,
+            const std::vector<char>* include
+        );
+
 
     // Mesh -> particles and walls
 

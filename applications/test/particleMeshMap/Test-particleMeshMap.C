@@ -328,12 +328,34 @@ int main(int argc, char *argv[])
             fresh.solidVolume(particles, VsFresh);
             const scalar d = maxAbsDiff(Vs, VsFresh)/sphereVolume(r);
             check(d < 1e-12, "cached search = fresh search, " + m + " (max |dVs|/V_p)", d, 1e-12);
+
             check
             (
                 map.statistics().globalSearches == 0,
                 "no octree search after a small move + reorder, " + m + " (count)",
                 map.statistics().globalSearches, 0
             );
+
+            // The masked map (meshDarcy's rattlers): every other particle
+            // gives the map of those particles alone, a full mask the plain map
+            {
+                std::vector<char> half(particles.size());
+                dem::Particles subset;
+                for (std::size_t i = 0; i < particles.size(); ++i)
+                {
+                    half[i] = i % 2;
+                    if (half[i]) subset.add(particles.x[i], particles.radius[i], 2650);
+                }
+                scalarField VsHalf, VsSubset, VsAll;
+                map.solidVolume(particles, VsHalf, &half);
+                particleMeshMap(mesh, mapDict(m)).solidVolume(subset, VsSubset);
+                const scalar dSub = maxAbsDiff(VsHalf, VsSubset)/sphereVolume(r);
+                check(dSub < 1e-12, "masked map = map of that subset, " + m + " (max |dVs|/V_p)", dSub, 1e-12);
+                const std::vector<char> all(particles.size(), 1);
+                map.solidVolume(particles, VsAll, &all);
+                const scalar dAll = maxAbsDiff(VsAll, Vs)/sphereVolume(r);
+                check(dAll < 1e-12, "full mask = plain map, " + m + " (max |dVs|/V_p)", dAll, 1e-12);
+            }
         }
     }
 
