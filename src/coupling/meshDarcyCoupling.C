@@ -29,7 +29,7 @@ namespace
 {
 // Our own entries of meshDarcyCoeffs; the rest belongs to particleMeshMap.
 const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity", "solidAdvection",
-                          "sourceParticles", "skeletonMinContacts"};
+                          "sourceParticles", "skeletonMinContacts", "skeletonMinShare"};
 const wordList sourceParticlesNames{"all", "skeleton"};
 const wordList mapEntries{"mapping", "subParticleCoeffs", "kernelCoeffs", "particleForce", "darcyCoeffs",
                           "pressureInterpolation"};
@@ -139,6 +139,7 @@ meshDarcyCoupling::meshDarcyCoupling
     solidAdvection_(coeffs.getOrDefault<bool>("solidAdvection", false)),
     skeletonSource_(coeffs.getOrDefault<word>("sourceParticles", "all") == "skeleton"),
     skeletonMinContacts_(coeffs.getOrDefault<label>("skeletonMinContacts", 2)),
+    skeletonMinShare_(coeffs.getOrDefault<scalar>("skeletonMinShare", 0.3)),
     radius0_(0),
     z0_(GREAT),
     z1_(-GREAT),
@@ -166,6 +167,12 @@ meshDarcyCoupling::meshDarcyCoupling
         FatalIOErrorInFunction(coeffs)
             << "skeletonMinContacts " << skeletonMinContacts_ << " in " << coeffs.name()
             << " must be at least 1" << exit(FatalIOError);
+    }
+    if (!(skeletonMinShare_ > 0 && skeletonMinShare_ <= 1))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "skeletonMinShare " << skeletonMinShare_ << " in " << coeffs.name()
+            << " must lie in (0, 1]" << exit(FatalIOError);
     }
     if (!(minPorosity_ > 0 && minPorosity_ < 1))
     {
@@ -913,8 +920,10 @@ tmp<scalarField> meshDarcyCoupling::skeletonSolidChange
     scalarField& dVs = tdVs.ref();
     forAll(dVs, celli)
     {
-        // A cell with (almost) no skeleton keeps all balls' change
-        if (VsSkeleton[celli] > 0.1*Vs_[celli])
+        // A cell with little skeleton keeps all balls' change: the scale
+        // Vs/Vs_skeleton would amplify the skeleton's mapping noise (with
+        // up to 10x the undrained triaxial tutorial collapsed at 1.9 %)
+        if (VsSkeleton[celli] > skeletonMinShare_*Vs_[celli])
         {
             dVs[celli] = (VsSkeleton[celli] - VsSkeleton_[celli])*Vs_[celli]/VsSkeleton[celli];
         }

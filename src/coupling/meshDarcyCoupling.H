@@ -78,6 +78,8 @@ Description
                                             // with >= skeletonMinContacts contacts; the others,
                                             // rattlers, follow the skeleton; doc/meshDarcy.md)
         skeletonMinContacts     2;          // optional, sourceParticles skeleton
+        skeletonMinShare        0.3;        // optional: a cell whose skeleton holds less of its
+                                            // solid keeps all balls' change
         mapping                 subParticle;// particleMeshMap entries (cellCentre | subParticle | kernel)
         kernelCoeffs            { support 2; }  // optional, mapping kernel
         particleForce           darcy;
@@ -170,6 +172,7 @@ private:
     //  the others (rattlers) are taken to move with the skeleton around them
     bool skeletonSource_;
     label skeletonMinContacts_;
+    scalar skeletonMinShare_;   //!< below it a cell keeps all balls' change
     //- skeleton: the ids of the rattlers (fewer contacts) at the last fluid
     //  step, sorted, and the solid volume per cell of the other balls then
     std::vector<dem::ParticleId> rattlerIds_;
