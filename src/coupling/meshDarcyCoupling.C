@@ -932,22 +932,23 @@ tmp<scalarField> meshDarcyCoupling::skeletonSolidChange
     const scalarField& V = mesh_.V().field();
     dVs -= V*gSum(dVs)/gSum(V);
 
-    // The skeleton of this step for the next one
-    std::vector<char> joined(P.size()), left(P.size());
+    // The skeleton of this step for the next one: add the balls that left
+    // the rattlers, remove those that became rattlers
+    std::vector<char> becameRattler(P.size()), leftRattlers(P.size());
     bool changed = false;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        joined[i] = is[i] && !was[i];
-        left[i] = was[i] && !is[i];
-        changed = changed || joined[i] || left[i];
+        becameRattler[i] = is[i] && !was[i];
+        leftRattlers[i] = was[i] && !is[i];
+        changed = changed || becameRattler[i] || leftRattlers[i];
     }
     VsSkeleton_ = VsSkeleton;
     if (changed)
     {
-        scalarField VrJoined, VrLeft;
-        map_.solidVolume(P, VrJoined, &joined);
-        map_.solidVolume(P, VrLeft, &left);
-        VsSkeleton_ += VrLeft - VrJoined;
+        scalarField VsBecame, VsLeft;
+        map_.solidVolume(P, VsBecame, &becameRattler);
+        map_.solidVolume(P, VsLeft, &leftRattlers);
+        VsSkeleton_ += VsLeft - VsBecame;
         rattlerIds_ = idsOf(P, is);
     }
     return tdVs;
