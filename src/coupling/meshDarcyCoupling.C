@@ -843,15 +843,7 @@ void meshDarcyCoupling::update(dem::World& world)
 
 std::vector<char> meshDarcyCoupling::rattlerMask(const dem::World& world) const
 {
-    std::vector<label> contacts(world.particles.size(), 0);
-    world.forEachContact
-    (
-        [&contacts](const dem::ContactRecord& c)
-        {
-            ++contacts[c.a];
-            if (!c.wall) ++contacts[c.b];
-        }
-    );
+    const std::vector<int> contacts(world.contactCounts());
     std::vector<char> rattler(contacts.size());
     for (std::size_t i = 0; i < contacts.size(); ++i)
     {

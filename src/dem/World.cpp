@@ -406,6 +406,35 @@ void World::forEachContact(const std::function<void(const ContactRecord&)>& visi
     }
 }
 
+std::vector<int> World::contactCounts() const
+{
+    const Particles& p = particles;
+    const NeighbourList& nl = neighbours_;
+    std::vector<int> n(p.size(), 0);
+    if (nl.rowStart.size() != p.size() + 1) return n;  // no list yet: no contacts known
+
+    if (particleContact.normal != NormalType::none)
+        for (std::size_t i = 0; i < p.size(); ++i)
+            for (Index k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k)
+            {
+                const std::size_t j = nl.partner[k];
+                const double rsum = p.radius[i] + p.radius[j];
+                if ((p.x[j] - p.x[i]).squaredNorm() >= rsum*rsum) continue;
+                ++n[i];
+                ++n[j];
+            }
+
+    for (const auto& wc : nl.wallContacts)
+    {
+        if (wc.wall >= walls.size()) continue;
+        const Wall& wall = *walls[wc.wall];
+        const std::size_t i = wc.particle;
+        if (wall.contact().normal == NormalType::none) continue;
+        if (p.radius[i] - wall.closestPoint(p.x[i]).distance > 0.0) ++n[i];
+    }
+    return n;
+}
+
 Energies World::energies() const
 {
     Energies e;

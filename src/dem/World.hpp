@@ -97,6 +97,9 @@ public:
     // at t - dt/2). They do not change the contact history.
     Energies energies() const;
     void forEachContact(const std::function<void(const ContactRecord&)>& visit) const;
+    // Number of touching contacts of each particle (particles and walls),
+    // the contacts forEachContact visits, without their forces.
+    std::vector<int> contactCounts() const;
 
     // Stop with a clear message if particles overlap each other or a wall by
     // more than `relativeTolerance` of the smaller radius, or lie on the wrong

@@ -169,6 +169,18 @@ void expectExactTouching(const dem::World& world, const char* stage)
     EXPECT_TRUE(viaWorld.walls == truth.walls) << stage;
     EXPECT_TRUE(viaList.particles == truth.particles) << stage;
     EXPECT_TRUE(viaList.walls == truth.walls) << stage;
+
+    // World::contactCounts: each particle's touching contacts, as brute force counts them
+    const auto& p = world.particles;
+    std::map<ParticleId, int> expected;
+    for (const auto& pr : truth.particles) { ++expected[pr.first]; ++expected[pr.second]; }
+    for (const auto& pw : truth.walls) ++expected[pw.first];
+    const std::vector<int> counts = world.contactCounts();
+    ASSERT_EQ(counts.size(), p.size()) << stage;
+    int mismatched = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        mismatched += counts[i] != (expected.count(p.id[i]) ? expected[p.id[i]] : 0);
+    EXPECT_EQ(mismatched, 0) << stage << ": particles whose contactCounts differs from brute force";
 }
 
 void expectExactCandidates(const dem::World& world, const char* stage)
