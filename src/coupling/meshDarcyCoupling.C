@@ -52,6 +52,19 @@ dictionary checkedCoeffs(const dictionary& coeffs)
     return d;
 }
 
+// sourceParticles: all (default) or skeleton; an unknown name lists the valid ones
+word readSourceParticles(const dictionary& coeffs)
+{
+    const word source(coeffs.getOrDefault<word>("sourceParticles", "all"));
+    if (!sourceParticlesNames.found(source))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Unknown sourceParticles '" << source << "' in " << coeffs.name() << nl
+            << "Valid sourceParticles are " << sourceParticlesNames << exit(FatalIOError);
+    }
+    return source;
+}
+
 label patchOf(const fvMesh& mesh, const word& name)
 {
     const label i = mesh.boundaryMesh().findPatchID(name);
@@ -137,7 +150,7 @@ meshDarcyCoupling::meshDarcyCoupling
     forceInterval_(coeffs.getOrDefault<bool>("forceCouplingInterval", false)),
     minPorosity_(coeffs.getOrDefault<scalar>("minPorosity", 0.01)),
     solidAdvection_(coeffs.getOrDefault<bool>("solidAdvection", false)),
-    skeletonSource_(coeffs.getOrDefault<word>("sourceParticles", "all") == "skeleton"),
+    skeletonSource_(readSourceParticles(coeffs) == "skeleton"),
     skeletonMinContacts_(coeffs.getOrDefault<label>("skeletonMinContacts", 2)),
     skeletonMinShare_(coeffs.getOrDefault<scalar>("skeletonMinShare", 0.3)),
     radius0_(0),
@@ -154,13 +167,6 @@ meshDarcyCoupling::meshDarcyCoupling
         FatalIOErrorInFunction(coeffs)
             << "couplingInterval " << couplingInterval_ << " in " << coeffs.name()
             << " must be at least 1 (DEM steps per fluid step)" << exit(FatalIOError);
-    }
-    const word source(coeffs.getOrDefault<word>("sourceParticles", "all"));
-    if (!sourceParticlesNames.found(source))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Unknown sourceParticles '" << source << "' in " << coeffs.name() << nl
-            << "Valid sourceParticles are " << sourceParticlesNames << exit(FatalIOError);
     }
     if (skeletonMinContacts_ < 1)
     {
