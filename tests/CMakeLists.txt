@@ -132,9 +132,9 @@ add_test(NAME tutorial.skemptonB
 set_tests_properties(tutorial.skemptonB PROPERTIES TIMEOUT 300)
 
 # Terzaghi with particles (issue 5): drained oedometric step (m_v), then the
-# same step with a drained top (sourceParticles skeleton); c_v of the late
-# decay within 10 %, of the whole history in a regression band (the issue's
-# 10 % on it not met yet, doc/meshDarcy.md).
+# same step with a drained top (sourceParticles skeleton, skeletonMinContacts
+# 4); c_v fitted to the whole history and of the late decay within 10 % of
+# the prediction, the amplitude within 5 % of B (doc/meshDarcy.md).
 add_test(NAME tutorial.terzaghi.particles
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/terzaghi/particles" "${scratch}/terzaghi/particles")
 set_tests_properties(tutorial.terzaghi.particles PROPERTIES TIMEOUT 1200 COST 1000)

@@ -77,7 +77,8 @@ Description
         sourceParticles         all;        // optional: all | skeleton (the source from the balls
                                             // with >= skeletonMinContacts contacts; the others,
                                             // rattlers, follow the skeleton; doc/meshDarcy.md)
-        skeletonMinContacts     2;          // optional, sourceParticles skeleton
+        skeletonMinContacts     2;          // optional, sourceParticles skeleton (4 for frictional balls
+                                            // without rolling restraint: fewer do not hold a ball)
         skeletonMinShare        0.3;        // optional: a cell whose skeleton holds less of its
                                             // solid keeps all balls' change
         mapping                 subParticle;// particleMeshMap entries (cellCentre | subParticle | kernel)
