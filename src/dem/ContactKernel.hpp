@@ -146,7 +146,7 @@ inline double elasticEnergy(const ContactModel& m, double overlap, const Contact
 {
     double e = 0.5*m.kn*overlap*overlap;
     if (m.ks > 0.0) e += 0.5*h.shear.squaredNorm()/m.ks;
-    if (m.kr > 0.0) e += 0.5*h.rolling.squaredNorm()/m.kr;
+    if (m.hasRolling() && m.kr > 0.0) e += 0.5*h.rolling.squaredNorm()/m.kr;
     return e;
 }
 

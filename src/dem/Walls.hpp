@@ -65,6 +65,8 @@ public:
 
     const std::string& name() const { return name_; }
     const ContactModel& contact() const { return contact_; }
+    // A loading stage may change the law (rolling on or off, lab::StageRolling).
+    void setContact(const ContactModel& c) { contact_ = c; }
 
     void setController(std::shared_ptr<WallController> c) { controller_ = std::move(c); }
     WallController* controller() const { return controller_.get(); }

@@ -82,9 +82,11 @@ dem::ContactModel readContactModel(const dictionary& dict)
 
     const word rolling = readModelName(dict, "rolling", toWordList(dem::rollingTypeNames()));
     m.rolling = dem::rollingTypeFromName(rolling);
-    if (m.rolling == dem::RollingType::linearSpring)
+    // linearSpringCoeffs are read also with `rolling none` when given: a
+    // loading stage may switch the rolling restraint on (stage entry rolling).
+    if (m.rolling == dem::RollingType::linearSpring || dict.found("linearSpringCoeffs"))
     {
-        const dictionary& c = coeffs(dict, rolling, {"kr", "etaR", "rollingLimit"});
+        const dictionary& c = coeffs(dict, "linearSpring", {"kr", "etaR", "rollingLimit"});
         m.kr = c.get<scalar>("kr");
         m.etaR = c.get<scalar>("etaR");
         m.rollingLimit = c.getOrDefault<scalar>("rollingLimit", 0);

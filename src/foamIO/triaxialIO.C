@@ -74,9 +74,10 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     }
     const dictionary& c = dict.subDict("measurementSphereCoeffs");
     const wordList keys{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio"};
-    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, waterStrain, wallElements, intersectingBalls
+    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, waterStrain, poreForces, wallElements, intersectingBalls
     checkEntries(c, wordList{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio",
-                             "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance", "waterStrain"});
+                             "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance", "waterStrain",
+                             "poreForces"});
     wordList missing;
     for (const word& k : keys)
     {
@@ -105,6 +106,7 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
         }
     };
     readChoice("waterStrain", p.waterStrain, porePressure::parseWaterStrain);
+    readChoice("poreForces", p.poreForces, porePressure::parsePoreForces);
     readChoice("volumeBalance", p.volumeBalance, porePressure::parseVolumeBalance);
     readChoice("strainMeasure", p.strainMeasure, porePressure::parseStrainMeasure);
     readChoice("wallElements", p.wallElements, porePressure::parseWallElements);
@@ -171,7 +173,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
         if (type == "isotropicConsolidation" || type == "oedometricLoading")
         {
             checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate"});
+                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling"});
             lab::ConsolidationSpec c;
             c.stress = s.get<scalar>("stress");
             c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
@@ -189,7 +191,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
         }
         else
         {
-            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress"});
+            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling"});
             lab::ShearSpec c;
             c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
             c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
@@ -200,6 +202,19 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
     if (stages.empty())
     {
         FatalIOErrorInFunction(dict) << "No stages given" << exit(FatalIOError);
+    }
+    // Optional per stage: the rolling model during the stage (lab::StageRolling)
+    label k = 0;
+    for (const entry& e : dict)
+    {
+        if (e.dict().found("rolling"))
+        {
+            stages[k]->rolling = dem::rollingTypeFromName
+            (
+                readModelName(e.dict(), "rolling", toWordList(dem::rollingTypeNames()))
+            );
+        }
+        ++k;
     }
     return stages;
 }

@@ -46,6 +46,8 @@ void MeasurementSphereCoupling::addForces(dem::World& world)
         spheres_.setMeanStrainIncrement(std::log(lastVolume_/V));
         lastVolume_ = V;
         spheres_.setPorosity(std::max(1e-3, 1.0 - solidVolume_/V));
+        if (spheres_.parameters().poreForces == porePressure::MeasurementSphereParameters::PoreForces::effectiveStress)
+            spheres_.setWallAreas(cell_->wallAreas());
     }
     spheres_.addForces(world);
 }

@@ -47,6 +47,15 @@ double TriaxialCell::volume() const
     return pi*r*r*height();
 }
 
+std::vector<double> TriaxialCell::wallAreas() const
+{
+    std::vector<double> a(world_.walls.size(), 0.0);
+    const double r = radius();
+    a[bottom_] = a[top_] = pi*r*r;
+    a[cylinder_] = 2.0*pi*r*height();
+    return a;
+}
+
 double TriaxialCell::axialStress() const
 {
     const double r = radius();

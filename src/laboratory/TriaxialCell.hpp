@@ -8,6 +8,8 @@
 
 #include "dem/World.hpp"
 
+#include <vector>
+
 namespace lab
 {
 struct CellGeometry
@@ -36,6 +38,10 @@ public:
     double axialStress() const;
     // Cylinder normal force over 2 pi R H [Pa].
     double radialStress() const;
+
+    // Area of each of the world's walls (world.walls order): pi R^2 for the
+    // plates, 2 pi R H for the cylinder, 0 for any other wall.
+    std::vector<double> wallAreas() const;
 
     dem::World& world() const { return world_; }
 

@@ -34,7 +34,10 @@
 #include "laboratory/Measurements.hpp"
 #include "laboratory/Servo.hpp"
 
+#include "dem/ContactModel.hpp"
+
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +47,10 @@ class Stage
 {
 public:
     virtual ~Stage() = default;
+    // The rolling model of the ball-ball and ball-wall laws during this
+    // stage; unset: the case's laws. Applied by StageRolling (the
+    // application, before start() or resume()).
+    std::optional<dem::RollingType> rolling;
     virtual const char* type() const = 0;
     virtual void start() = 0;
     // Advance one DEM step; true when the stage is finished.

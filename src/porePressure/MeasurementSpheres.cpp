@@ -79,6 +79,17 @@ MeasurementSphereParameters::WaterStrain parseWaterStrain(const std::string& nam
     return parseChoice<MeasurementSphereParameters::WaterStrain>("waterStrain", name, waterStrainNames());
 }
 
+const std::vector<std::string>& poreForceNames()
+{
+    static const std::vector<std::string> names{"paper", "effectiveStress"};
+    return names;
+}
+
+MeasurementSphereParameters::PoreForces parsePoreForces(const std::string& name)
+{
+    return parseChoice<MeasurementSphereParameters::PoreForces>("poreForces", name, poreForceNames());
+}
+
 const std::vector<std::string>& volumeBalanceNames()
 {
     static const std::vector<std::string> names{"none", "specimen"};
@@ -387,6 +398,11 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, doub
 
 void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const
 {
+    if (p_.poreForces == MeasurementSphereParameters::PoreForces::effectiveStress)
+    {
+        applyEffectiveStressForces(particles, walls);
+        return;
+    }
     for (const Pair& q : pairs_)
     {
         const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
@@ -400,6 +416,49 @@ void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std:
         dem::Wall& w = *walls[c.wall];
         w.force -= F*c.point.normal;  // the normal points into the specimen
         w.normalForce += F;
+    }
+}
+
+void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
+                                                    std::vector<std::unique_ptr<dem::Wall>>& walls) const
+{
+    for (const Pair& q : pairs_)
+    {
+        const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
+        double net = 0.0;  // eq 6's net force on the pair, along e
+        if (q.bInA) net += P_[q.a]*pi*particles.radius[q.b]*particles.radius[q.b];
+        if (q.aInB) net -= P_[q.b]*pi*particles.radius[q.a]*particles.radius[q.a];
+        const dem::Vec3 half = (0.5*net)*e;
+        particles.force[q.a] += half;
+        particles.force[q.b] += half;
+    }
+    if (cuts_.empty()) return;
+    discSum_.assign(walls.size(), 0.0);
+    discPressure_.assign(walls.size(), 0.0);
+    for (const Cut& c : cuts_)
+    {
+        const double L = c.point.distance;
+        const double disc = pi*(R_[c.sphere]*R_[c.sphere] - L*L);
+        discSum_[c.wall] += disc;
+        discPressure_[c.wall] += P_[c.sphere]*disc;
+    }
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        if (!(discSum_[w] > 0.0)) continue;
+        if (w >= wallAreas_.size() || !(wallAreas_[w] > 0.0))
+            dem::fail("measurement spheres: poreForces effectiveStress needs the area of wall '",
+                      walls[w]->name(), "' (setWallAreas)");
+        // area x the disc-weighted mean pressure; the force vector below
+        // spreads it over the cuts along their own normals
+        walls[w]->normalForce += wallAreas_[w]*discPressure_[w]/discSum_[w];
+    }
+    for (const Cut& c : cuts_)
+    {
+        if (!(discSum_[c.wall] > 0.0)) continue;
+        const double L = c.point.distance;
+        const double disc = pi*(R_[c.sphere]*R_[c.sphere] - L*L);
+        const double share = wallAreas_[c.wall]*discPressure_[c.wall]/discSum_[c.wall]*disc/discSum_[c.wall];
+        walls[c.wall]->force -= share*c.point.normal;
     }
 }
 

@@ -107,6 +107,25 @@ struct MeasurementSphereParameters
     //           exchange uses the same Ew/n (dP = Ew dQ/(n V), eq 9).
     enum class WaterStrain { sphere, pores };
     WaterStrain waterStrain = WaterStrain::sphere;
+    // How the sphere pressures load balls and walls (eqs 6-7):
+    //   paper           as written: sphere A pushes every other ball B inside
+    //                   it with P_A pi r_B^2 along x_B - x_A, and a wall that
+    //                   cuts it with P_A pi (R^2 - L^2). A pair of balls then
+    //                   repels with (P_A + P_B)/2 pi r^2 even when P is
+    //                   uniform, and the discs of neighbouring spheres
+    //                   overlap (~4(1 - n) P A on a wall): a uniform pore
+    //                   pressure loads the contacts, ~4x u on the walls of
+    //                   the triaxial cell (doc/porePressure.md);
+    //   effectiveStress each pair keeps the net force eq 6 gives it,
+    //                   (P_A pi r_B^2 - P_B pi r_A^2) along x_B - x_A, shared
+    //                   equally by its two balls (no mutual repulsion), and a
+    //                   wall carries its area times the disc-weighted mean
+    //                   pressure of the spheres that cut it (setWallAreas).
+    //                   A uniform P then leaves every ball unloaded and puts
+    //                   P A on every wall: Terzaghi's effective stress,
+    //                   sigma' = sigma - u, is what the contacts carry.
+    enum class PoreForces { paper, effectiveStress };
+    PoreForces poreForces = PoreForces::paper;
     // Which balls belong to sphere A (eq 1 fit and eq 6 forces): true, those
     // that intersect it (|x_B - x_A| < R_A + r_B, the issue's "balls
     // intersecting the sphere"); false, those whose centre lies inside it
@@ -127,6 +146,9 @@ MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string&
 // "sphere", "pores"
 const std::vector<std::string>& waterStrainNames();
 MeasurementSphereParameters::WaterStrain parseWaterStrain(const std::string& name);
+// "paper", "effectiveStress"
+const std::vector<std::string>& poreForceNames();
+MeasurementSphereParameters::PoreForces parsePoreForces(const std::string& name);
 // "none", "specimen"
 const std::vector<std::string>& volumeBalanceNames();
 MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name);
@@ -183,6 +205,9 @@ public:
     void setMeanStrainIncrement(double dEpsV) { meanTarget_ = dEpsV; hasMeanTarget_ = true; }
     // WaterStrain pores: the porosity n in dP = Ew d_eps_v / n (default 1).
     void setPorosity(double n);
+    // PoreForces effectiveStress: the area of each wall (world.walls order),
+    // needed by applyForces for every wall that cuts a sphere.
+    void setWallAreas(std::vector<double> areas) { wallAreas_ = std::move(areas); }
     // dP / d_eps_v: Ew, or Ew / n for WaterStrain pores.
     double waterStiffness() const;
 
@@ -200,6 +225,7 @@ private:
     // true when the ids (order or set) changed
     bool syncIds(const dem::Particles& particles);
     void exchangeStep(double dt);
+    void applyEffectiveStressForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
     // Verlet-style candidate pairs within R_a + R_b + skin_ of the last build
     bool candidatesStale(const dem::Particles& particles) const;
     void buildCandidates(const dem::Particles& particles);
@@ -222,6 +248,8 @@ private:
     std::vector<dem::ParticleId> ids_;
     std::vector<double> P_, R_, dEpsV_;
     double porosity_ = 1.0;
+    std::vector<double> wallAreas_;
+    mutable std::vector<double> discSum_, discPressure_;  // applyForces scratch, per wall
     double meanTarget_ = 0.0;
     bool hasMeanTarget_ = false;
     void balanceVolume();

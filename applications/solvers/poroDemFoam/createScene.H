@@ -58,6 +58,8 @@ if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
 
 // Loading stages (triaxial test) if constant/loadingProperties exists.
 std::vector<std::unique_ptr<lab::Stage>> stages;
+// The case's contact laws, for stages that change the rolling model
+lab::StageRolling stageRolling(world);
 autoPtr<demIO::triaxialOutput> triaxial;
 scalar outputInterval = 0;
 {
@@ -74,6 +76,14 @@ scalar outputInterval = 0;
                 << exit(FatalIOError);
         }
         stages = demIO::readStages(loading, *scene.cell, *coupling);
+        for (const auto& s : stages)
+        {
+            if (s->rolling)
+            {
+                Info<< "Stage " << s->type() << ": rolling "
+                    << dem::nameOf(*s->rolling).c_str() << " (loadingProperties)" << nl;
+            }
+        }
         outputInterval = loading.getOrDefault<scalar>("outputInterval", 1e-3);
     }
 }

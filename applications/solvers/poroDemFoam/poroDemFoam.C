@@ -44,6 +44,7 @@ Usage
 #include "meshDarcyCoupling.H"
 
 #include "dem/Error.hpp"
+#include "laboratory/StageRolling.hpp"
 
 using namespace Foam;
 

@@ -4,6 +4,11 @@
     lab::Stage& stage = *stages[k];
     auto* shear = dynamic_cast<lab::ShearStage*>(&stage);
     clockTime stageClock;
+    stageRolling.apply
+    (
+        stage.rolling,
+        "stage " + std::to_string(k + 1) + " (" + stage.type() + ", constant/loadingProperties)"
+    );
     if (resumeStage)
     {
         // A continued run: the stage as it was at the restart time.

@@ -1,0 +1,80 @@
+// lab::StageRolling: a stage switches the rolling model of the ball-ball and
+// ball-wall laws and the case's laws come back for a stage without one; a
+// law with no rolling coefficients refuses linearSpring; the critical time
+// step follows the law (rolling springs stiffen the rotation).
+#include "laboratory/StageRolling.hpp"
+#include "laboratory/TriaxialCell.hpp"
+
+#include "dem/Error.hpp"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+dem::ContactModel law(double kr, double etaR)
+{
+    dem::ContactModel m;
+    m.kn = 5.0e6;
+    m.tangential = dem::TangentialType::linearCoulomb;
+    m.ks = 1.25e6;
+    m.mu = 0.6;
+    m.rolling = dem::RollingType::none;  // the case's: no rolling restraint
+    m.kr = kr;                           // ... but its coefficients given
+    m.etaR = etaR;
+    return m;
+}
+}
+
+TEST(StageRolling, SwitchesBothLawsAndRestoresTheCase)
+{
+    dem::World world;
+    world.particleContact = law(70.3, 1e-3);
+    lab::TriaxialCell cell(world, {}, law(70.3, 1e-3));
+    // A ball of the paper (r 7.5 mm): the rolling dashpot etaR adds a damping
+    // ratio of ~0.18, which shortens the critical step.
+    world.particles.add(dem::Vec3(0, 0, 0.05), 0.0075, 2650.0);
+    const double dtCase = world.criticalTimeStep();
+    world.setTimeStep(0.1*dtCase);
+
+    lab::StageRolling rolling(world);
+    rolling.apply(dem::RollingType::linearSpring, "consolidation");
+    EXPECT_EQ(world.particleContact.rolling, dem::RollingType::linearSpring);
+    for (const auto& w : world.walls) EXPECT_EQ(w->contact().rolling, dem::RollingType::linearSpring);
+    EXPECT_DOUBLE_EQ(world.particleContact.kr, 70.3);
+    EXPECT_LT(world.criticalTimeStep(), dtCase);  // the rolling spring counts now
+
+    rolling.apply(std::nullopt, "shearing");  // the case's law again
+    EXPECT_EQ(world.particleContact.rolling, dem::RollingType::none);
+    for (const auto& w : world.walls) EXPECT_EQ(w->contact().rolling, dem::RollingType::none);
+    EXPECT_DOUBLE_EQ(world.criticalTimeStep(), dtCase);
+}
+
+TEST(StageRolling, RefusesRollingWithoutCoefficientsOrAboveTheStepLimit)
+{
+    dem::World world;
+    world.particleContact = law(0.0, 0.0);
+    lab::TriaxialCell cell(world, {}, law(0.0, 0.0));
+    world.particles.add(dem::Vec3(0, 0, 0.05), 0.0075, 2650.0);
+    world.setTimeStep(0.1*world.criticalTimeStep());
+    lab::StageRolling noCoefficients(world);
+    EXPECT_THROW(noCoefficients.apply(dem::RollingType::linearSpring, "consolidation"), dem::Error);
+    EXPECT_NO_THROW(noCoefficients.apply(dem::RollingType::none, "consolidation"));
+
+    // A stiff rolling spring on a small ball: the step chosen without it is too large.
+    dem::World stiff;
+    stiff.particleContact = law(1e3, 0.0);
+    lab::TriaxialCell cell2(stiff, {}, law(1e3, 0.0));
+    stiff.particles.add(dem::Vec3(0, 0, 0.05), 0.001, 2650.0);
+    stiff.setTimeStep(0.4*stiff.criticalTimeStep());
+    lab::StageRolling tooStiff(stiff);
+    try
+    {
+        tooStiff.apply(dem::RollingType::linearSpring, "stage 1 (isotropicConsolidation)");
+        FAIL() << "no error";
+    }
+    catch (const dem::Error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("stage 1 (isotropicConsolidation)"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("time step"), std::string::npos) << e.what();
+    }
+}
