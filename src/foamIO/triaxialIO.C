@@ -173,7 +173,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
         if (type == "isotropicConsolidation" || type == "oedometricLoading")
         {
             checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling"});
+                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling", "rollingLimit"});
             lab::ConsolidationSpec c;
             c.stress = s.get<scalar>("stress");
             c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
@@ -191,7 +191,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
         }
         else
         {
-            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling"});
+            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling", "rollingLimit"});
             lab::ShearSpec c;
             c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
             c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
@@ -203,7 +203,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
     {
         FatalIOErrorInFunction(dict) << "No stages given" << exit(FatalIOError);
     }
-    // Optional per stage: the rolling model during the stage (lab::StageRolling)
+    // Optional per stage: the rolling model and its limit during the stage (lab::StageRolling)
     label k = 0;
     for (const entry& e : dict)
     {
@@ -213,6 +213,10 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             (
                 readModelName(e.dict(), "rolling", toWordList(dem::rollingTypeNames()))
             );
+        }
+        if (e.dict().found("rollingLimit"))
+        {
+            stages[k]->rollingLimit = e.dict().get<scalar>("rollingLimit");
         }
         ++k;
     }

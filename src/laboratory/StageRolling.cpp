@@ -11,9 +11,13 @@ StageRolling::StageRolling(dem::World& world)
     for (const auto& w : world.walls) wallLaws_.push_back(w->contact());
 }
 
-void StageRolling::apply(const std::optional<dem::RollingType>& rolling, const std::string& stage)
+void StageRolling::apply(const std::optional<dem::RollingType>& rolling, const std::optional<double>& rollingLimit,
+                         const std::string& stage)
 {
+    if (rollingLimit && !(*rollingLimit >= 0.0))
+        dem::fail("stage ", stage, ": rollingLimit must be >= 0 (0: no limit), got ", *rollingLimit);
     auto lawFor = [&](dem::ContactModel law, const std::string& which) {
+        if (rollingLimit) law.rollingLimit = *rollingLimit;
         if (!rolling) return law;
         if (*rolling == dem::RollingType::linearSpring && law.normal != dem::NormalType::none
          && !(law.kr > 0.0) && !(law.etaR > 0.0))
@@ -28,7 +32,7 @@ void StageRolling::apply(const std::optional<dem::RollingType>& rolling, const s
         world_.walls[w]->setContact(lawFor(wallLaws_[w], "wall '" + world_.walls[w]->name() + "'"));
     const double after = world_.criticalTimeStep();
     if (after < before && world_.timeStep() > dem::World::maxTimeStepFactor*after)
-        dem::fail("stage ", stage, ": with rolling ", dem::nameOf(*rolling), " the time step ",
+        dem::fail("stage ", stage, ": with rolling ", dem::nameOf(world_.particleContact.rolling), " the time step ",
             world_.timeStep(), " s exceeds ", dem::World::maxTimeStepFactor, " x the critical step ",
             after, " s; lower deltaT in system/controlDict");
 }

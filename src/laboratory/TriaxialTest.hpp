@@ -51,6 +51,9 @@ public:
     // stage; unset: the case's laws. Applied by StageRolling (the
     // application, before start() or resume()).
     std::optional<dem::RollingType> rolling;
+    // The plastic limit of the rolling moment (ContactModel::rollingLimit,
+    // both laws) during this stage; unset: the case's.
+    std::optional<double> rollingLimit;
     virtual const char* type() const = 0;
     virtual void start() = 0;
     // Advance one DEM step; true when the stage is finished.

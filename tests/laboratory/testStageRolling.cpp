@@ -1,5 +1,5 @@
-// lab::StageRolling: a stage switches the rolling model of the ball-ball and
-// ball-wall laws and the case's laws come back for a stage without one; a
+// lab::StageRolling: a stage switches the rolling model (and its limit) of the
+// ball-ball and ball-wall laws and the case's laws come back for a stage without one; a
 // law with no rolling coefficients refuses linearSpring; the critical time
 // step follows the law (rolling springs stiffen the rotation).
 #include "laboratory/StageRolling.hpp"
@@ -37,16 +37,20 @@ TEST(StageRolling, SwitchesBothLawsAndRestoresTheCase)
     world.setTimeStep(0.1*dtCase);
 
     lab::StageRolling rolling(world);
-    rolling.apply(dem::RollingType::linearSpring, "consolidation");
+    rolling.apply(dem::RollingType::linearSpring, 0.1, "consolidation");
     EXPECT_EQ(world.particleContact.rolling, dem::RollingType::linearSpring);
     for (const auto& w : world.walls) EXPECT_EQ(w->contact().rolling, dem::RollingType::linearSpring);
     EXPECT_DOUBLE_EQ(world.particleContact.kr, 70.3);
+    EXPECT_DOUBLE_EQ(world.particleContact.rollingLimit, 0.1);
+    for (const auto& w : world.walls) EXPECT_DOUBLE_EQ(w->contact().rollingLimit, 0.1);
     EXPECT_LT(world.criticalTimeStep(), dtCase);  // the rolling spring counts now
 
-    rolling.apply(std::nullopt, "shearing");  // the case's law again
+    rolling.apply(std::nullopt, std::nullopt, "shearing");  // the case's law again
     EXPECT_EQ(world.particleContact.rolling, dem::RollingType::none);
     for (const auto& w : world.walls) EXPECT_EQ(w->contact().rolling, dem::RollingType::none);
     EXPECT_DOUBLE_EQ(world.criticalTimeStep(), dtCase);
+    EXPECT_DOUBLE_EQ(world.particleContact.rollingLimit, 0.0);
+    EXPECT_THROW(rolling.apply(std::nullopt, -0.1, "shearing"), dem::Error);
 }
 
 TEST(StageRolling, RefusesRollingWithoutCoefficientsOrAboveTheStepLimit)
@@ -57,8 +61,8 @@ TEST(StageRolling, RefusesRollingWithoutCoefficientsOrAboveTheStepLimit)
     world.particles.add(dem::Vec3(0, 0, 0.05), 0.0075, 2650.0);
     world.setTimeStep(0.1*world.criticalTimeStep());
     lab::StageRolling noCoefficients(world);
-    EXPECT_THROW(noCoefficients.apply(dem::RollingType::linearSpring, "consolidation"), dem::Error);
-    EXPECT_NO_THROW(noCoefficients.apply(dem::RollingType::none, "consolidation"));
+    EXPECT_THROW(noCoefficients.apply(dem::RollingType::linearSpring, std::nullopt, "consolidation"), dem::Error);
+    EXPECT_NO_THROW(noCoefficients.apply(dem::RollingType::none, std::nullopt, "consolidation"));
 
     // A stiff rolling spring on a small ball: the step chosen without it is too large.
     dem::World stiff;
@@ -69,7 +73,7 @@ TEST(StageRolling, RefusesRollingWithoutCoefficientsOrAboveTheStepLimit)
     lab::StageRolling tooStiff(stiff);
     try
     {
-        tooStiff.apply(dem::RollingType::linearSpring, "stage 1 (isotropicConsolidation)");
+        tooStiff.apply(dem::RollingType::linearSpring, std::nullopt, "stage 1 (isotropicConsolidation)");
         FAIL() << "no error";
     }
     catch (const dem::Error& e)

@@ -83,6 +83,11 @@ scalar outputInterval = 0;
                 Info<< "Stage " << s->type() << ": rolling "
                     << dem::nameOf(*s->rolling).c_str() << " (loadingProperties)" << nl;
             }
+            if (s->rollingLimit)
+            {
+                Info<< "Stage " << s->type() << ": rollingLimit "
+                    << *s->rollingLimit << " (loadingProperties)" << nl;
+            }
         }
         outputInterval = loading.getOrDefault<scalar>("outputInterval", 1e-3);
     }

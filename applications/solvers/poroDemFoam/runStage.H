@@ -7,6 +7,7 @@
     stageRolling.apply
     (
         stage.rolling,
+        stage.rollingLimit,
         "stage " + std::to_string(k + 1) + " (" + stage.type() + ", constant/loadingProperties)"
     );
     if (resumeStage)
