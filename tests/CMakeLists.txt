@@ -52,6 +52,13 @@ foreach(tutorial dem/settlingBox triaxialDrained triaxialConstantVolume triaxial
     set_tests_properties(${testName} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# cases/okada2007 with its shared settings: test 8 (dense) to 3 % axial
+# strain, its class and figures against the paper's (README there).
+add_test(NAME cases.okada2007.test08short
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/okadaShortTest "$ENV{PORODEM_DIR}/cases/okada2007"
+            "${scratch}/okada2007")
+set_tests_properties(cases.okada2007.test08short PROPERTIES TIMEOUT 600)
+
 # Bad input stops poroDemFoam with a message naming the problem.
 add_test(NAME app.poroDemFoam.badInput
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${tutorials}/triaxialDrained" "${scratch}/badInput")
