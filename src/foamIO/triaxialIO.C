@@ -198,27 +198,20 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             c.confiningStress = s.get<scalar>("confiningStress");
             stages.push_back(guarded(s, [&] { return std::make_unique<lab::ShearStage>(cell, c, coupling); }));
         }
+        // Optional for any stage: the rolling model and its limit while it runs (lab::StageRolling)
+        if (s.found("rolling"))
+        {
+            stages.back()->rolling =
+                dem::rollingTypeFromName(readModelName(s, "rolling", toWordList(dem::rollingTypeNames())));
+        }
+        if (s.found("rollingLimit"))
+        {
+            stages.back()->rollingLimit = s.get<scalar>("rollingLimit");
+        }
     }
     if (stages.empty())
     {
         FatalIOErrorInFunction(dict) << "No stages given" << exit(FatalIOError);
-    }
-    // Optional per stage: the rolling model and its limit during the stage (lab::StageRolling)
-    label k = 0;
-    for (const entry& e : dict)
-    {
-        if (e.dict().found("rolling"))
-        {
-            stages[k]->rolling = dem::rollingTypeFromName
-            (
-                readModelName(e.dict(), "rolling", toWordList(dem::rollingTypeNames()))
-            );
-        }
-        if (e.dict().found("rollingLimit"))
-        {
-            stages[k]->rollingLimit = e.dict().get<scalar>("rollingLimit");
-        }
-        ++k;
     }
     return stages;
 }

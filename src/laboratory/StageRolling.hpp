@@ -1,5 +1,6 @@
-// Per-stage rolling restraint (model and plastic limit). Our reading of Table 2 of the paper: tests
-// with and without rolling restraint that share a ball number have the same
+// Per-stage rolling restraint (model and plastic limit). Our reading of
+// Table 2 of the paper: tests with and without rolling restraint that share
+// a ball number have the same
 // e0 to three digits (1/9, 2/10, 5/11, 6/12, 7/13, 8/14), so they were
 // consolidated alike and differ in shearing only. A stage may therefore set
 // the rolling model (`rolling` in its loadingProperties dictionary) and the

@@ -419,6 +419,12 @@ void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std:
     }
 }
 
+double MeasurementSpheres::cutDisc(const Cut& c) const
+{
+    const double L = c.point.distance;
+    return pi*(R_[c.sphere]*R_[c.sphere] - L*L);
+}
+
 void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
                                                     std::vector<std::unique_ptr<dem::Wall>>& walls) const
 {
@@ -433,14 +439,16 @@ void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
         particles.force[q.b] += half;
     }
     if (cuts_.empty()) return;
+    // Per wall: the disc area of its cuts and the disc-weighted pressure sum,
+    // then its force, area x the mean pressure, shared by the cuts in
+    // proportion to their discs along their own normals.
     discSum_.assign(walls.size(), 0.0);
-    discPressure_.assign(walls.size(), 0.0);
+    wallForce_.assign(walls.size(), 0.0);
     for (const Cut& c : cuts_)
     {
-        const double L = c.point.distance;
-        const double disc = pi*(R_[c.sphere]*R_[c.sphere] - L*L);
+        const double disc = cutDisc(c);
         discSum_[c.wall] += disc;
-        discPressure_[c.wall] += P_[c.sphere]*disc;
+        wallForce_[c.wall] += P_[c.sphere]*disc;
     }
     for (std::size_t w = 0; w < walls.size(); ++w)
     {
@@ -448,18 +456,11 @@ void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
         if (w >= wallAreas_.size() || !(wallAreas_[w] > 0.0))
             dem::fail("measurement spheres: poreForces effectiveStress needs the area of wall '",
                       walls[w]->name(), "' (setWallAreas)");
-        // area x the disc-weighted mean pressure; the force vector below
-        // spreads it over the cuts along their own normals
-        walls[w]->normalForce += wallAreas_[w]*discPressure_[w]/discSum_[w];
+        wallForce_[w] = wallAreas_[w]*wallForce_[w]/discSum_[w];
+        walls[w]->normalForce += wallForce_[w];
     }
     for (const Cut& c : cuts_)
-    {
-        if (!(discSum_[c.wall] > 0.0)) continue;
-        const double L = c.point.distance;
-        const double disc = pi*(R_[c.sphere]*R_[c.sphere] - L*L);
-        const double share = wallAreas_[c.wall]*discPressure_[c.wall]/discSum_[c.wall]*disc/discSum_[c.wall];
-        walls[c.wall]->force -= share*c.point.normal;
-    }
+        walls[c.wall]->force -= (wallForce_[c.wall]*cutDisc(c)/discSum_[c.wall])*c.point.normal;
 }
 
 double MeasurementSpheres::stableTimeStep() const

@@ -243,13 +243,15 @@ private:
         dem::WallPoint point;
         dem::Vec3 x;  // the wall's closest point to the sphere centre
     };
+    // Area of the disc the wall of c cuts from its sphere (eq 7): pi (R^2 - L^2)
+    double cutDisc(const Cut& c) const;
 
     MeasurementSphereParameters p_;
     std::vector<dem::ParticleId> ids_;
     std::vector<double> P_, R_, dEpsV_;
     double porosity_ = 1.0;
     std::vector<double> wallAreas_;
-    mutable std::vector<double> discSum_, discPressure_;  // applyForces scratch, per wall
+    mutable std::vector<double> discSum_, wallForce_;  // applyForces scratch, per wall
     double meanTarget_ = 0.0;
     bool hasMeanTarget_ = false;
     void balanceVolume();

@@ -23,18 +23,30 @@ dem::ContactModel law(double kr, double etaR)
     m.etaR = etaR;
     return m;
 }
+
+// A world with one ball of radius r in the paper's cell, both laws law(kr, etaR),
+// the time step `factor` x the critical one.
+struct OneBall
+{
+    dem::World world;
+    lab::TriaxialCell cell;
+    OneBall(double kr, double etaR, double r, double factor)
+    : cell(world, {}, law(kr, etaR))
+    {
+        world.particleContact = law(kr, etaR);
+        world.particles.add(dem::Vec3(0, 0, 0.05), r, 2650.0);
+        world.setTimeStep(factor*world.criticalTimeStep());
+    }
+};
 }
 
 TEST(StageRolling, SwitchesBothLawsAndRestoresTheCase)
 {
-    dem::World world;
-    world.particleContact = law(70.3, 1e-3);
-    lab::TriaxialCell cell(world, {}, law(70.3, 1e-3));
     // A ball of the paper (r 7.5 mm): the rolling dashpot etaR adds a damping
     // ratio of ~0.18, which shortens the critical step.
-    world.particles.add(dem::Vec3(0, 0, 0.05), 0.0075, 2650.0);
+    OneBall paper(70.3, 1e-3, 0.0075, 0.1);
+    dem::World& world = paper.world;
     const double dtCase = world.criticalTimeStep();
-    world.setTimeStep(0.1*dtCase);
 
     lab::StageRolling rolling(world);
     rolling.apply(dem::RollingType::linearSpring, 0.1, "consolidation");
@@ -55,22 +67,14 @@ TEST(StageRolling, SwitchesBothLawsAndRestoresTheCase)
 
 TEST(StageRolling, RefusesRollingWithoutCoefficientsOrAboveTheStepLimit)
 {
-    dem::World world;
-    world.particleContact = law(0.0, 0.0);
-    lab::TriaxialCell cell(world, {}, law(0.0, 0.0));
-    world.particles.add(dem::Vec3(0, 0, 0.05), 0.0075, 2650.0);
-    world.setTimeStep(0.1*world.criticalTimeStep());
-    lab::StageRolling noCoefficients(world);
+    OneBall bare(0.0, 0.0, 0.0075, 0.1);
+    lab::StageRolling noCoefficients(bare.world);
     EXPECT_THROW(noCoefficients.apply(dem::RollingType::linearSpring, std::nullopt, "consolidation"), dem::Error);
     EXPECT_NO_THROW(noCoefficients.apply(dem::RollingType::none, std::nullopt, "consolidation"));
 
     // A stiff rolling spring on a small ball: the step chosen without it is too large.
-    dem::World stiff;
-    stiff.particleContact = law(1e3, 0.0);
-    lab::TriaxialCell cell2(stiff, {}, law(1e3, 0.0));
-    stiff.particles.add(dem::Vec3(0, 0, 0.05), 0.001, 2650.0);
-    stiff.setTimeStep(0.4*stiff.criticalTimeStep());
-    lab::StageRolling tooStiff(stiff);
+    OneBall stiff(1e3, 0.0, 0.001, 0.4);
+    lab::StageRolling tooStiff(stiff.world);
     try
     {
         tooStiff.apply(dem::RollingType::linearSpring, std::nullopt, "stage 1 (isotropicConsolidation)");
