@@ -396,8 +396,23 @@ void triaxialOutput::writeSummary
         }
         const lab::TriaxialState& last = history_.back();
         os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/constant::mathematical::pi);
-        os.writeEntry("steadyStateDeviator", last.t);
-        os.writeEntry("pEffFinalOverInitial", first.pEff > SMALL ? last.pEff/first.pEff : 0);
+        // Steady state: the mean over the last 10 % of the strain range
+        // (lab::finalMean, what the behaviour class uses); the last state's
+        // values beside it.
+        scalar tFinal = last.t, pFinal = last.pEff;
+        try
+        {
+            if (history_.size() >= 3)
+            {
+                tFinal = lab::finalMean(history_, &lab::TriaxialState::t);
+                pFinal = lab::finalMean(history_, &lab::TriaxialState::pEff);
+            }
+        }
+        catch (const dem::Error&) {}   // too short a history: the last state (warned below)
+        os.writeEntry("steadyStateDeviator", tFinal);
+        os.writeEntry("pEffFinalOverInitial", first.pEff > SMALL ? pFinal/first.pEff : 0);
+        os.writeEntry("deviatorLast", last.t);
+        os.writeEntry("pEffLastOverInitial", first.pEff > SMALL ? last.pEff/first.pEff : 0);
         os.writeEntry("porePressurePeak", uPeak);
         os.writeEntry("porePressureFinal", last.porePressure);
         os.writeEntry("volumetricStrainFinal", last.volumetricStrain);
@@ -406,7 +421,17 @@ void triaxialOutput::writeSummary
         word behaviour("undetermined");
         try
         {
-            if (history_.size() >= 3) behaviour = lab::nameOf(lab::classify(history_));
+            if (history_.size() >= 3)
+            {
+                behaviour = lab::nameOf(lab::classify(history_));
+                // What the class was decided on (TriaxialTest.hpp).
+                if (uPeak != 0)
+                {
+                    const lab::UndrainedFeatures f = lab::undrainedFeatures(history_);
+                    os.writeEntry("porePressurePositiveUntil", f.positiveUntil);
+                    os.writeEntry("deviatorSoftening", f.softening);
+                }
+            }
         }
         catch (const dem::Error& e)
         {

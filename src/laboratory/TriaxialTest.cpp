@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace lab
@@ -407,6 +408,79 @@ double lastPositiveStrain(const Series& s, double noise)
 }
 }
 
+namespace
+{
+double initialEffectiveStress(const std::vector<TriaxialState>& history, const char* who)
+{
+    const double p0 = history.front().pEff;
+    if (!(p0 > 0.0)) dem::fail(who, ": the initial effective mean stress must be positive, got ", p0);
+    return p0;
+}
+
+Series porePressureSeries(const std::vector<TriaxialState>& history)
+{
+    Series s;
+    for (const auto& st : history)
+    {
+        s.strain.push_back(st.axialStrain - history.front().axialStrain);
+        s.m.push_back(st.porePressure);
+    }
+    return s;
+}
+
+// t averaged over the states within smoothingStrain/2 of each state's strain
+// (prefix sums; the strain does not decrease along the history).
+std::vector<double> smoothedDeviator(const std::vector<TriaxialState>& history, const Series& s)
+{
+    const std::size_t n = history.size();
+    std::vector<double> prefix(n + 1, 0.0), smooth(n);
+    for (std::size_t k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + history[k].t;
+    const double half = 0.5*classification::smoothingStrain;
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        while (s.strain[lo] < s.strain[k] - half) ++lo;
+        while (hi < n && s.strain[hi] <= s.strain[k] + half) ++hi;
+        smooth[k] = (prefix[hi] - prefix[lo])/static_cast<double>(hi - lo);
+    }
+    return smooth;
+}
+
+UndrainedFeatures featuresOf(const std::vector<TriaxialState>& history, const Series& s, double noise)
+{
+    UndrainedFeatures f;
+    f.positiveUntil = lastPositiveStrain(s, noise);
+    const std::vector<double> t = smoothedDeviator(history, s);
+    double runMax = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < t.size() && s.strain[k] <= f.positiveUntil; ++k)
+    {
+        runMax = std::max(runMax, t[k]);
+        const double fall = runMax - t[k];
+        if (runMax > 0.0 && fall > noise) f.softening = std::max(f.softening, fall/runMax);
+    }
+    return f;
+}
+}
+
+UndrainedFeatures undrainedFeatures(const std::vector<TriaxialState>& history)
+{
+    checkHistory(history, "undrainedFeatures");
+    const double noise = classification::noiseFraction*initialEffectiveStress(history, "undrainedFeatures");
+    return featuresOf(history, porePressureSeries(history), noise);
+}
+
+double finalMean(const std::vector<TriaxialState>& history, double TriaxialState::*quantity)
+{
+    checkHistory(history, "finalMean");
+    std::vector<double> strain, v;
+    for (const auto& st : history)
+    {
+        strain.push_back(st.axialStrain);
+        v.push_back(st.*quantity);
+    }
+    return finalValue(strain, v);
+}
+
 Behaviour classify(const std::vector<TriaxialState>& history)
 {
     checkHistory(history, "classify");
@@ -414,20 +488,15 @@ Behaviour classify(const std::vector<TriaxialState>& history)
     for (const auto& s : history) anyU = anyU || s.porePressure != 0.0;
     if (!anyU) return classifyDrained(history);
 
-    const double p0 = history.front().pEff;
-    if (!(p0 > 0.0)) dem::fail("classify: the initial effective mean stress must be positive, got ", p0);
+    const double p0 = initialEffectiveStress(history, "classify");
     const double noise = classification::noiseFraction*p0;
-    Series s;
-    for (const auto& st : history)
-    {
-        s.strain.push_back(st.axialStrain - history.front().axialStrain);
-        s.m.push_back(st.porePressure);
-    }
+    const Series s = porePressureSeries(history);
     std::vector<double> pEff;
     for (const auto& st : history) pEff.push_back(st.pEff);
     const double pFinal = finalValue(s.strain, pEff);
     if (risesToEnd(s, noise) && pFinal < classification::liquefiedFraction*p0) return Behaviour::loose;
-    if (finalValue(s.strain, s.m) < 0.0 && lastPositiveStrain(s, noise) <= classification::denseStrain)
+    if (finalValue(s.strain, s.m) < 0.0
+        && featuresOf(history, s, noise).softening <= classification::softeningFraction)
         return Behaviour::dense;
     return Behaviour::medium;
 }

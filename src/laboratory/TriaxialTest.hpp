@@ -190,11 +190,17 @@ private:
 //           last lateFraction (20 %) of the strain range, or
 //           u_final >= keptFraction (0.8) * u_max, with u_max > noise -- and
 //           p'_final < liquefiedFraction (0.25) * p'_0 (quasi-liquefaction)
-//   dense   u_final < 0 and u > noise at no strain beyond denseStrain (1 %:
-//           the paper's dense tests are positive only up to ~0.25 %, with a
-//           margin for the noise of a ~500-ball specimen)
-//   medium  otherwise: u rises, peaks, then falls by more than 20 % (phase
-//           transformation), or any history that is neither of the above
+//   dense   u_final < 0 and t does not soften while u is positive: at no
+//           state up to the last one with u > noise does t fall below
+//           (1 - softeningFraction) (1/2) of its running maximum by more
+//           than noise. t is averaged over smoothingStrain (0.25 %) first:
+//           single samples of a ~500-ball specimen jump by ~1 kPa (stick-
+//           slip), a phase transformation softens over more than 1 %. The paper names t as the discriminator: its test 5,
+//           whose u rises before it falls, is dense because "the effective
+//           deviator stress monotonically increased" (Fig. 9 text).
+//   medium  otherwise: u rises, peaks, then falls, and t passes a minimum
+//           (phase transformation), or any history that is neither of the
+//           above
 //
 // Drained, classifyDrained(): the volumetric strain eps_v (compression
 // positive, from the first state) is the proxy of u -- a drained specimen
@@ -219,12 +225,28 @@ constexpr double lateFraction = 0.2;
 constexpr double keptFraction = 0.8;
 constexpr double finalFraction = 0.1;
 constexpr double liquefiedFraction = 0.25;
-constexpr double denseStrain = 0.01;
+constexpr double softeningFraction = 0.5;
+constexpr double smoothingStrain = 0.0025;
 }
 }
 
 namespace lab
 {
+// The figures the undrained rule decides on, for the summary (p'_0 > 0 and
+// the history checks as for classify()).
+struct UndrainedFeatures
+{
+    double positiveUntil = -1.0;   // last axial strain with u > noise (-1: never)
+    double softening = 0.0;        // largest fall of the smoothed t below its running
+                                   // maximum up to there, over that maximum (0: none)
+};
+UndrainedFeatures undrainedFeatures(const std::vector<TriaxialState>& history);
+
+// Mean of a state quantity over the states in the last finalFraction (10 %)
+// of the strain range (at least the last state): the "final" value the rule
+// uses, and the steady state of a noisy ~500-ball specimen.
+double finalMean(const std::vector<TriaxialState>& history, double TriaxialState::*quantity);
+
 // Classify a shearing history (states at increasing axial strain).
 Behaviour classify(const std::vector<TriaxialState>& history);
 Behaviour classifyDrained(const std::vector<TriaxialState>& history);

@@ -11,7 +11,8 @@
 //             -28.5 kPa (test 8, Fig 7)
 //     a monotonic rise of u that leaves p' above 25 % of p'_0 is not loose
 //     (no quasi-liquefaction): medium; u positive up to 5 % and negative at
-//     the end is a phase transformation, not dense: medium
+//     the end is dense if t rises monotonically meanwhile (the paper's test
+//     5), also with a 26 % dip, and medium if t falls below half its peak
 //   drained, from eps_v (compression positive): monotonic contraction ->
 //     loose, small contraction then dilation below zero -> dense, contraction
 //     then partial dilation -> medium; classify() on a history with u = 0
@@ -119,16 +120,44 @@ TEST(Behaviour, UndrainedBorderCases)
     EXPECT_GT(halfway.back().pEff, 0.25*halfway.front().pEff);
     EXPECT_EQ(lab::classify(halfway), lab::Behaviour::medium);
 
-    // Positive up to 5 %, negative at the end: phase transformation, not dense.
-    const auto late = undrained([](double e) { return 10.0e3*std::sin(pi*e/0.05); }, denseQ);
+    // Positive up to 5 % and negative at the end. The paper's discriminator
+    // is t (test 5: dense because "the effective deviator stress
+    // monotonically increased"): with t rising monotonically, dense ...
+    const Curve lateU = [](double e) { return 10.0e3*std::sin(pi*e/0.05); };
+    const auto late = undrained(lateU, denseQ);
     EXPECT_LT(late.back().porePressure, 0.0);
-    EXPECT_EQ(lab::classify(late), lab::Behaviour::medium);
+    EXPECT_EQ(lab::classify(late), lab::Behaviour::dense);
+    // (u > 400 Pa = 2 % p'_0 up to 5 % - asin(0.04) 5 %/pi = 4.94 %)
+    EXPECT_NEAR(lab::undrainedFeatures(late).positiveUntil, 0.0494, 0.0006);
+    EXPECT_EQ(lab::undrainedFeatures(late).softening, 0.0);
+    // ... with t falling from 5 kPa to 0.5 kPa meanwhile (phase
+    // transformation), medium ...
+    const auto softening = undrained(lateU, [](double e) {
+        return e <= 0.005 ? 2.0e6*e : e <= 0.03 ? 10.0e3 - 3.6e5*(e - 0.005) : 1.0e3 + 1.0e6*(e - 0.03);
+    });
+    EXPECT_NEAR(lab::undrainedFeatures(softening).softening, 0.9, 0.05);   // rounded valley
+    EXPECT_EQ(lab::classify(softening), lab::Behaviour::medium);
+    // ... and with a dip of 26 % (below half), dense. (Averaging over
+    // 0.25 % strain rounds the peak and the valley: less than 3.5/13.5.)
+    const auto dip = undrained(lateU, [](double e) {
+        return e <= 0.005 ? 2.7e6*e : e <= 0.01 ? 13.5e3 - 0.7e6*(e - 0.005) : 10.0e3 + 1.0e6*(e - 0.01);
+    });
+    const double dipSoftening = lab::undrainedFeatures(dip).softening;
+    EXPECT_GT(dipSoftening, 0.1);
+    EXPECT_LT(dipSoftening, 3.5/13.5);
+    EXPECT_EQ(lab::classify(dip), lab::Behaviour::dense);
+    // One sample of t down by 1 kPa (83 %) at 0.12 % strain, states every
+    // 0.01 % as in the cases: stick-slip noise, not softening.
+    const auto spike = undrained(lateU, [](double e) { return std::abs(e - 0.0012) < 5e-6 ? 0.4e3 : 2.0e6*e; },
+                                 0.10, 1000);
+    EXPECT_LT(lab::undrainedFeatures(spike).softening, 0.05);
+    EXPECT_EQ(lab::classify(spike), lab::Behaviour::dense);
 
     // A peak in the last 20 % of the strain range counts as rising to the end.
     const auto latePeak = undrained([](double e) { return 19.0e3*std::sin(0.5*pi*e/0.085); }, looseQ);
     EXPECT_EQ(lab::classify(latePeak), lab::Behaviour::loose);
 
-    // Noise below 2 % of p'_0 beyond 1 % strain does not stop a dense class.
+    // Noise below 2 % of p'_0 does not stop a dense class.
     const auto wobbly = undrained([](double e) { return denseU(e) + (e < 0.02 ? 300.0*std::sin(e/0.001) : 0.0); },
                                   denseQ);
     EXPECT_EQ(lab::classify(wobbly), lab::Behaviour::dense);
