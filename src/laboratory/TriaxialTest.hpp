@@ -195,9 +195,10 @@ private:
 //           (1 - softeningFraction) (1/2) of its running maximum by more
 //           than noise. t is averaged over smoothingStrain (0.25 %) first:
 //           single samples of a ~500-ball specimen jump by ~1 kPa (stick-
-//           slip), a phase transformation softens over more than 1 %. The paper names t as the discriminator: its test 5,
-//           whose u rises before it falls, is dense because "the effective
-//           deviator stress monotonically increased" (Fig. 9 text).
+//           slip), a phase transformation softens over more than 1 %. The
+//           paper names t as the discriminator: its test 5, whose u rises
+//           before it falls, is dense because "the effective deviator
+//           stress monotonically increased" (Fig. 9 text).
 //   medium  otherwise: u rises, peaks, then falls, and t passes a minimum
 //           (phase transformation), or any history that is neither of the
 //           above
