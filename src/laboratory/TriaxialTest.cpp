@@ -406,10 +406,7 @@ double lastPositiveStrain(const Series& s, double noise)
         if (s.m[k] > noise) last = s.strain[k];
     return last;
 }
-}
 
-namespace
-{
 double initialEffectiveStress(const std::vector<TriaxialState>& history, const char* who)
 {
     const double p0 = history.front().pEff;
