@@ -9,6 +9,7 @@
 #include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -425,7 +426,9 @@ void triaxialOutput::writeSummary
             {
                 behaviour = lab::nameOf(lab::classify(history_));
                 // What the class was decided on (TriaxialTest.hpp).
-                if (uPeak != 0)
+                const bool undrained = std::any_of(history_.begin(), history_.end(),
+                    [](const lab::TriaxialState& st) { return st.porePressure != 0; });
+                if (undrained)   // as classify() decides it
                 {
                     const lab::UndrainedFeatures f = lab::undrainedFeatures(history_);
                     os.writeEntry("porePressurePositiveUntil", f.positiveUntil);

@@ -472,7 +472,7 @@ double finalMean(const std::vector<TriaxialState>& history, double TriaxialState
     std::vector<double> strain, v;
     for (const auto& st : history)
     {
-        strain.push_back(st.axialStrain);
+        strain.push_back(st.axialStrain - history.front().axialStrain);
         v.push_back(st.*quantity);
     }
     return finalValue(strain, v);
@@ -488,9 +488,7 @@ Behaviour classify(const std::vector<TriaxialState>& history)
     const double p0 = initialEffectiveStress(history, "classify");
     const double noise = classification::noiseFraction*p0;
     const Series s = porePressureSeries(history);
-    std::vector<double> pEff;
-    for (const auto& st : history) pEff.push_back(st.pEff);
-    const double pFinal = finalValue(s.strain, pEff);
+    const double pFinal = finalMean(history, &TriaxialState::pEff);
     if (risesToEnd(s, noise) && pFinal < classification::liquefiedFraction*p0) return Behaviour::loose;
     if (finalValue(s.strain, s.m) < 0.0
         && featuresOf(history, s, noise).softening <= classification::softeningFraction)
