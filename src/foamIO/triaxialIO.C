@@ -75,10 +75,11 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     }
     const dictionary& c = dict.subDict("measurementSphereCoeffs");
     const wordList keys{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio"};
-    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, waterStrain, poreForces, wallElements, intersectingBalls
+    // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, waterStrain, poreForces,
+    // wallElements, intersectingBalls, couplingInterval
     checkEntries(c, wordList{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio",
                              "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance", "waterStrain",
-                             "poreForces"});
+                             "poreForces", "couplingInterval"});
     wordList missing;
     for (const word& k : keys)
     {
@@ -97,6 +98,7 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     p.gravity = c.get<scalar>("gravity");
     p.radiusRatio = c.get<scalar>("radiusRatio");
     p.intersectingBalls = c.getOrDefault<bool>("intersectingBalls", p.intersectingBalls);
+    p.couplingInterval = c.getOrDefault<label>("couplingInterval", p.couplingInterval);
     // Optional named readings: parse(name) throws dem::Error listing the valid names
     auto readChoice = [&c](const char* entry, auto& field, auto parse)
     {
@@ -139,12 +141,12 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime, con
         const porePressure::MeasurementSphereParameters& p = ms->spheres().parameters();
         Info<< "Measurement spheres: Ew " << p.waterModulus << " Pa, k " << p.conductivity
             << " m/s, rho_w " << p.waterDensity << " kg/m3, g " << p.gravity
-            << " m/s2, R/r " << p.radiusRatio
-            << "; inactive until shearing starts (drained consolidation)" << nl;
+            << " m/s2, R/r " << p.radiusRatio << ", update every " << p.couplingInterval
+            << " DEM step(s); inactive until shearing starts (drained consolidation)" << nl;
         // The explicit exchange on the start-up configuration (the library
         // sub-cycles each DEM step automatically when dt exceeds the limit).
         const auto e = ms->exchangeLimit(world);
-        Info<< "Darcy exchange: limit " << e.limit << " s, DEM step " << e.timeStep
+        Info<< "Darcy exchange: limit " << e.limit << " s, exchange step " << e.timeStep
             << " s, sub-cycles " << e.subCycles << " (" << label(e.pairs)
             << " overlapping sphere pairs at start-up)" << nl;
     }

@@ -58,7 +58,7 @@ MeasurementSphereCoupling::ExchangeLimit MeasurementSphereCoupling::exchangeLimi
     s.findElements(world.particles, world.walls);
     ExchangeLimit e;
     e.limit = s.stableTimeStep();
-    e.timeStep = world.timeStep();
+    e.timeStep = world.timeStep()*spheres_.parameters().couplingInterval;  // one exchange per update
     e.pairs = s.pairCount();
     const double sub = std::ceil(e.timeStep/e.limit);
     e.subCycles = std::isfinite(sub) ? std::max(1, static_cast<int>(sub)) : 1;

@@ -8,7 +8,8 @@
 //    configuration with P = 0 (the excess pore pressure is measured from the
 //    consolidated state) and the coupling switches on.
 //  - Shearing: every step the spheres' addForces (strain pressure, Darcy
-//    exchange, forces on balls and walls). The pore forces reach the walls'
+//    exchange, forces on balls and walls; with couplingInterval N an update
+//    every N steps and the forces of the last update in between). The pore forces reach the walls'
 //    normalForce, so the wall stresses are TOTAL (wallStressesAreTotal() is
 //    true) and effective = total - u.
 //  - The cylinder is a StressServo on the total radial stress with target
@@ -45,11 +46,11 @@ public:
 
     // The explicit Darcy exchange on the world's current configuration:
     // limit = MeasurementSpheres::stableTimeStep() of spheres built there,
-    // subCycles = ceil(world dt / limit) (what the exchange will do).
+    // subCycles = ceil(exchange step / limit) (what the exchange will do).
     struct ExchangeLimit
     {
         double limit;      // [s], infinite without overlapping spheres
-        double timeStep;   // the DEM step [s]
+        double timeStep;   // of one exchange: the DEM step x couplingInterval [s]
         int subCycles;
         std::size_t pairs;
     };

@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <unordered_map>
 
 namespace porePressure
@@ -27,6 +26,8 @@ void MeasurementSphereParameters::check() const
         dem::fail("measurement spheres: rho_w and g must be > 0, got ", waterDensity, " and ", gravity);
     if (!(rankTolerance > 0.0 && rankTolerance < 1.0))
         dem::fail("measurement spheres: rankTolerance must be in (0, 1), got ", rankTolerance);
+    if (couplingInterval < 1)
+        dem::fail("measurement spheres: couplingInterval must be >= 1 (DEM steps per update), got ", couplingInterval);
 }
 
 namespace
@@ -147,6 +148,11 @@ void MeasurementSpheres::addForces(dem::World& world)
 
 void MeasurementSpheres::update(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls, double dt)
 {
+    if (p_.couplingInterval > 1)
+    {
+        updateInterval(particles, walls, dt);
+        return;
+    }
     findElements(particles, walls);
     addStrainPressure(particles, dt);
     balanceVolume();
@@ -154,21 +160,119 @@ void MeasurementSpheres::update(dem::Particles& particles, std::vector<std::uniq
     exchange(dt);
 }
 
+void MeasurementSpheres::updateInterval(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls,
+                                        double dt)
+{
+    ++stepsSinceUpdate_;
+    if (hasReference_ && stepsSinceUpdate_ < static_cast<std::size_t>(p_.couplingInterval))
+    {
+        if (syncIds(particles))  // the held forces follow their balls
+        {
+            candidatesValid_ = false;  // its pairs are by index
+            R_.resize(particles.size());
+            for (std::size_t i = 0; i < particles.size(); ++i) R_[i] = p_.radiusRatio*particles.radius[i];
+        }
+        applyHeldForces(particles, walls);
+        return;
+    }
+    findElements(particles, walls);
+    const std::size_t n = particles.size();
+    const double elapsed = hasReference_ ? static_cast<double>(stepsSinceUpdate_)*dt : 0.0;
+    if (elapsed > 0.0)
+    {
+        // Each ball's mean velocity since the last update (a new ball: its own)
+        meanVelocity_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            meanVelocity_[i] = xUpdate_.size() == n && std::isfinite(xUpdate_[i][0])
+                ? dem::Vec3((particles.x[i] - xUpdate_[i])/elapsed) : particles.v[i];
+        addStrainPressure(particles, meanVelocity_, elapsed);
+        balanceVolume();
+    }
+    else
+    {
+        // The reference: no strain yet (the specimen's increment restarts here)
+        dEpsV_.assign(n, 0.0);
+        rank_.assign(n, 0);
+        elements_.assign(n, 0);
+        meanTarget_ = 0.0;
+        hasMeanTarget_ = false;
+        if (p_.strainMeasure == MeasurementSphereParameters::StrainMeasure::solidFraction)
+        {
+            solidFractionStrain(particles);  // records phi_ only
+            dEpsV_.assign(n, 0.0);
+        }
+    }
+    xUpdate_.assign(particles.x.begin(), particles.x.end());
+
+    // The pore forces of this update, kept for the steps up to the next one
+    std::vector<dem::Vec3> contactForce(n, dem::Vec3::Zero());
+    contactForce.swap(particles.force);
+    heldWallForce_.resize(walls.size());
+    heldWallNormalForce_.resize(walls.size());
+    std::vector<dem::Vec3> wallForce(walls.size());
+    std::vector<double> wallNormal(walls.size());
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        wallForce[w] = walls[w]->force;
+        wallNormal[w] = walls[w]->normalForce;
+        walls[w]->force.setZero();
+        walls[w]->normalForce = 0.0;
+    }
+    applyForces(particles, walls);
+    heldForce_.assign(particles.force.begin(), particles.force.end());
+    particles.force.swap(contactForce);
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        heldWallForce_[w] = walls[w]->force;
+        heldWallNormalForce_[w] = walls[w]->normalForce;
+        walls[w]->force = wallForce[w];
+        walls[w]->normalForce = wallNormal[w];
+    }
+    applyHeldForces(particles, walls);
+
+    if (elapsed > 0.0) exchange(elapsed);
+    stepsSinceUpdate_ = 0;
+    hasReference_ = true;
+}
+
+void MeasurementSpheres::applyHeldForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const
+{
+    const std::size_t n = std::min(particles.size(), heldForce_.size());
+    for (std::size_t i = 0; i < n; ++i) particles.force[i] += heldForce_[i];
+    for (std::size_t w = 0; w < std::min(walls.size(), heldWallForce_.size()); ++w)
+    {
+        walls[w]->force += heldWallForce_[w];
+        walls[w]->normalForce += heldWallNormalForce_[w];
+    }
+}
+
 bool MeasurementSpheres::syncIds(const dem::Particles& particles)
 {
     if (ids_ == particles.id) return false;
-    std::unordered_map<dem::ParticleId, std::pair<double, double>> old;
+    std::unordered_map<dem::ParticleId, std::size_t> old;  // id -> index before
     old.reserve(ids_.size());
-    phi_.resize(ids_.size(), -1.0);
-    for (std::size_t i = 0; i < ids_.size(); ++i) old.emplace(ids_[i], std::make_pair(P_[i], phi_[i]));
+    for (std::size_t i = 0; i < ids_.size(); ++i) old.emplace(ids_[i], i);
     ids_ = particles.id;
-    P_.assign(ids_.size(), 0.0);     // new particles start at zero excess pressure
-    phi_.assign(ids_.size(), -1.0);  // and with no solid fraction yet (no strain on their first step)
+    std::vector<std::size_t> from(ids_.size(), std::size_t(-1));
     for (std::size_t i = 0; i < ids_.size(); ++i)
     {
         const auto it = old.find(ids_[i]);
-        if (it != old.end()) std::tie(P_[i], phi_[i]) = it->second;
+        if (it != old.end()) from[i] = it->second;
     }
+    // Every per-sphere state by id; `fresh` for a particle that was not there
+    auto remap = [&from](auto& values, auto fresh)
+    {
+        auto before = values;
+        values.assign(from.size(), fresh);
+        for (std::size_t i = 0; i < from.size(); ++i)
+            if (from[i] < before.size()) values[i] = before[from[i]];
+    };
+    remap(P_, 0.0);     // new particles start at zero excess pressure
+    remap(phi_, -1.0);  // and with no solid fraction yet (no strain on their first step)
+    // couplingInterval > 1: no reference position (its own velocity), no held force
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (!xUpdate_.empty()) remap(xUpdate_, dem::Vec3(nan, nan, nan));
+    if (!heldForce_.empty()) remap(heldForce_, dem::Vec3(dem::Vec3::Zero()));
     return true;
 }
 
@@ -317,7 +421,9 @@ void MeasurementSpheres::findElements(const dem::Particles& particles, const std
 void MeasurementSpheres::balanceVolume()
 {
     const bool use = hasMeanTarget_ && p_.volumeBalance == MeasurementSphereParameters::VolumeBalance::specimen;
+    const double target = meanTarget_;
     hasMeanTarget_ = false;
+    meanTarget_ = 0.0;
     if (!use || dEpsV_.empty()) return;
     double vd = 0.0, v = 0.0;
     for (std::size_t a = 0; a < dEpsV_.size(); ++a)
@@ -325,7 +431,7 @@ void MeasurementSpheres::balanceVolume()
         vd += sphereVolume(a)*dEpsV_[a];
         v += sphereVolume(a);
     }
-    const double shift = meanTarget_ - vd/v;
+    const double shift = target - vd/v;
     for (std::size_t a = 0; a < dEpsV_.size(); ++a)
     {
         dEpsV_[a] += shift;
@@ -362,6 +468,12 @@ void MeasurementSpheres::solidFractionStrain(const dem::Particles& particles)
 
 void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, double dt)
 {
+    addStrainPressure(particles, particles.v, dt);
+}
+
+void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, const std::vector<dem::Vec3>& velocity,
+                                           double dt)
+{
     const std::size_t n = particles.size();
     if (p_.strainMeasure == MeasurementSphereParameters::StrainMeasure::solidFraction)
     {
@@ -373,11 +485,11 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, doub
         return;
     }
     acc_.assign(n, StrainRateAccumulator());
-    for (std::size_t a = 0; a < n; ++a) acc_[a].add(particles.x[a], particles.v[a]);
+    for (std::size_t a = 0; a < n; ++a) acc_[a].add(particles.x[a], velocity[a]);
     for (const Pair& q : pairs_)
     {
-        if (q.bInA) acc_[q.a].add(particles.x[q.b], particles.v[q.b]);
-        if (q.aInB) acc_[q.b].add(particles.x[q.a], particles.v[q.a]);
+        if (q.bInA) acc_[q.a].add(particles.x[q.b], velocity[q.b]);
+        if (q.aInB) acc_[q.b].add(particles.x[q.a], velocity[q.a]);
     }
     using WE = MeasurementSphereParameters::WallElements;
     if (p_.wallElements == WE::wallVelocity)

@@ -133,6 +133,16 @@ struct MeasurementSphereParameters
     // few for a full-rank fit at coordination ~3).
     bool intersectingBalls = true;
     bool drained = true;            // false: no Darcy exchange at all
+    // Steps 1-4 every couplingInterval DEM steps (1: every step, the paper).
+    // In between, the balls and walls carry the pore forces of the last
+    // update unchanged (held by particle id across reordering). At an update
+    // the strain is that of the steps since the previous one: the velocity
+    // fit uses each element's mean velocity, its displacement over that time
+    // (exact for an affine motion, like the per-step fit), and the exchange
+    // runs over the same time. The first update after construction only
+    // takes the reference positions (no strain). Like CFDEM's coupling
+    // interval: the coupling costs ~80 % of a paper-mode step.
+    int couplingInterval = 1;
 
     void check() const;             // throws dem::Error on non-physical values
 };
@@ -201,8 +211,9 @@ public:
     const std::vector<int>& elementCount() const { return elements_; }
 
     // VolumeBalance specimen: the volumetric strain increment (compression
-    // positive) of the specimen for the next update(); used once.
-    void setMeanStrainIncrement(double dEpsV) { meanTarget_ = dEpsV; hasMeanTarget_ = true; }
+    // positive) of the specimen since the last call, given once per step;
+    // the increments add up until the next update uses them.
+    void setMeanStrainIncrement(double dEpsV) { meanTarget_ += dEpsV; hasMeanTarget_ = true; }
     // WaterStrain pores: the porosity n in dP = Ew d_eps_v / n (default 1).
     void setPorosity(double n);
     // PoreForces effectiveStress: the area of each wall (world.walls order),
@@ -224,6 +235,11 @@ private:
     // Keep P attached to particle ids across reordering and additions.
     // true when the ids (order or set) changed
     bool syncIds(const dem::Particles& particles);
+    // couplingInterval > 1: the update of one interval, and the held forces
+    void updateInterval(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls, double dt);
+    void applyHeldForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
+    // eq 1-5 fit on the given element velocities (velocityFit) over dt
+    void addStrainPressure(const dem::Particles& particles, const std::vector<dem::Vec3>& velocity, double dt);
     void exchangeStep(double dt);
     void applyEffectiveStressForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
     // Verlet-style candidate pairs within R_a + R_b + skin_ of the last build
@@ -263,6 +279,13 @@ private:
     std::vector<double> dP_;               // scratch of exchangeStep
     mutable std::vector<double> rate_;     // scratch of stableTimeStep
     std::vector<StrainRateAccumulator> acc_;  // scratch of addStrainPressure
+    // couplingInterval > 1 (by id like P_): positions at the last update and
+    // the pore force on each ball since; per wall its force and normalForce
+    std::size_t stepsSinceUpdate_ = 0;
+    bool hasReference_ = false;
+    std::vector<dem::Vec3> xUpdate_, heldForce_, meanVelocity_;
+    std::vector<dem::Vec3> heldWallForce_;
+    std::vector<double> heldWallNormalForce_;
 
     // Candidate list (rebuilt only when some ball moved more than skin/2,
     // or the particles / radii changed); pairs_ is filtered from it each step.

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -100,6 +101,80 @@ TEST(MeasurementSpheres, UniformCompressionGivesEwTimesVolumetricStrain)
         EXPECT_EQ(ms.fitRank()[i], 3);
     }
     EXPECT_GT(ms.elementCount()[62], 6);  // the centre ball and its face neighbours
+}
+
+// couplingInterval 10: the fit of each ball's displacement over 10 steps is
+// exact for the affine motion too. After 100 steps of motion, the update at
+// call 101 has seen all of it: P = Ew eps_v(100 steps) to 1 %.
+TEST(MeasurementSpheres, CouplingIntervalGivesEwTimesVolumetricStrain)
+{
+    dem::Particles p = lattice(5);
+    Walls walls;
+    porePressure::MeasurementSphereParameters par;
+    par.couplingInterval = 10;
+    porePressure::MeasurementSpheres ms(par);
+    const double epsV = compress(ms, p, walls, 1.0, 1.0e-5, 100);
+    resetForces(p, walls);
+    ms.update(p, walls, 1.0e-5);  // call 101: an update, of the positions after 100 steps
+    const double expected = par.waterModulus*epsV;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        EXPECT_NEAR(ms.pressure()[i], expected, 0.01*expected) << "sphere " << i;
+        EXPECT_EQ(ms.fitRank()[i], 3);
+    }
+}
+
+// Between updates every ball keeps the pore force of the last update, by
+// id, also after the particles are reordered (the neighbour sort); the
+// next update computes new ones.
+TEST(MeasurementSpheres, CouplingIntervalHoldsForcesByParticle)
+{
+    dem::Particles p = lattice(4);
+    Walls walls;
+    porePressure::MeasurementSphereParameters par;
+    par.couplingInterval = 5;
+    par.drained = false;
+    porePressure::MeasurementSpheres ms(par);
+    compress(ms, p, walls, 1.0, 1.0e-5, 5);  // calls 1 (reference) to 5
+    resetForces(p, walls);
+    for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = -p.x[i];
+    ms.update(p, walls, 1.0e-5);  // call 6: the first update with strain
+    std::vector<dem::Vec3> byId(p.size());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        byId[p.id[i]] = p.force[i];
+        largest = std::max(largest, p.force[i].norm());
+    }
+    ASSERT_GT(largest, 0.0);  // the corner balls are pushed out
+    const std::vector<double> pressureById = [&] {
+        std::vector<double> P(p.size());
+        for (std::size_t i = 0; i < p.size(); ++i) P[p.id[i]] = ms.pressure()[i];
+        return P;
+    }();
+
+    std::vector<std::size_t> order(p.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = order.size() - 1 - i;
+    p.reorder(order);
+    for (int call = 7; call <= 10; ++call)
+    {
+        resetForces(p, walls);
+        ms.update(p, walls, 1.0e-5);
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            ASSERT_EQ(p.force[i], byId[p.id[i]]) << "call " << call << ", ball " << p.id[i];
+            ASSERT_EQ(ms.pressure()[i], pressureById[p.id[i]]);
+        }
+    }
+    // Call 11 updates: the lattice has not moved since call 6, so no strain,
+    // and the pressures (undrained) and forces stay those of call 6
+    resetForces(p, walls);
+    ms.update(p, walls, 1.0e-5);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        EXPECT_NEAR(ms.pressure()[i], pressureById[p.id[i]], 1e-9*std::abs(pressureById[p.id[i]]));
+        EXPECT_LT((p.force[i] - byId[p.id[i]]).norm(), 1e-9*largest);
+    }
 }
 
 TEST(MeasurementSpheres, CompressionBetweenWallsInteriorSpheres)
@@ -368,4 +443,15 @@ TEST(MeasurementSpheres, BadParametersAreRefused)
     porePressure::MeasurementSphereParameters p;
     p.waterModulus = 0.0;
     EXPECT_THROW(porePressure::MeasurementSpheres ms(p), dem::Error);
+    porePressure::MeasurementSphereParameters q;
+    q.couplingInterval = 0;
+    try
+    {
+        porePressure::MeasurementSpheres ms(q);
+        ADD_FAILURE() << "couplingInterval 0 accepted";
+    }
+    catch (const dem::Error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("couplingInterval must be >= 1"), std::string::npos) << e.what();
+    }
 }

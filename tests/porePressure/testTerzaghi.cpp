@@ -143,9 +143,10 @@ struct Result
     std::vector<double> pressures;  // layer means at the analytical t50
 };
 
-Result consolidate(int n, int N, bool bottomWall)
+Result consolidate(int n, int N, bool bottomWall, int couplingInterval = 1)
 {
     porePressure::MeasurementSphereParameters prm;  // paper values: Ew = 2.1e6 Pa, k = 1e-3 m/s
+    prm.couplingInterval = couplingInterval;
     porePressure::MeasurementSpheres ms(prm);
     Column col = makeColumn(n, N);
     Walls walls;
@@ -265,4 +266,18 @@ TEST(Terzaghi, SquareColumnConsolidates)
     ASSERT_GT(res.t50sim, 0.0);
     EXPECT_NEAR(res.t50sim/res.t50theory, 1.0, 0.15);
     EXPECT_LT(res.profileError, 0.15);
+}
+
+// couplingInterval 4 at dt = limit/4: one exchange of the full limit every
+// 4 steps (the first call only takes the reference). Same law, same bounds;
+// and within 2 % of the every-step run's t50.
+TEST(Terzaghi, LineColumnConsolidatesWithCouplingInterval)
+{
+    const Result every = consolidate(1, 40, false);
+    const Result res = consolidate(1, 40, false, 4);
+    report("1x1x40, couplingInterval 4", res);
+    ASSERT_GT(res.t50sim, 0.0);
+    EXPECT_NEAR(res.t50sim/res.t50theory, 1.0, 0.15);
+    EXPECT_LT(res.profileError, 0.15);
+    EXPECT_NEAR(res.t50sim/every.t50sim, 1.0, 0.02);
 }
