@@ -273,6 +273,10 @@ bool MeasurementSpheres::syncIds(const dem::Particles& particles)
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (!xUpdate_.empty()) remap(xUpdate_, dem::Vec3(nan, nan, nan));
     if (!heldForce_.empty()) remap(heldForce_, dem::Vec3(dem::Vec3::Zero()));
+    // the last update's diagnostics, so that they follow the particles between updates
+    if (!dEpsV_.empty()) remap(dEpsV_, 0.0);
+    if (!rank_.empty()) remap(rank_, 0);
+    if (!elements_.empty()) remap(elements_, 0);
     return true;
 }
 

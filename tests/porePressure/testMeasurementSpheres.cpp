@@ -164,6 +164,7 @@ TEST(MeasurementSpheres, CouplingIntervalHoldsForcesByParticle)
         {
             ASSERT_EQ(p.force[i], byId[p.id[i]]) << "call " << call << ", ball " << p.id[i];
             ASSERT_EQ(ms.pressure()[i], pressureById[p.id[i]]);
+            ASSERT_EQ(ms.fitRank()[i], 3);
         }
     }
     // Call 11 updates: the lattice has not moved since call 6, so no strain,
