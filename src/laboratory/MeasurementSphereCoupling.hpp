@@ -9,9 +9,9 @@
 //    consolidated state) and the coupling switches on.
 //  - Shearing: every step the spheres' addForces (strain pressure, Darcy
 //    exchange, forces on balls and walls; with couplingInterval N an update
-//    every N steps and the forces of the last update in between). The pore forces reach the walls'
-//    normalForce, so the wall stresses are TOTAL (wallStressesAreTotal() is
-//    true) and effective = total - u.
+//    every N steps and the forces of the last update in between). The pore
+//    forces reach the walls' normalForce, so the wall stresses are TOTAL
+//    (wallStressesAreTotal() is true) and effective = total - u.
 //  - The cylinder is a StressServo on the total radial stress with target
 //    the confining stress (as for the drained coupling: integral action and
 //    contact mass of the heaviest ball).

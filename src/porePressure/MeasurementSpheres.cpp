@@ -169,8 +169,7 @@ void MeasurementSpheres::updateInterval(dem::Particles& particles, std::vector<s
         if (syncIds(particles))  // the held forces follow their balls
         {
             candidatesValid_ = false;  // its pairs are by index
-            R_.resize(particles.size());
-            for (std::size_t i = 0; i < particles.size(); ++i) R_[i] = p_.radiusRatio*particles.radius[i];
+            setSphereRadii(particles);
         }
         applyHeldForces(particles, walls);
         return;
@@ -244,6 +243,12 @@ void MeasurementSpheres::applyHeldForces(dem::Particles& particles, std::vector<
         walls[w]->force += heldWallForce_[w];
         walls[w]->normalForce += heldWallNormalForce_[w];
     }
+}
+
+void MeasurementSpheres::setSphereRadii(const dem::Particles& particles)
+{
+    R_.resize(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i) R_[i] = p_.radiusRatio*particles.radius[i];
 }
 
 bool MeasurementSpheres::syncIds(const dem::Particles& particles)
@@ -387,8 +392,7 @@ void MeasurementSpheres::findElements(const dem::Particles& particles, const std
 {
     const bool reordered = syncIds(particles);
     const std::size_t n = particles.size();
-    R_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) R_[i] = p_.radiusRatio*particles.radius[i];
+    setSphereRadii(particles);
 
     if (reordered || candidatesStale(particles)) buildCandidates(particles);
 

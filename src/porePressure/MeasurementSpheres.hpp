@@ -235,6 +235,7 @@ private:
     // Keep P attached to particle ids across reordering and additions.
     // true when the ids (order or set) changed
     bool syncIds(const dem::Particles& particles);
+    void setSphereRadii(const dem::Particles& particles);  // R_ = radiusRatio r, in the particles' order
     // couplingInterval > 1: the update of one interval, and the held forces
     void updateInterval(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls, double dt);
     void applyHeldForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
