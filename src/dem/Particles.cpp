@@ -72,6 +72,12 @@ void Particles::setRadius(std::size_t i, double r)
     radius[i] = r;
     mass[i] = density[i]*4.0/3.0*pi*r*r*r;
     inertia[i] = 0.4*mass[i]*r*r;
+    // A tiny radius (or density) underflows: 1/m would trap or be inf.
+    if (!(mass[i] > 0.0) || !(inertia[i] > 0.0) || !std::isfinite(mass[i]) || !std::isfinite(inertia[i])
+        || !std::isfinite(1.0/inertia[i]))
+        fail("particle ", id[i], ": radius ", r, " m and density ", density[i],
+             " kg/m3 give a mass ", mass[i], " kg and moment of inertia ", inertia[i],
+             " kg m2 that are not positive finite numbers");
     invMass[i] = translationFixed ? 0.0 : 1.0/mass[i];
     invInertia[i] = rotationFixed ? 0.0 : 1.0/inertia[i];
 }

@@ -45,6 +45,28 @@ void checkEntries(const dictionary& dict, const wordList& allowed)
 }
 
 
+label readCountOrDefault(const dictionary& dict, const word& key, label deflt, label minValue)
+{
+    const label n = dict.getOrDefault<label>(key, deflt);
+    if (n < minValue)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name() << " is " << n
+            << "; it must be a whole number of at least " << minValue
+            << exit(FatalIOError);
+    }
+    return n;
+}
+
+
+label readCount(const dictionary& dict, const word& key, label minValue)
+{
+    // get<> first: a missing entry is reported as missing, not as too small
+    dict.get<label>(key);
+    return readCountOrDefault(dict, key, 0, minValue);
+}
+
+
 word readModelName(const dictionary& dict, const word& key, const wordList& valid)
 {
     const word name = dict.get<word>(key);
@@ -93,6 +115,8 @@ dem::ContactModel readContactModel(const dictionary& dict)
     }
 
     const word damping = readModelName(dict, "damping", toWordList(dem::dampingTypeNames()));
+    // The setters check their coefficients (dem::Error): report them on this dictionary.
+    guarded(dict, [&] {
     switch (dem::dampingTypeFromName(damping))
     {
         case dem::DampingType::none:
@@ -114,6 +138,7 @@ dem::ContactModel readContactModel(const dictionary& dict)
             break;
         }
     }
+    });
     guarded(dict, [&] { m.validate(dict.name()); });
     return m;
 }
@@ -170,7 +195,7 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
                 << " and jitter " << jitter << ": spheres would overlap"
                 << exit(FatalIOError);
         }
-        std::mt19937_64 rng(c.getOrDefault<label>("seed", 1));
+        std::mt19937_64 rng(readCountOrDefault(c, "seed", 1, 0));
         std::uniform_real_distribution<double> u(-1, 1);
         const scalar amplitude = 0.5*(spacing - 2*rMax);
         guarded(c, [&] {
@@ -276,7 +301,7 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
     checkEntries(ns, {"skin", "sortInterval"});
     guarded(ns, [&] {
         world.neighbours().setSkin(ns.get<scalar>("skin"));
-        world.neighbours().setSortInterval(ns.getOrDefault<label>("sortInterval", 20));
+        world.neighbours().setSortInterval(readCountOrDefault(ns, "sortInterval", 20, 1));
     });
 
     world.particleContact = readContactModel(demProperties.subDict("contact"));

@@ -84,6 +84,12 @@ struct demScene
 //  expansion.
 void checkEntries(const dictionary& dict, const wordList& allowed);
 
+//- A count (number of steps, balls, an interval) read as a signed label
+//  and refused below minValue with a FatalIOError naming the entry: a
+//  negative count must not wrap into a huge unsigned one.
+label readCount(const dictionary& dict, const word& key, label minValue);
+label readCountOrDefault(const dictionary& dict, const word& key, label deflt, label minValue);
+
 //- Read a selectable name and check it against the valid ones.
 word readModelName(const dictionary& dict, const word& key, const wordList& valid);
 

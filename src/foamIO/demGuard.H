@@ -15,6 +15,7 @@ Description
 
 #include "dem/Error.hpp"
 
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,26 @@ auto guarded(const dictionary& dict, F f) -> decltype(f())
         FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
         throw;  // not reached: FatalIOError exits
     }
+}
+
+//- Last line of defence: a dem::Error that escapes every guarded region
+//  (a bug: each reader guards its own calls) still ends as a FatalError
+//  with its message instead of `terminate called` and an abort.
+inline void reportEscapedDemErrors()
+{
+    std::set_terminate([]
+    {
+        try
+        {
+            if (std::exception_ptr e = std::current_exception()) std::rethrow_exception(e);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction << e.what() << exit(FatalError);
+        }
+        catch (...) {}
+        std::abort();
+    });
 }
 
 inline wordList toWordList(const std::vector<std::string>& names)

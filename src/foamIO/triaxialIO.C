@@ -43,14 +43,14 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     lab::SpecimenSpec s;
     s.density = particles.get<scalar>("density");
     s.ballDiameter = c.get<scalar>("ballDiameter");
-    s.nParticles = c.getOrDefault<label>("nParticles", 0);
+    s.nParticles = readCountOrDefault(c, "nParticles", 0, 0);
     if (s.nParticles == 0) s.packedVoidRatio = c.get<scalar>("packedVoidRatio");
     s.radiusFactor = c.getOrDefault<scalar>("radiusFactor", s.radiusFactor);
-    s.seed = c.getOrDefault<label>("seed", 1);
-    s.growthSteps = c.getOrDefault<label>("growthSteps", label(s.growthSteps));
-    s.maxRelaxSteps = c.getOrDefault<label>("maxRelaxSteps", label(s.maxRelaxSteps));
+    s.seed = readCountOrDefault(c, "seed", 1, 0);
+    s.growthSteps = readCountOrDefault(c, "growthSteps", label(s.growthSteps), 0);
+    s.maxRelaxSteps = readCountOrDefault(c, "maxRelaxSteps", label(s.maxRelaxSteps), 0);
     s.relaxTolerance = c.getOrDefault<scalar>("relaxTolerance", s.relaxTolerance);
-    s.velocityResetInterval = c.getOrDefault<label>("velocityResetInterval", label(s.velocityResetInterval));
+    s.velocityResetInterval = readCountOrDefault(c, "velocityResetInterval", label(s.velocityResetInterval), 0);
     // Low friction while the balls grow (0.05 unless given) lets them
     // rearrange before they jam, so consolidation starts from a state near
     // the packed void ratio instead of a MPa-stressed frame (Table 2's e0).
@@ -98,7 +98,7 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     p.gravity = c.get<scalar>("gravity");
     p.radiusRatio = c.get<scalar>("radiusRatio");
     p.intersectingBalls = c.getOrDefault<bool>("intersectingBalls", p.intersectingBalls);
-    p.couplingInterval = c.getOrDefault<label>("couplingInterval", p.couplingInterval);
+    p.couplingInterval = readCountOrDefault(c, "couplingInterval", p.couplingInterval, 1);
     // Optional named readings: parse(name) throws dem::Error listing the valid names
     auto readChoice = [&c](const char* entry, auto& field, auto parse)
     {

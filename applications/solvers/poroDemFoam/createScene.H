@@ -32,7 +32,7 @@ Info<< "DEM scene: " << label(world.particles.size()) << " particles, "
 demIO::demOutput output
 (
     runTime, world, meshPtr.get(),
-    demProperties.getOrDefault<label>("progressInterval", 1000)
+    demIO::readCountOrDefault(demProperties, "progressInterval", 1000, 1)
 );
 // (a restart's files at the start time are those just read)
 if (!scene.restarted) output.writeFields();
@@ -145,4 +145,4 @@ output.setStateWriter
     }
 );
 bool stoppedAtEndTime = false;
-const label progressInterval = demProperties.getOrDefault<label>("progressInterval", 1000);
+const label progressInterval = demIO::readCountOrDefault(demProperties, "progressInterval", 1000, 1);

@@ -38,12 +38,14 @@ Usage
 #include "clockTime.H"
 
 #include "demDictionaries.H"
+#include "demGuard.H"
 #include "demOutput.H"
 #include "triaxialIO.H"
 #include "meshCouplingIO.H"
 #include "meshDarcyCoupling.H"
 
 #include "dem/Error.hpp"
+#include <cstdio>
 #include "laboratory/StageRolling.hpp"
 
 using namespace Foam;
@@ -51,6 +53,9 @@ using namespace Foam;
 int main(int argc, char *argv[])
 {
     argList::addNote("DEM solver for saturated granular soils (poroDEM)");
+    demIO::reportEscapedDemErrors();
+    // Line-buffered even into a file: a killed run keeps its last progress lines.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createScene.H"
