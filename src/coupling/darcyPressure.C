@@ -1,6 +1,7 @@
 #include "darcyPressure.H"
 
 #include "fvm.H"
+#include <cmath>
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
 
@@ -38,15 +39,26 @@ const dictionary& checkedTransportProperties(const dictionary& dict)
 
 
 //- dict.get<scalar>(key), stopping unless value > 0 (or >= 0 if zeroAllowed)
-scalar readPositive(const dictionary& dict, const word& key, bool zeroAllowed)
+//  and value <= maxValue. The upper bounds are far beyond any soil and
+//  water (they say so in the message) and keep the matrix coefficients and
+//  residuals finite: 1e300 would overflow them into a floating-point trap.
+scalar readPositive
+(
+    const dictionary& dict,
+    const word& key,
+    bool zeroAllowed,
+    scalar maxValue,
+    const char* unit
+)
 {
     const scalar value = dict.get<scalar>(key);
-    if (value < 0 || (!zeroAllowed && value == 0))
+    if (!std::isfinite(value) || value < 0 || (!zeroAllowed && value == 0) || value > maxValue)
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' in dictionary " << dict.name()
             << " is " << value << "; it must be "
-            << (zeroAllowed ? "non-negative" : "positive")
+            << (zeroAllowed ? "non-negative" : "positive") << " and at most "
+            << maxValue << " " << unit << " (the physical range, with a wide margin)"
             << exit(FatalIOError);
     }
     return value;
@@ -102,11 +114,11 @@ darcyPressure::darcyPressure(const fvMesh& mesh)
     // Unknown entries are rejected before the first value is read
     permeability_
     (
-        readPositive(checkedTransportProperties(transportProperties_), "permeability", true)
+        readPositive(checkedTransportProperties(transportProperties_), "permeability", true, 1e3, "m/s")
     ),
-    fluidBulkModulus_(readPositive(transportProperties_, "fluidBulkModulus", false)),
-    rhoW_(readPositive(transportProperties_, "rhoW", false)),
-    g_(readPositive(transportProperties_, "g", false)),
+    fluidBulkModulus_(readPositive(transportProperties_, "fluidBulkModulus", false, 1e13, "Pa")),
+    rhoW_(readPositive(transportProperties_, "rhoW", false, 1e5, "kg/m3")),
+    g_(readPositive(transportProperties_, "g", false, 1e3, "m/s2")),
     Dp_("Dp", dimArea/(dimPressure*dimTime), permeability_/(rhoW_*g_)),
     p_
     (
@@ -144,6 +156,33 @@ darcyPressure::darcyPressure(const fvMesh& mesh)
     checkDimensions(porosity_, dimless);
     checkDimensions(epsilonDot_, dimless/dimTime);
     checkPorosity();
+    checkMagnitude(p_, 1e12);
+    checkMagnitude(epsilonDot_, 1e12);
+}
+
+
+void darcyPressure::checkMagnitude(const volScalarField& f, const scalar maxValue)
+{
+    // Finite and below maxValue in magnitude, boundary values included: the
+    // solver squares and sums them, and OpenFOAM traps the overflow.
+    auto check = [&](const scalarField& values, const word& where)
+    {
+        forAll(values, i)
+        {
+            if (!std::isfinite(values[i]) || mag(values[i]) > maxValue)
+            {
+                FatalErrorInFunction
+                    << "Field " << f.objectPath() << ": value " << values[i] << " at " << where
+                    << " " << i << " is not a finite number of magnitude at most " << maxValue
+                    << " " << f.dimensions() << exit(FatalError);
+            }
+        }
+    };
+    check(f.primitiveField(), "cell");
+    forAll(f.boundaryField(), patchi)
+    {
+        check(f.boundaryField()[patchi], "face of patch " + f.boundaryField()[patchi].patch().name() + ",");
+    }
 }
 
 

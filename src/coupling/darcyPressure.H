@@ -23,15 +23,15 @@ Description
 
     constant/transportProperties (all required, unknown entries are errors):
     \verbatim
-    permeability        1e-6;   // k [m/s], >= 0 (0: undrained)
-    fluidBulkModulus    2.1e9;  // Kf [Pa], > 0
-    rhoW                1000;   // [kg/m3], > 0
-    g                   9.81;   // [m/s2], > 0
+    permeability        1e-6;   // k [m/s], 0 <= k <= 1e3 (0: undrained)
+    fluidBulkModulus    2.1e9;  // Kf [Pa], 0 < Kf <= 1e13
+    rhoW                1000;   // [kg/m3], 0 < rhoW <= 1e5
+    g                   9.81;   // [m/s2], 0 < g <= 1e3
     porosity            0.4;    // optional: uniform n when no <time>/porosity
     \endverbatim
 
     Fields (time directory, all written at write times):
-        p           MUST_READ; boundary conditions are ordinary patch types,
+        p           MUST_READ (finite, |p| <= 1e12 Pa); boundary conditions are ordinary patch types,
                     zeroGradient = impermeable, fixedValue = drained
         porosity    READ_IF_PRESENT, else the uniform transportProperties value;
                     0 < n <= 1 is checked at every solve
@@ -80,6 +80,10 @@ class darcyPressure
 
     //- Stop (naming the cell) unless 0 < n <= 1 everywhere
     void checkPorosity() const;
+
+    //- Stop (naming the file, cell or face) unless every value of f is
+    //  finite and at most maxValue in magnitude
+    static void checkMagnitude(const volScalarField& f, scalar maxValue);
 
     //- Stop (naming the file) unless the field has the given dimensions
     static void checkDimensions(const volScalarField& f, const dimensionSet& dims);

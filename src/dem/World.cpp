@@ -8,6 +8,16 @@
 namespace dem
 {
 
+namespace
+{
+// Cold path of the contact loops: two centres at the same point.
+[[noreturn]] void failCoincident(const Particles& p, std::size_t i, std::size_t j, double t)
+{
+    fail("particles ", p.id[i], " and ", p.id[j], " are at the same position (", p.x[i].transpose(),
+         ") at t = ", t, " s: their contact has no normal");
+}
+}
+
 World::World()
 {
     particleContact.normal = NormalType::linear;
@@ -170,6 +180,9 @@ void World::particleContacts()
             const Lanes2 ri(p.radius[iA], p.radius[iB]), rj(p.radius[jA], p.radius[jB]);
             const Lanes2 mi(p.mass[iA], p.mass[iB]), mj(p.mass[jA], p.mass[jB]);
             const Lanes2 dist2 = lanes::dot(d, d), rsum = ri + rj;
+            // Coincident centres have no contact normal (and 1/0 traps).
+            if (lanes::any(dist2 == 0.0))
+                failCoincident(p, dist2[0] == 0.0 ? iA : iB, dist2[0] == 0.0 ? jA : jB, time_);
             const Lanes2 dist = lanes::sqrt(dist2);
             BasicContactState<Lanes2, Vec3x2> c;
             // 1/dist as dist*(1/dist2): the division runs beside the square
@@ -371,6 +384,7 @@ void World::forEachContact(const std::function<void(const ContactRecord&)>& visi
             const double rsum = p.radius[i] + p.radius[j];
             if (d.squaredNorm() >= rsum*rsum || m.normal == NormalType::none) continue;
             const double dist = d.norm();
+            if (dist == 0.0) failCoincident(p, i, j, time_);
             ContactState c;
             c.n = d/dist;
             c.overlap = rsum - dist;
@@ -474,6 +488,10 @@ void World::checkInitialState(double tol) const
         {
             const std::size_t j = probe.partner[k];
             const double overlap = copy.radius[i] + copy.radius[j] - (copy.x[j] - copy.x[i]).norm();
+            // (whatever the tolerance: coincident centres have no contact normal)
+            if (copy.x[j] == copy.x[i])
+                fail("particles ", copy.id[i], " and ", copy.id[j], " are at the same position (",
+                     copy.x[i].transpose(), ")");
             if (overlap > tol*std::min(copy.radius[i], copy.radius[j]))
                 fail("particles ", copy.id[i], " and ", copy.id[j], " overlap by ", overlap,
                      " m, more than ", tol, " of the smaller radius");
