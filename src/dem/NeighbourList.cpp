@@ -43,6 +43,13 @@ bool NeighbourList::needsBuild(const Particles& p, const std::vector<std::unique
     for (std::size_t w = 0; w < walls.size(); ++w)
         maxWall = std::max(maxWall, std::abs(walls[w]->position() - wallPositionRef_[w]));
     const double maxDisp = std::sqrt(maxDisp2);
+    // Builds come at least every skin/2 of motion, so a particle that moved a
+    // whole radius further took a step no stable DEM step takes: stop with a
+    // message before the runaway overflows into a floating-point trap.
+    if (2.0*maxDisp >= skin_ && std::isfinite(maxDisp) && maxDisp > 0.5*skin_ + p.maxRadius())
+        fail("the run has become unstable: a particle moved ", maxDisp, " m since the neighbour list was"
+             " built (more than its radius beyond the skin); the time step is too large for the forces"
+             " acting (contacts, coupling, walls)");
     // A pair not in the list was at least `skin` apart (surface to surface);
     // both moving towards each other close at most 2*maxDisp.
     return 2.0*maxDisp >= skin_ || maxDisp + maxWall >= skin_ || !std::isfinite(maxWall);
