@@ -63,6 +63,12 @@ set_tests_properties(cases.okada2007.test08short PROPERTIES TIMEOUT 600)
 add_test(NAME app.poroDemFoam.badInput
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${tutorials}/triaxialDrained" "${scratch}/badInput")
 
+# Inputs that used to trap, abort or wrap a negative count: a FatalError
+# naming the entry, earlier results untouched; a killed run keeps its log.
+add_test(NAME app.poroDemFoam.badInputTraps
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputTraps "${tutorials}" "${scratch}/badInputTraps")
+set_tests_properties(app.poroDemFoam.badInputTraps PROPERTIES TIMEOUT 300)
+
 # The triaxial plotting utility (synthetic data, PNGs checked).
 add_test(NAME tools.plotTriaxial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/testPlotTriaxial)
 

@@ -69,6 +69,8 @@ void ContactModel::setDampingRatio(double zeta)
 
 void ContactModel::setDampingCoefficients(double etaN, double etaS)
 {
+    requireNonNegative("coefficients", "etaN", etaN);
+    requireNonNegative("coefficients", "etaS", etaS);
     damping = DampingType::coefficients;
     normalDashpot = {0.0, 0.0, etaN};
     tangentialDashpot = {0.0, 0.0, etaS};
@@ -76,6 +78,8 @@ void ContactModel::setDampingCoefficients(double etaN, double etaS)
 
 void ContactModel::setMassProportionalDamping(double gammaN, double gammaS)
 {
+    requireNonNegative("massProportional", "gammaN", gammaN);
+    requireNonNegative("massProportional", "gammaS", gammaS);
     damping = DampingType::massProportional;
     normalDashpot = {0.0, gammaN, 0.0};
     tangentialDashpot = {0.0, gammaS, 0.0};

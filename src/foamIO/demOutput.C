@@ -48,7 +48,9 @@ void demOutput::writeFields() const
     // A lagrangian cloud: each particle must sit in a mesh cell. Particles
     // outside the mesh are left out of the cloud (but not of the text file).
     const dem::Particles& p = world_.particles;
-    passiveParticleCloud cloud(*mesh_, cloudName_, false);
+    // An empty cloud: the (mesh, name) constructor would read the cloud
+    // already in this time directory (a rerun) and append to it.
+    passiveParticleCloud cloud(*mesh_, cloudName_, IDLList<passiveParticle>());
     DynamicList<label> inCloud(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
