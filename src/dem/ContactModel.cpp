@@ -24,6 +24,12 @@ void requireNonNegative(const std::string& where, const char* name, double value
     if (!(value >= 0.0) || !std::isfinite(value))
         fail(where, ": ", name, " must be a finite non-negative number, got ", value);
 }
+
+void requireAtMost(const std::string& where, const char* name, double value, double limit, const char* unit)
+{
+    if (value > limit)
+        fail(where, ": ", name, " ", value, " is above ", limit, " ", unit, ", the largest value accepted");
+}
 }
 
 // The order of each list matches the order of its enum.
@@ -94,6 +100,12 @@ void ContactModel::setNoDamping()
 
 void ContactModel::validate(const std::string& where) const
 {
+    // Upper bounds far beyond any material (steel balls of 1 m: kn ~ 1e11
+    // N/m; friction: mu ~ 1): squares of forces built on 1e300 overflow.
+    requireAtMost(where, "kn", kn, 1e15, "N/m");
+    requireAtMost(where, "ks", ks, 1e15, "N/m");
+    requireAtMost(where, "kr", kr, 1e15, "N m/rad");
+    requireAtMost(where, "mu", mu, 1e6, "(1e3 is already no slip)");
     requireNonNegative(where, "kn", kn);
     if (normal == NormalType::linear && !(kn > 0.0))
         fail(where, ": the linear normal model needs kn > 0");

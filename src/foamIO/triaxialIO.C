@@ -25,10 +25,16 @@ lab::CellGeometry readCellGeometry(const dictionary& dict)
     lab::CellGeometry g;
     g.diameter = dict.get<scalar>("diameter");
     g.height = dict.get<scalar>("height");
-    if (!(g.diameter > 0) || !(g.height > 0))
+    // (a laboratory cell: from a micrometre to a kilometre; beyond, volumes
+    // overflow or underflow)
+    for (const scalar x : {g.diameter, g.height})
     {
-        FatalIOErrorInFunction(dict)
-            << "diameter and height must be positive" << exit(FatalIOError);
+        if (!(x >= 1e-6 && x <= 1e3))
+        {
+            FatalIOErrorInFunction(dict)
+                << "diameter " << g.diameter << " m and height " << g.height
+                << " m must be between 1e-6 and 1e3 m" << exit(FatalIOError);
+        }
     }
     return g;
 }

@@ -64,6 +64,25 @@ void checkGeometry(const CellGeometry& cell)
         dem::fail("specimen: cell diameter and height must be positive, got ", cell.diameter, " and ", cell.height);
 }
 
+// Most balls a specimen may have: far beyond what fits in memory, and a
+// ball/cell size ratio whose cube cannot overflow or underflow.
+constexpr double maxBalls = 1e9;
+
+// The ball must fit in the cell and be no smaller than 1e-4 of it, checked
+// on the ratio before any volume is computed (1e-200 or 1e300 would
+// underflow or overflow into a floating-point trap).
+void checkBallSize(const CellGeometry& cell, double d)
+{
+    checkDiameter(d);
+    const double size = std::min(cell.diameter, cell.height);
+    if (d > size)
+        dem::fail("specimen: ball diameter ", d, " m does not fit into the cell (diameter ", cell.diameter,
+                  " m, height ", cell.height, " m)");
+    if (d < 1e-4*size)
+        dem::fail("specimen: ball diameter ", d, " m is below 1e-4 of the cell size ", size,
+                  " m: more than ", maxBalls, " balls");
+}
+
 // Uniform doubles in [0, 1) with our own mapping of the engine's output.
 class Uniform
 {
@@ -151,13 +170,16 @@ void validate(const SpecimenSpec& s)
 std::size_t ballNumber(const CellGeometry& cell, double ballDiameter, double voidRatio)
 {
     checkGeometry(cell);
-    checkDiameter(ballDiameter);
+    checkBallSize(cell, ballDiameter);
     if (!(voidRatio > 0.0) || !std::isfinite(voidRatio))
         dem::fail("specimen: void ratio must be positive, got ", voidRatio);
     const double v = 0.25*pi*cell.diameter*cell.diameter*cell.height;
     // Rounded down (Table 2); the relative 1e-12 keeps an exact integer ratio
     // from falling to the integer below through rounding errors.
     const double n = v/(ballVolume(ballDiameter)*(1.0 + voidRatio));
+    if (n > maxBalls)
+        dem::fail("specimen: ball diameter ", ballDiameter, " m and void ratio ", voidRatio, " give ", n,
+                  " balls, more than ", maxBalls);
     return static_cast<std::size_t>(std::floor(n*(1.0 + 1e-12)));
 }
 
@@ -190,6 +212,9 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec)
     const double rr = spec.radiusFactor*r;
     const double R = cell.radius(), zBottom = cell.bottomZ(), zTop = cell.topZ();
     const CellGeometry geometry{2.0*R, zTop - zBottom};
+    checkBallSize(geometry, spec.ballDiameter);
+    if (static_cast<double>(spec.nParticles) > maxBalls)
+        dem::fail("specimen: nParticles ", spec.nParticles, " is more than ", maxBalls);
     const std::size_t n = spec.nParticles > 0 ? spec.nParticles : ballNumber(geometry, spec.ballDiameter, spec.packedVoidRatio);
 
     GenerationReport report;
