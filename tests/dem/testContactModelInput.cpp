@@ -138,10 +138,19 @@ TEST(ContactModelInput, badParametersNameTheirPlace)
             EXPECT_TRUE(contains(msg, "wall floor")) << msg;
             EXPECT_TRUE(contains(msg, p.name)) << msg;
         }
-    // a literal damping coefficient below zero, through the setter
+    // a literal damping coefficient below zero: the setter refuses it, naming the entry
     ContactModel m = validModel();
-    m.setDampingCoefficients(-0.1, 0.0);
-    EXPECT_TRUE(contains(errorOf([&] { m.validate("particleContact"); }), "damping coefficient"));
+    EXPECT_TRUE(contains(errorOf([&] { m.setDampingCoefficients(-0.1, 0.0); }), "etaN"));
+    EXPECT_TRUE(contains(errorOf([&] { m.setDampingCoefficients(0.1, -1.0); }), "etaS"));
+    EXPECT_TRUE(contains(errorOf([&] { m.setMassProportionalDamping(-0.1, 0.0); }), "gammaN"));
+    EXPECT_TRUE(contains(errorOf([&] { m.setMassProportionalDamping(0.1, std::nan("")); }), "gammaS"));
+    // and values far beyond any material
+    m = validModel();
+    m.kn = 1e300;
+    EXPECT_TRUE(contains(errorOf([&] { m.validate("particleContact"); }), "kn 1e+300 is above 1e+15"));
+    m = validModel();
+    m.mu = 1e7;
+    EXPECT_TRUE(contains(errorOf([&] { m.validate("particleContact"); }), "mu 1e+07 is above 1e+06"));
 }
 
 TEST(ContactModelInput, linearNormalNeedsStiffness)
