@@ -1,11 +1,13 @@
 #include "dem/PackingIO.hpp"
 #include "dem/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <charconv>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 
 namespace dem
@@ -15,7 +17,8 @@ namespace
 {
 // A double of a restart file: std::from_chars, exact (correctly rounded,
 // subnormals included, so every value written with 17 digits reads back
-// bit for bit) and independent of the locale; out of range is an error.
+// bit for bit) and independent of the locale; out of range is an error, and
+// so are nan and inf, which from_chars accepts but no state ever holds.
 struct Exact
 {
     double& x;
@@ -26,10 +29,27 @@ std::istream& operator>>(std::istream& is, Exact&& e)
     if (!(is >> token)) return is;
     const char* end = token.data() + token.size();
     const auto r = std::from_chars(token.data(), end, e.x);
-    if (r.ec != std::errc() || r.ptr != end) is.setstate(std::ios::failbit);
+    if (r.ec != std::errc() || r.ptr != end || !std::isfinite(e.x)) is.setstate(std::ios::failbit);
     return is;
 }
 Exact exact(double& x) { return Exact{x}; }
+
+// A count of a restart file: read as signed (an unsigned read of "-5" wraps
+// to a huge number), negative refused by the caller.
+struct Count
+{
+    long long& n;
+};
+std::istream& operator>>(std::istream& is, Count&& c)
+{
+    std::string token;
+    if (!(is >> token)) return is;
+    const char* end = token.data() + token.size();
+    const auto r = std::from_chars(token.data(), end, c.n);
+    if (r.ec != std::errc() || r.ptr != end) is.setstate(std::ios::failbit);
+    return is;
+}
+Count count(long long& n) { return Count{n}; }
 
 // Line reader of the state files: skips blank and '#' lines, counts lines
 // for the messages (path:line: ...).
@@ -39,6 +59,9 @@ public:
     LineReader(const std::string& path, const char* kind) : path_(path), in_(path)
     {
         if (!in_) fail("cannot open ", kind, " file '", path, "'");
+        in_.seekg(0, std::ios::end);
+        size_ = static_cast<long long>(in_.tellg());
+        in_.seekg(0);
     }
     // The next non-comment line as a stream, or nullptr at the end of the file.
     std::istringstream* tryNext()
@@ -60,13 +83,32 @@ public:
         if (std::istringstream* is = tryNext()) return *is;
         fail(path_, ": unexpected end of file, expected ", what);
     }
-    // A `keyword count` line.
-    std::size_t section(const char* keyword)
+    // A `keyword count` line followed by `count` lines of `fields` numbers
+    // each: a count that the rest of the file cannot hold (every number
+    // takes at least two characters with its separator) is refused before
+    // anything is allocated.
+    std::size_t section(const char* keyword, int fields)
     {
         std::istringstream& is = next(keyword);
         std::string k;
-        std::size_t n;
-        if (!(is >> k >> n) || k != keyword) bad(std::string("`") + keyword + " <count>`");
+        long long n = 0;
+        if (!(is >> k >> count(n)) || k != keyword) bad(std::string("`") + keyword + " <count>`");
+        if (n < 0) failHere(std::string(keyword) + " " + std::to_string(n) + ": a count cannot be negative");
+        const long long pos = static_cast<long long>(in_.tellg());
+        const long long left = pos < 0 ? 0 : size_ - pos;
+        if (n > left/(2*fields))
+            failHere(std::string(keyword) + " " + std::to_string(n) + ": the rest of the file (" +
+                     std::to_string(left) + " bytes) cannot hold that many entries");
+        return static_cast<std::size_t>(n);
+    }
+    // A non-negative whole number `key value` line.
+    long long countEntry(const char* key)
+    {
+        std::istringstream& is = next(key);
+        std::string k;
+        long long n = 0;
+        if (!(is >> k >> count(n)) || k != key) bad(std::string("`") + key + " <whole number>`");
+        if (n < 0) failHere(std::string(key) + " " + std::to_string(n) + " cannot be negative");
         return n;
     }
     [[noreturn]] void bad(const std::string& expected) const { failHere("expected " + expected); }
@@ -86,6 +128,7 @@ private:
     std::ifstream in_;
     std::istringstream is_;
     std::size_t lineNo_ = 0;
+    long long size_ = 0;
 };
 }
 
@@ -148,6 +191,33 @@ void writeParticleStates(const std::string& path, const Particles& p, double tim
     if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '", tmp, "' to '", path, "'");
 }
 
+namespace
+{
+// Two particles at (almost) the same centre: no DEM step produces them and
+// the contact normal of a zero distance is undefined. Sorted along x, each
+// particle is compared with those within the tolerance in x after it.
+void checkCoincident(const std::string& path, const std::vector<ParticleState>& states)
+{
+    std::vector<std::size_t> order(states.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return states[a].x.x() < states[b].x.x(); });
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        const ParticleState& a = states[order[k]];
+        for (std::size_t l = k + 1; l < order.size(); ++l)
+        {
+            const ParticleState& b = states[order[l]];
+            const double tol = 1e-9*(a.radius + b.radius);
+            if (b.x.x() - a.x.x() > tol) break;
+            if ((b.x - a.x).norm() <= tol)
+                fail(path, ": particles ", a.id, " and ", b.id, " are at the same position (",
+                     a.x.x(), " ", a.x.y(), " ", a.x.z(), ")");
+        }
+    }
+}
+}
+
 std::vector<ParticleState> readParticleStates(const std::string& path)
 {
     LineReader r(path, "particle state");
@@ -166,6 +236,7 @@ std::vector<ParticleState> readParticleStates(const std::string& path)
         states.push_back(s);
     }
     if (states.empty()) fail("particle state file '", path, "' holds no particles");
+    checkCoincident(path, states);
     return states;
 }
 
@@ -197,13 +268,18 @@ void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>&
         std::istringstream& is = *in;
         std::string name, type;
         double position, rate;
-        if (!(is >> name >> type >> exact(position) >> exact(rate))) r.bad(expected);
+        if (!(is >> name >> type >> exact(position) >> exact(rate))) r.bad(expected + std::string(" (finite numbers)"));
         Vec3 force = Vec3::Zero();
         double normalForce = 0.0;
-        std::size_t contacts = 0;
-        if (is >> exact(force.x()))
+        long long contacts = 0;
+        std::string more;
+        if (is >> more)
         {
-            if (!(is >> exact(force.y()) >> exact(force.z()) >> exact(normalForce) >> contacts)) r.bad(expected);
+            std::istringstream rest(more + ' ' + std::string(std::istreambuf_iterator<char>(is), {}));
+            if (!(rest >> exact(force.x()) >> exact(force.y()) >> exact(force.z()) >> exact(normalForce)
+                       >> count(contacts)))
+                r.bad(expected + std::string(" (finite numbers)"));
+            if (contacts < 0) r.failHere("contacts " + std::to_string(contacts) + " cannot be negative");
         }
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (walls[w]->name() == name)
@@ -214,7 +290,7 @@ void readWallStates(const std::string& path, std::vector<std::unique_ptr<Wall>>&
                 walls[w]->setRate(rate);
                 walls[w]->force = force;
                 walls[w]->normalForce = normalForce;
-                walls[w]->contacts = contacts;
+                walls[w]->contacts = static_cast<std::size_t>(contacts);
                 found[w] = true;
             }
     }
@@ -297,16 +373,18 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
     {
         std::istringstream& is = r.next("time");
         std::string k;
-        if (!(is >> k >> exact(f.time)) || k != "time") r.bad("`time <value>`");
+        if (!(is >> k >> exact(f.time)) || k != "time") r.bad("`time <finite value>`");
     }
-    keyValue("steps", f.steps);
+    f.steps = static_cast<std::uint64_t>(r.countEntry("steps"));
     {
         std::istringstream& is = r.next("timeStep");
         std::string k;
-        if (!(is >> k >> exact(f.timeStep)) || k != "timeStep") r.bad("`timeStep <value>`");
+        if (!(is >> k >> exact(f.timeStep)) || k != "timeStep" || f.timeStep < 0.0)
+            r.bad("`timeStep <finite value >= 0>`");
     }
     keyValue("valid", valid);
-    keyValue("builds", s.builds);
+    if (valid != 0 && valid != 1) r.failHere("valid must be 0 or 1");
+    s.builds = static_cast<std::size_t>(r.countEntry("builds"));
     s.valid = valid != 0;
 
     auto wallIndex = [&](const std::string& name) {
@@ -315,16 +393,16 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
         r.bad("the name of a wall of the scene, got '" + name + "'");
     };
 
-    const std::size_t nRef = r.section("reference");
+    const std::size_t nRef = r.section("reference", 4);
     s.referenceId.resize(nRef);
     s.referencePosition.resize(nRef);
     for (std::size_t k = 0; k < nRef; ++k)
     {
         std::istringstream& is = r.next("a reference position");
         Vec3& x = s.referencePosition[k];
-        if (!(is >> s.referenceId[k] >> exact(x.x()) >> exact(x.y()) >> exact(x.z()))) r.bad("`id x y z`");
+        if (!(is >> s.referenceId[k] >> exact(x.x()) >> exact(x.y()) >> exact(x.z()))) r.bad("`id x y z` (finite numbers)");
     }
-    const std::size_t nWallRef = r.section("wallReference");
+    const std::size_t nWallRef = r.section("wallReference", 2);
     if (s.valid) s.wallPositionReference.assign(walls.size(), 0.0);
     std::vector<bool> found(walls.size(), false);
     for (std::size_t k = 0; k < nWallRef; ++k)
@@ -332,7 +410,7 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
         std::istringstream& is = r.next("a wall reference");
         std::string name;
         double position;
-        if (!(is >> name >> exact(position))) r.bad("`name position`");
+        if (!(is >> name >> exact(position))) r.bad("`name position` (finite)");
         const Index w = wallIndex(name);
         s.wallPositionReference[w] = position;
         found[w] = true;
@@ -341,7 +419,7 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
         for (std::size_t w = 0; w < walls.size(); ++w)
             if (!found[w]) fail(path, ": no wallReference entry for wall ", walls[w]->name());
 
-    const std::size_t nPairs = r.section("pairs");
+    const std::size_t nPairs = r.section("pairs", 8);
     s.pairs.resize(nPairs);
     for (auto& p : s.pairs)
     {
@@ -349,7 +427,7 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
         if (!(is >> p.a >> p.b)) r.bad("`idA idB sx sy sz rx ry rz`");
         r.history(is, p.history, "`idA idB sx sy sz rx ry rz`");
     }
-    const std::size_t nWallPairs = r.section("wallPairs");
+    const std::size_t nWallPairs = r.section("wallPairs", 8);
     s.wallPairs.resize(nWallPairs);
     for (auto& p : s.wallPairs)
     {

@@ -6,6 +6,7 @@
 #include "dem/Error.hpp"
 #include "dem/Walls.hpp"
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,6 +23,16 @@ inline double restartValue(const RestartState& s, const std::string& key)
     return it->second;
 }
 
+// A count of the state (a step count, a controller's size): a whole number
+// >= 0, refused otherwise (a negative one would wrap when converted).
+inline std::size_t restartCount(const RestartState& s, const std::string& key)
+{
+    const double v = restartValue(s, key);
+    if (!(v >= 0.0 && v <= 9007199254740992.0 && v == std::floor(v)))
+        dem::fail("restart state: entry '", key, "' = ", v, " must be a whole number >= 0");
+    return static_cast<std::size_t>(v);
+}
+
 // A controller's state as `<name>.size`, `<name>.0`, `<name>.1`, ...
 inline void saveController(RestartState& s, const std::string& name, const dem::WallController* c)
 {
@@ -32,7 +43,8 @@ inline void saveController(RestartState& s, const std::string& name, const dem::
 
 inline void restoreController(const RestartState& s, const std::string& name, dem::WallController& c)
 {
-    const std::size_t n = static_cast<std::size_t>(restartValue(s, name + ".size"));
+    const std::size_t n = restartCount(s, name + ".size");
+    if (n > s.size()) dem::fail("restart state: entry '", name, ".size' = ", n, " but the state has ", s.size(), " entries");
     std::vector<double> v(n);
     for (std::size_t k = 0; k < n; ++k) v[k] = restartValue(s, name + "." + std::to_string(k));
     c.setState(v);

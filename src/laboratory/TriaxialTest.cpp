@@ -126,7 +126,7 @@ void ConsolidationStage::resume(const RestartState& s)
     start();
     resuming_ = false;
     startTime_ = restartValue(s, "startTime");
-    steps_ = static_cast<std::size_t>(restartValue(s, "steps"));
+    steps_ = restartCount(s, "steps");
     maxError_ = restartValue(s, "maxError");
     ufr_ = restartValue(s, "unbalancedForceRatio");
     done_ = restartValue(s, "done") != 0.0;
