@@ -18,6 +18,23 @@ namespace demIO
 
 namespace
 {
+// A dem::Error while reading restart files (they name file and line) is a
+// FatalError about those files, not about the dictionary that asked.
+template<class F>
+auto restartGuarded(const fileName& what, F f) -> decltype(f())
+{
+    try
+    {
+        return f();
+    }
+    catch (const dem::Error& e)
+    {
+        FatalErrorInFunction
+            << "Cannot restart from " << what << ": " << e.what() << exit(FatalError);
+        throw;  // not reached: FatalError exits
+    }
+}
+
 const dictionary& coeffs(const dictionary& dict, const word& model, const wordList& coeffKeys)
 {
     const dictionary& c = dict.subDict(model + "Coeffs");
@@ -133,7 +150,7 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
         if (dem::hasRestart(stateDirectory(dict, runTime))) return;
         // Older state files: in id order so ids are kept, no contact history.
         const fileName path = stateDirectory(dict, runTime)/"demParticles.dat";
-        auto states = guarded(dict, [&] { return dem::readParticleStates(path); });
+        auto states = restartGuarded(path, [&] { return dem::readParticleStates(path); });
         std::sort(states.begin(), states.end(),
                   [](const dem::ParticleState& a, const dem::ParticleState& b) { return a.id < b.id; });
         guarded(dict, [&] {
@@ -298,7 +315,7 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
     {
         // Exact restart (dem/Restart.hpp): nothing is generated or checked.
         const scalar density = particles.get<scalar>("density");
-        scene.restartTimeStep = guarded(particles, [&] { return dem::readRestart(restartDir, world, density); });
+        scene.restartTimeStep = restartGuarded(restartDir, [&] { return dem::readRestart(restartDir, world, density); });
         scene.restarted = true;
         Info<< "Restart from " << restartDir << ": " << label(world.particles.size())
             << " particles, walls, " << label(world.neighbours().pairCount())
@@ -333,7 +350,7 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
     {
         // The walls as they were when the state was written.
         const fileName path = stateDirectory(particles, runTime)/"demWalls.dat";
-        guarded(particles, [&] { dem::readWallStates(path, world.walls); });
+        restartGuarded(path, [&] { dem::readWallStates(path, world.walls); });
         Info<< "Read wall positions from " << path << nl;
         WarningInFunction
             << "No demContacts.dat in " << path.path() << ": the contact history starts from zero"

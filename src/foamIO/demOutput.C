@@ -1,5 +1,6 @@
 #include "demOutput.H"
 #include "demDictionaries.H"
+#include "restartState.H"
 #include "IOField.H"
 #include "OSspecific.H"
 #include "passiveParticleCloud.H"
@@ -22,14 +23,18 @@ demOutput::demOutput(const Time& runTime, const dem::World& world, const polyMes
     mesh_(mesh),
     cloudName_(cloudName),
     progressInterval_(max(progressInterval, label(1))),
-    stepsAtStart_(label(world.stepCount()))
+    stepsAtStart_(label(world.stepCount())),
+    logDir_(runTime.path()/"postProcessing"/"dem"/runTime.timeName())
+{}
+
+
+void demOutput::openLog()
 {
-    const fileName dir = runTime.path()/"postProcessing"/"dem"/runTime.timeName();
-    mkDir(dir);
-    log_.reset(new OFstream(dir/"dem.dat"));
+    mkDir(logDir_);
+    log_.reset(new OFstream(logDir_/"dem.dat"));
     OFstream& os = *log_;
     os << "# time step kineticEnergy nContacts maxSpeed";
-    for (const auto& w : world.walls) os << " normalForce_" << w->name().c_str();
+    for (const auto& w : world_.walls) os << " normalForce_" << w->name().c_str();
     os << nl;
 }
 
@@ -38,12 +43,20 @@ void demOutput::writeFields() const
 {
     const fileName uniformDir = runTime_.timePath()/"uniform";
     mkDir(uniformDir);
+    beginStateWrite(uniformDir);
     // demParticles.dat, demWalls.dat, demContacts.dat: an exact restart
     dem::writeRestart(uniformDir, world_);
-    if (stateWriter_) stateWriter_(uniformDir);
-    if (fieldWriter_) fieldWriter_();
+    DynamicList<word> files{"demParticles.dat", "demWalls.dat", "demContacts.dat"};
+    if (stateWriter_) files.append(stateWriter_(uniformDir));
+    if (fieldWriter_) files.append(fieldWriter_());
+    if (mesh_) writeCloud();
+    // Last: the time's state is complete (what a continued run requires)
+    markStateComplete(uniformDir, files);
+}
 
-    if (!mesh_) return;
+
+void demOutput::writeCloud() const
+{
 
     // A lagrangian cloud: each particle must sit in a mesh cell. Particles
     // outside the mesh are left out of the cloud (but not of the text file).
@@ -104,6 +117,7 @@ void demOutput::writeLog()
     world_.forEachContact([&](const dem::ContactRecord&) { ++nContacts; });
     const dem::Energies e = world_.energies();
 
+    if (!log_) openLog();
     OFstream& os = *log_;
     os << world_.time() << ' ' << label(world_.stepCount()) << ' '
        << e.translational + e.rotational << ' ' << nContacts << ' ' << std::sqrt(maxSpeed2);

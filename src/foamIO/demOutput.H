@@ -31,6 +31,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "clockTime.H"
 #include "polyMesh.H"
+#include "wordList.H"
 
 #include "dem/World.hpp"
 
@@ -53,8 +54,16 @@ class demOutput
     label progressInterval_;
     label stepsAtStart_;
     std::function<bool(std::vector<double>&)> particlePressure_;
-    std::function<void()> fieldWriter_;
-    std::function<void(const fileName&)> stateWriter_;
+    std::function<wordList()> fieldWriter_;
+    std::function<wordList(const fileName&)> stateWriter_;
+
+    //- postProcessing/dem/<t0>/dem.dat, opened at the first row (a run that
+    //  stops at start-up leaves an earlier run's log alone)
+    void openLog();
+    fileName logDir_;
+
+    //- The particles as a lagrangian cloud (needs the mesh)
+    void writeCloud() const;
 
 public:
 
@@ -69,14 +78,17 @@ public:
         particlePressure_ = std::move(f);
     }
 
-    //- Called by writeFields(): a coupling's own fields of the current time.
-    void setFieldWriter(std::function<void()> f) { fieldWriter_ = std::move(f); }
+    //- Called by writeFields(): a coupling's own fields of the current time;
+    //  returns the restart files it wrote into <time>/uniform.
+    void setFieldWriter(std::function<wordList()> f) { fieldWriter_ = std::move(f); }
 
     //- Called by writeFields() with <time>/uniform: the application's own
-    //  restart state (loading stages).
-    void setStateWriter(std::function<void(const fileName&)> f) { stateWriter_ = std::move(f); }
+    //  restart state (loading stages); returns the files it wrote there.
+    void setStateWriter(std::function<wordList(const fileName&)> f) { stateWriter_ = std::move(f); }
 
-    //- Write particle state files for the current time.
+    //- Write particle state files for the current time: the restart state
+    //  between the removal and the rewrite of its completion marker
+    //  (restartState.H), which lists the restart files written.
     void writeFields() const;
 
     //- Append one row to postProcessing/dem/<t0>/dem.dat.
