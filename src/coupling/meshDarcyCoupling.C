@@ -13,6 +13,7 @@
 #include "laboratory/Servo.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -540,13 +541,15 @@ void meshDarcyCoupling::startUndrainedLoading(lab::TriaxialCell& cell)
 
 void meshDarcyCoupling::openTable(const dem::World& world, const bool append, const scalar upTo)
 {
-    if (table_) return;
+    if (table_ || tableKept_) return;
     const fileName dir(runTime_.path()/"postProcessing"/"meshDarcy"/"0");
     const fileName file(dir/"meshDarcy.dat");
     if (append && isFile(file))
     {
         // Keep the header and the rows up to the restart time (a run that
-        // went further wrote more), then append.
+        // went further wrote more), then append; the file is rewritten at
+        // the first row (table()), so that a run that stops during start-up
+        // leaves it as it was.
         std::ifstream in(file);
         std::ostringstream kept;
         std::string line;
@@ -555,10 +558,7 @@ void meshDarcyCoupling::openTable(const dem::World& world, const bool append, co
             if (!line.empty() && line[0] != '#' && std::stod(line) > upTo*(1 + 1e-12)) break;
             kept << line << '\n';
         }
-        in.close();
-        std::ofstream(file, std::ios::trunc) << kept.str();
-        table_.reset(new OFstream(file, IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true));
-        table_().precision(12);
+        tableKept_.reset(new std::string(kept.str()));
         return;
     }
     mkDir(dir);
@@ -575,6 +575,20 @@ void meshDarcyCoupling::openTable(const dem::World& world, const bool append, co
         << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m];"
         << " contact_<wall>: the contacts' compressive normal force on the wall this DEM step [N]"
         << " (the wall's total load is load + contact)" << nl;
+}
+
+
+OFstream& meshDarcyCoupling::table() const
+{
+    if (tableKept_)
+    {
+        const fileName file(runTime_.path()/"postProcessing"/"meshDarcy"/"0"/"meshDarcy.dat");
+        std::ofstream(file, std::ios::trunc) << *tableKept_;
+        tableKept_.reset();
+        table_.reset(new OFstream(file, IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true));
+        table_().precision(12);
+    }
+    return table_();
 }
 
 
@@ -612,16 +626,53 @@ void meshDarcyCoupling::readState(dem::World& world)
             << exit(FatalError);
     };
     if (!in) bad("no such file (written at every write time of a coupled stage)");
+    in.seekg(0, std::ios::end);
+    const std::streamoff fileSize = in.tellg();
+    in.seekg(0);
+    // Every entry is read as a token: numbers with std::from_chars (exact,
+    // as written with 17 digits), finite, counts as signed (no wrap-around)
+    // and no larger than the rest of the file can hold.
+    auto token = [&](const std::string& what)
+    {
+        std::string t;
+        if (!(in >> t)) bad("unexpected end of file, expected " + what);
+        return t;
+    };
     auto expect = [&](const char* key)
     {
-        std::string k;
-        if (!(in >> k) || k != key) bad(std::string("expected '") + key + "', read '" + k + "'");
+        const std::string k = token(std::string("'") + key + "'");
+        if (k != key) bad(std::string("expected '") + key + "', read '" + k + "'");
+    };
+    auto number = [&](const std::string& what)
+    {
+        const std::string t = token(what);
+        double v = 0;
+        const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
+        {
+            bad(what + ": '" + t + "' is not a finite number");
+        }
+        return v;
+    };
+    auto count = [&](const std::string& what, const int fields)
+    {
+        const std::string t = token(what);
+        long long n = 0;
+        const auto r = std::from_chars(t.data(), t.data() + t.size(), n);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size()) bad(what + ": '" + t + "' is not a whole number");
+        if (n < 0) bad(what + " " + t + " cannot be negative");
+        const std::streamoff left = fileSize - in.tellg();
+        if (fields > 0 && n > left/(2*fields))
+        {
+            bad(what + " " + t + ": the rest of the file (" + std::to_string(left) + " bytes) cannot hold that many");
+        }
+        return n;
     };
     auto sized = [&](const char* key, const std::size_t n)
     {
         expect(key);
-        std::size_t m = 0;
-        if (!(in >> m) || m != n)
+        const long long m = count(std::string(key) + " count", 0);
+        if (std::size_t(m) != n)
         {
             bad(std::string(key) + " has " + std::to_string(m) + " entries, expected " + std::to_string(n));
         }
@@ -630,19 +681,39 @@ void meshDarcyCoupling::readState(dem::World& world)
     {
         sized(key, std::size_t(mesh_.nCells()));
         f.setSize(mesh_.nCells());
-        for (scalar& v : f) if (!(in >> v)) bad(std::string("short field ") + key);
+        forAll(f, i) f[i] = number(std::string(key) + " of cell " + std::to_string(i));
     };
-    double dt = 0;
-    label M = 0;
-    expect("lastUpdate"); in >> lastUpdate_;
-    expect("fluidSteps"); in >> fluidSteps_;
-    expect("couplingInterval"); in >> M;
-    expect("timeStep"); in >> dt;
+    auto rangeError = [&](const std::string& entry, const scalar v, const char* rule)
+    {
+        std::ostringstream os;
+        os << std::setprecision(17) << "entry " << entry << " = " << v << " " << rule;
+        bad(os.str());
+    };
+
+    expect("lastUpdate");
+    lastUpdate_ = number("lastUpdate");
+    expect("fluidSteps");
+    fluidSteps_ = label(count("fluidSteps", 0));
+    expect("couplingInterval");
+    const label M = label(count("couplingInterval", 0));
+    expect("timeStep");
+    const double dt = number("timeStep");
     expect("geometry");
     scalarField map(6);
-    if (cell_) in >> lastGeometry_[0] >> lastGeometry_[1] >> lastGeometry_[2];
-    else for (scalar& v : map) in >> v;
-    if (!in || M < 1 || !(dt > 0)) bad("bad header");
+    if (cell_) for (scalar& v : lastGeometry_) v = number("geometry (radius bottom top)");
+    else for (scalar& v : map) v = number("geometry (lower and upper bound per axis)");
+    // The state is of the restart time: its last fluid step is not later.
+    if (lastUpdate_ > world.time() + 1e-9*max(mag(world.time()), world.timeStep()))
+    {
+        rangeError("lastUpdate", lastUpdate_, "is later than the restart time");
+    }
+    if (M < 1) rangeError("couplingInterval", M, "must be at least 1");
+    if (!(dt > 0)) rangeError("timeStep", dt, "must be positive");
+    if (cell_ && !(lastGeometry_[0] > 0)) rangeError("geometry (radius)", lastGeometry_[0], "must be positive");
+    if (cell_ && !(lastGeometry_[2] > lastGeometry_[1]))
+    {
+        rangeError("geometry (top)", lastGeometry_[2], "must be above the bottom");
+    }
     couplingInterval_ = M;
     if (dt != world.timeStep())
     {
@@ -656,6 +727,19 @@ void meshDarcyCoupling::readState(dem::World& world)
     scalarField pIn;
     field("Vvoid", Vvoid_);
     field("Vs", Vs_);
+    // Each cell's void is its volume less the solid in it (mapSolid) on the
+    // mesh of the last fluid step, the mesh just restored.
+    const scalarField& V = mesh_.V().field();
+    forAll(V, i)
+    {
+        if (Vs_[i] < 0) rangeError("Vs of cell " + std::to_string(i), Vs_[i], "must be >= 0");
+        if (mag(Vvoid_[i] + Vs_[i] - V[i]) > 1e-6*V[i])
+        {
+            rangeError("Vvoid of cell " + std::to_string(i), Vvoid_[i],
+                       "must be the cell's volume less its solid volume Vs (V - Vs here)");
+        }
+    }
+    if (!(gSum(Vvoid_) > 0)) rangeError("Vvoid (sum over the cells)", gSum(Vvoid_), "must be positive");
     field("p", pIn);
     setPorosity(Vvoid_);
     volScalarField& p = fluid_.p();
@@ -666,24 +750,35 @@ void meshDarcyCoupling::readState(dem::World& world)
     fluid_.epsilonDot().correctBoundaryConditions();
 
     sized("wallLoads", loads_.size());
-    for (wallLoad& l : loads_) in >> l.force.x() >> l.force.y() >> l.force.z() >> l.normal;
-    std::size_t n = 0;
+    for (wallLoad& l : loads_)
+    {
+        l.force.x() = number("wallLoads");
+        l.force.y() = number("wallLoads");
+        l.force.z() = number("wallLoads");
+        l.normal = number("wallLoads");
+    }
     expect("particleForces");
-    in >> n;
+    const std::size_t n = std::size_t(count("particleForces", 4));
     forces_.assign(n, dem::Vec3::Zero());
     forceIds_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) in >> forceIds_[i] >> forces_[i].x() >> forces_[i].y() >> forces_[i].z();
-    if (!in) bad("short particleForces");
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        forceIds_[i] = dem::ParticleId(count("particleForces id", 0));
+        for (int k = 0; k < 3; ++k) forces_[i][k] = number("particleForces");
+    }
     if (skeletonSource_)
     {
         // sourceParticles skeleton: the skeleton's solid volume and the
         // rattlers of the last fluid step
         field("VsSkeleton", VsSkeleton_);
+        forAll(VsSkeleton_, i)
+        {
+            if (VsSkeleton_[i] < 0) rangeError("VsSkeleton of cell " + std::to_string(i), VsSkeleton_[i], "must be >= 0");
+        }
         expect("rattlers");
-        in >> n;
-        rattlerIds_.assign(n, 0);
-        for (dem::ParticleId& id : rattlerIds_) in >> id;
-        if (!in) bad("short rattlers (sourceParticles skeleton)");
+        const std::size_t nr = std::size_t(count("rattlers", 1));
+        rattlerIds_.assign(nr, 0);
+        for (dem::ParticleId& id : rattlerIds_) id = dem::ParticleId(count("rattlers id", 0));
     }
     active_ = true;
 }
@@ -843,7 +938,7 @@ void meshDarcyCoupling::update(dem::World& world)
     ++fluidSteps_;
     computeWallLoads(world);
     computeParticleForces(world.particles);
-    if (table_) writeSceneRow(world);
+    if (table_ || tableKept_) writeSceneRow(world);
 }
 
 
@@ -957,7 +1052,7 @@ void meshDarcyCoupling::writeSceneRow(const dem::World& world)
 {
     const scalarField& V = mesh_.V().field();
     const scalarField& p = fluid_.p().primitiveField();
-    OFstream& os = table_();
+    OFstream& os = table();
     os  << world.time() << ' ' << gSum(V*p)/gSum(V) << ' '
         << gSum(Vvoid_*p)/max(gSum(Vvoid_), VSMALL) << ' ' << gSum(Vvoid_) << ' ' << gSum(V);
     for (const wallLoad& l : loads_) os << ' ' << l.normal;
@@ -1052,9 +1147,9 @@ void meshDarcyCoupling::addForces(dem::World& world)
 }
 
 
-void meshDarcyCoupling::writeFields(const dem::Particles& particles) const
+bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
 {
-    if (!active_) return;
+    if (!active_) return false;
     if (table_) table_().flush();
     fluid_.p().write();
     fluid_.porosity().write();
@@ -1129,10 +1224,11 @@ void meshDarcyCoupling::writeFields(const dem::Particles& particles) const
         os  << "rattlers " << rattlerIds_.size() << '\n';
         for (const dem::ParticleId id : rattlerIds_) os << id << '\n';
     }
-    if (!os)
+    if (!os.flush())
     {
         FatalErrorInFunction << "cannot write " << (dir/stateFile) << exit(FatalError);
     }
+    return true;
 }
 
 

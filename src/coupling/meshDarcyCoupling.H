@@ -124,6 +124,8 @@ SourceFiles
 #include "laboratory/Coupling.hpp"
 #include "laboratory/TriaxialCell.hpp"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -194,6 +196,10 @@ private:
     label boundWall_[3][2];
     scalarField lastMap_;       //!< the last stretch (lo, hi per axis)
     mutable autoPtr<OFstream> table_;   //!< postProcessing/meshDarcy/0/meshDarcy.dat
+    //- A continued run's rows of it, until its first row (table())
+    mutable std::unique_ptr<std::string> tableKept_;
+    //- The table, opened (rewritten with the kept rows) when needed
+    OFstream& table() const;
 
     bool active_ = false;
     bool resumeScene_ = false;  //!< scene continued: read the state at the first step
@@ -304,8 +310,9 @@ public:
     //  velocity Us (solid-volume weighted mean of the balls' velocities,
     //  zero in empty cells), the moved mesh points and the exact restart
     //  state <time>/uniform/meshDarcyState (17 digits: times, counters,
-    //  per-cell void and solid volume and p, held forces and wall loads)
-    void writeFields(const dem::Particles& particles) const;
+    //  per-cell void and solid volume and p, held forces and wall loads);
+    //  returns whether it wrote them (false when inactive)
+    bool writeFields(const dem::Particles& particles) const;
 
     //- Pore pressure at each particle; false (pp untouched) when inactive
     bool particlePressure(const dem::Particles& particles, std::vector<double>& pp) const;

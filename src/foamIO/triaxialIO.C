@@ -10,6 +10,7 @@
 #include "demGuard.H"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -268,6 +269,33 @@ bool readStageProgress(const fileName& uniformDir, stageProgress& p)
     p.wallClockShear = d.get<scalar>("wallClockShear");
     p.stageState.clear();
     for (const entry& e : d.subDict("stageState")) p.stageState[e.keyword()] = e.get<scalar>();
+
+    // Ranges: a restart file is input like any other (the stage index
+    // against loadingProperties is checked by the caller).
+    auto bad = [&path](const char* entry, const auto& value, const char* rule)
+    {
+        FatalErrorInFunction
+            << "Restart file " << path << ": entry " << entry << " = " << value << " " << rule
+            << exit(FatalError);
+    };
+    if (p.stage < 0) bad("stage", p.stage, "must be >= 0");
+    if (p.tableRows < 0) bad("tableRows", p.tableRows, "must be >= 0");
+    if (!std::isfinite(p.nextOutput)) bad("nextOutput", p.nextOutput, "must be finite");
+    for (const auto& [name, v] : {std::pair<const char*, scalar>{"voidRatioPacked", p.voidRatioPacked},
+                                  {"voidRatioInitial", p.voidRatioInitial}})
+    {
+        // -1: not known yet (a specimen read from a file, consolidation not done)
+        if (!std::isfinite(v) || (v < 0 && v != -1)) bad(name, v, "must be finite and >= 0 (or -1: not known)");
+    }
+    for (const auto& [name, v] : {std::pair<const char*, scalar>{"wallClockConsolidation", p.wallClockConsolidation},
+                                  {"wallClockShear", p.wallClockShear}})
+    {
+        if (!std::isfinite(v) || v < 0) bad(name, v, "must be finite and >= 0");
+    }
+    for (const auto& [key, v] : p.stageState)
+    {
+        if (!std::isfinite(v)) bad(("stageState/" + key).c_str(), v, "must be finite");
+    }
     return true;
 }
 
@@ -317,15 +345,33 @@ triaxialOutput::triaxialOutput(const Time& runTime, label keepRows)
         Info<< "Continuing " << path << " after its first " << keepRows << " rows" << nl;
     }
 
-    table_.reset(new OFstream(path));
+    kept_.swap(kept);
+    // A new run starts its table now; a continued one rewrites it (the kept
+    // rows) when it has something to add, so that a run that stops during
+    // start-up leaves the table as it found it.
+    if (keepRows < 0) openTable();
+}
+
+
+triaxialOutput::~triaxialOutput()
+{
+    openTable();
+}
+
+
+void triaxialOutput::openTable() const
+{
+    if (table_) return;
+    table_.reset(new OFstream(dir_/"0"/"triaxial.dat"));
     *table_
         << "# time axialStrain volumetricStrain voidRatio sigma1 sigma3 sigma1Eff"
         << " sigma3Eff porePressure sEff t pEff q coordination" << nl
         << "# stresses [Pa] compression positive; strains from the start of shearing,"
         << " compression positive; MIT s'=(s1'+s3')/2, t=(s1'-s3')/2;"
         << " Cambridge p'=(s1'+2s3')/3, q=s1'-s3'" << nl;
-    for (const std::string& line : kept) *table_ << line.c_str() << nl;
+    for (const std::string& line : kept_) *table_ << line.c_str() << nl;
     table_->flush();
+    kept_.clear();
 }
 
 
@@ -336,6 +382,7 @@ void triaxialOutput::writeConsolidation
     const lab::TriaxialCell& cell
 )
 {
+    openTable();
     if (!consolidation_)
     {
         consolidation_.reset(new OFstream(dir_/"0"/"consolidation.dat"));
@@ -358,6 +405,7 @@ void triaxialOutput::writeConsolidation
 
 void triaxialOutput::write(const lab::TriaxialState& s)
 {
+    openTable();
     history_.push_back(s);
     OFstream& os = *table_;
     os  << s.time << ' ' << s.axialStrain << ' ' << s.volumetricStrain << ' '
@@ -378,6 +426,7 @@ void triaxialOutput::writeSummary
     scalar wallClockShear
 ) const
 {
+    openTable();
     OFstream os(dir_/"summary");
     os  << "// poroDEM triaxial test summary (stresses in Pa, angles in degrees;"
         << " MIT measures s' and t)" << nl;

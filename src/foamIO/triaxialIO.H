@@ -35,6 +35,7 @@ SourceFiles
 #include "laboratory/TriaxialTest.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -100,13 +101,20 @@ class triaxialOutput
 {
     const Time& runTime_;
     fileName dir_;
-    autoPtr<OFstream> table_;
+    mutable autoPtr<OFstream> table_;
     autoPtr<OFstream> consolidation_;
     std::vector<lab::TriaxialState> history_;
+    //- Rows of a continued run's table, until it is rewritten
+    mutable std::vector<std::string> kept_;
+
+    //- Open 0/triaxial.dat (truncated) with the kept rows
+    void openTable() const;
 
 public:
 
     explicit triaxialOutput(const Time& runTime, label keepRows = -1);
+
+    ~triaxialOutput();
 
     //- Rows written so far (including those kept)
     label rows() const { return label(history_.size()); }

@@ -6,6 +6,9 @@ IOdictionary demProperties
     IOobject("demProperties", runTime.constant(), runTime,
              IOobject::MUST_READ, IOobject::NO_WRITE)
 );
+// A start time > 0 continues from a complete restart state or stops here,
+// before the mesh is read and anything is written.
+demIO::checkContinuation(runTime, demProperties);
 
 // A mesh is optional: with one, particles are also written as a cloud.
 // A coupling that solves on it (meshDarcy) needs it as an fvMesh.
@@ -49,7 +52,10 @@ if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
     // back (triaxial stages: resumeShearing / resumeUndrainedLoading; a
     // static scene: at its first step).
     // p, porosity, epsilonDot, Us on the mesh and p at the particles
-    output.setFieldWriter([md, &world] { md->writeFields(world.particles); });
+    output.setFieldWriter
+    (
+        [md, &world] { return md->writeFields(world.particles) ? wordList{"meshDarcyState"} : wordList(); }
+    );
     output.setParticlePressure
     (
         [md, &world](std::vector<double>& pp) { return md->particlePressure(world.particles, pp); }
@@ -108,7 +114,7 @@ if (scene.continued && !stages.empty())
             << "Continuing from " << dir << ", which has no poroDemStages file: the state of the loading"
             << " stages is unknown" << exit(FatalError);
     }
-    if (progress.stage < 0 || progress.stage > label(stages.size())
+    if (progress.stage > label(stages.size())
      || (progress.started && progress.stage == label(stages.size())))
     {
         FatalErrorInFunction
@@ -132,7 +138,7 @@ output.setStateWriter
 (
     [&stages, &progress, &triaxial](const fileName& dir)
     {
-        if (stages.empty()) return;
+        if (stages.empty()) return wordList();
         progress.stageState.clear();
         progress.stageType = word::null;
         if (progress.started && progress.stage < label(stages.size()))
@@ -142,6 +148,7 @@ output.setStateWriter
         }
         progress.tableRows = triaxial.valid() ? triaxial->rows() : 0;
         demIO::writeStageProgress(dir, progress);
+        return wordList{"poroDemStages"};
     }
 );
 bool stoppedAtEndTime = false;

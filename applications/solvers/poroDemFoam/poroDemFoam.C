@@ -24,6 +24,10 @@ Description
     written time continues exactly from <time>/uniform (particles, contact
     histories, walls, time, the stage and its servo state); endTime reached
     before the last stage finished stops the run with that state written.
+    A start time > 0 whose state is missing or incomplete (no
+    uniform/poroDemRestart.complete, written last) stops the run before
+    anything is written; startFrom latestTime skips incomplete directories.
+    <case>/.poroDemFoam.lock keeps a second solver out of the case.
 
 Usage
     poroDemFoam [-case dir]
@@ -37,7 +41,9 @@ Usage
 #include "fvMesh.H"
 #include "clockTime.H"
 
+#include "caseLock.H"
 #include "demDictionaries.H"
+#include "restartState.H"
 #include "demOutput.H"
 #include "triaxialIO.H"
 #include "meshCouplingIO.H"
@@ -52,7 +58,13 @@ int main(int argc, char *argv[])
 {
     argList::addNote("DEM solver for saturated granular soils (poroDEM)");
     #include "setRootCase.H"
-    #include "createTime.H"
+    // createTime.H with a Time that can move its start time back
+    Info<< "Create time\n" << endl;
+    demIO::poroDemTime runTime(Time::controlDictName, args);
+    // One solver per case, before anything is read or written; then the
+    // start time: startFrom latestTime skips incomplete time directories.
+    demIO::lockCase(runTime.globalPath());
+    demIO::selectCompleteStartTime(runTime);
     #include "createScene.H"
 
     try

@@ -15,7 +15,17 @@
         // A continued run: the stage as it was at the restart time.
         Info<< nl << "Stage " << label(k + 1) << "/" << label(stages.size())
             << ": " << stage.type() << " continues at t = " << world.time() << " s" << nl;
-        stage.resume(progress.stageState);
+        try
+        {
+            stage.resume(progress.stageState);
+        }
+        catch (const dem::Error& e)
+        {
+            // The stage's state is in the restart file: name it.
+            FatalErrorInFunction
+                << "Cannot resume stage " << label(k + 1) << " (" << stage.type() << ") from "
+                << runTime.timePath()/"uniform"/"poroDemStages" << ": " << e.what() << exit(FatalError);
+        }
         resumeStage = false;
     }
     else
