@@ -116,24 +116,25 @@ void selectCompleteStartTime(poroDemTime& runTime)
         // A time <= 0 is a new run's initial state, not a continuation. A
         // write that was interrupted has no marker; a marker without a file
         // it lists is damage, not an interruption: checkContinuation stops.
-        bool complete = !(t.value() > 0) || isFile(runTime.path()/t.name()/"uniform"/restartCompleteMarker, false);
+        const bool initial = !(t.value() > 0);
+        bool complete = initial || isFile(runTime.path()/t.name()/"uniform"/restartCompleteMarker, false);
         reduce(complete, andOp<bool>());
         if (!complete)
         {
             skipped += (nSkipped++ ? " " : "") + t.name();
             continue;
         }
-        if (nSkipped)
-        {
-            WarningInFunction
-                << "startFrom latestTime: skipping the incomplete time director"
-                << (nSkipped > 1 ? "ies " : "y ") << skipped.c_str()
-                << " (no uniform/" << restartCompleteMarker << ", which is written last:"
-                << " a write was interrupted); continuing from "
-                << (t.value() > 0 ? "the latest complete time " : "the initial time (a new run) ")
-                << t.name() << nl << endl;
-            runTime.moveStartTime(t);
-        }
+        if (!nSkipped) return;
+        // Only incomplete ones after the initial time: starting over would
+        // overwrite the results, which only the user may decide.
+        if (initial) break;
+        WarningInFunction
+            << "startFrom latestTime: skipping the incomplete time director"
+            << (nSkipped > 1 ? "ies " : "y ") << skipped.c_str()
+            << " (no uniform/" << restartCompleteMarker << ", which is written last:"
+            << " a write was interrupted); continuing from the latest complete time "
+            << t.name() << nl << endl;
+        runTime.moveStartTime(t);
         return;
     }
     FatalErrorInFunction
