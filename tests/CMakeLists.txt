@@ -152,3 +152,20 @@ set_tests_properties(tutorial.terzaghi.particles PROPERTIES TIMEOUT 1200 COST 10
 add_test(NAME coupling.meshDarcyScene
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/meshDarcyScene "${CMAKE_CURRENT_SOURCE_DIR}/foam/meshDarcySceneCase" "${scratch}/meshDarcyScene")
 set_tests_properties(coupling.meshDarcyScene PROPERTIES TIMEOUT 300)
+
+# Lost or overwritten results on restart (issue 15): a continued run whose
+# state is missing, incomplete, locked by another run or damaged (nan/inf,
+# negative or absurd counts, coincident particles, meshDarcyState out of
+# range) stops before it writes anything, naming the file or entry; an
+# incomplete latest time or a stale lock is passed over with a warning.
+add_test(NAME app.poroDemFoam.badInputRestart
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputRestart "${tutorials}/triaxialConstantVolume"
+            "${tutorials}/undrainedTriaxial" "${scratch}/badInputRestart")
+set_tests_properties(app.poroDemFoam.badInputRestart PROPERTIES TIMEOUT 300)
+# Killed ten times with SIGKILL at seeded random moments (and once with
+# SIGTERM), continued each time with startFrom latestTime: the table and the
+# final state equal the uninterrupted run's, bit for bit.
+add_test(NAME app.poroDemFoam.restartFault
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartFault "${tutorials}/triaxialConstantVolume"
+            "${scratch}/restartFault")
+set_tests_properties(app.poroDemFoam.restartFault PROPERTIES TIMEOUT 300)
