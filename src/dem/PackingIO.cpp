@@ -210,9 +210,10 @@ void checkCoincident(const std::string& path, const std::vector<ParticleState>& 
             const ParticleState& b = states[order[l]];
             const double tol = 1e-9*(a.radius + b.radius);
             if (b.x.x() - a.x.x() > tol) break;
-            if ((b.x - a.x).norm() <= tol)
-                fail(path, ": particles ", a.id, " and ", b.id, " are at the same position (",
-                     a.x.x(), " ", a.x.y(), " ", a.x.z(), ")");
+            if ((b.x - a.x).norm() > tol) continue;
+            if (a.id == b.id) fail(path, ": particle id ", a.id, " appears twice");
+            fail(path, ": particles ", a.id, " and ", b.id, " are at the same position (",
+                 a.x.x(), " ", a.x.y(), " ", a.x.z(), ")");
         }
     }
 }

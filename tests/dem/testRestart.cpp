@@ -33,6 +33,7 @@
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -324,5 +325,90 @@ TEST_F(Restart, MalformedContactFilesNameFileAndLine)
     writeFile(particles, ps + lastRow);
     e = errorOf(readInto);
     EXPECT_NE(e.find("appears twice"), std::string::npos) << e;
+}
+
+// Restart files are input: nan/inf (which std::from_chars accepts), negative
+// counts (which an unsigned read wraps), counts the file cannot hold (refused
+// before allocating) and coincident particles stop with the file named.
+TEST_F(Restart, NonFiniteNegativeAbsurdAndCoincidentEntriesAreRefused)
+{
+    auto a = makeColumn();
+    setTimeStep(*a);
+    a->run(50);
+    TempDir dir("refused");
+    dem::writeRestart(dir.path(), *a);
+    const std::string contacts = dir.path() + "/demContacts.dat";
+    const std::string particles = dir.path() + "/demParticles.dat";
+    const std::string walls = dir.path() + "/demWalls.dat";
+    const std::string goodC = readFile(contacts), goodP = readFile(particles), goodW = readFile(walls);
+    auto readInto = [&] { auto w = makeScene(); dem::readRestart(dir.path(), *w, density); };
+    ASSERT_EQ(errorOf(readInto), "");
+
+    // The line starting with `key ` replaced by `line`
+    auto withLine = [](std::string s, const std::string& key, const std::string& line) {
+        const auto at = s.find("\n" + key + " ") + 1;
+        s.replace(at, s.find('\n', at) - at, line);
+        return s;
+    };
+    // Field k (0-based) of the first data row replaced
+    auto withField = [](std::string s, int k, const std::string& value) {
+        std::size_t row = 0;
+        while (s[row] == '#') row = s.find('\n', row) + 1;
+        std::size_t b = row;
+        for (int i = 0; i < k; ++i) b = s.find(' ', b) + 1;
+        s.replace(b, s.find_first_of(" \n", b) - b, value);
+        return s;
+    };
+    const std::vector<std::tuple<std::string, std::string, std::string>> cases{
+        {contacts, withLine(goodC, "steps", "steps -5"), "steps -5 cannot be negative"},
+        {contacts, withLine(goodC, "pairs", "pairs 999999999999"), "cannot hold that many"},
+        {contacts, withLine(goodC, "reference", "reference -1"), "cannot be negative"},
+        {contacts, withLine(goodC, "time", "time nan"), "finite"},
+        {contacts, withLine(goodC, "timeStep", "timeStep inf"), "finite"},
+        {particles, withField(goodP, 5, "nan"), "id x y z radius"},
+        {particles, withField(goodP, 1, "-inf"), "id x y z radius"},
+        {walls, withField(goodW, 2, "nan"), "finite"},
+        {walls, withField(goodW, 4, "inf"), "finite"},
+        {walls, withField(goodW, 8, "-2"), "cannot be negative"},
+    };
+    for (const auto& [file, text, message] : cases)
+    {
+        writeFile(contacts, goodC);
+        writeFile(particles, goodP);
+        writeFile(walls, goodW);
+        writeFile(file, text);
+        const std::string e = errorOf(readInto);
+        EXPECT_NE(e.find(file), std::string::npos) << e;
+        EXPECT_NE(e.find(message), std::string::npos) << message << ": " << e;
+    }
+
+    // Two particles at the same centre: both ids named
+    writeFile(contacts, goodC);
+    writeFile(walls, goodW);
+    std::istringstream in(goodP);
+    std::string line, out;
+    std::vector<std::string> first;
+    int n = 0;
+    while (std::getline(in, line))
+    {
+        if (line[0] != '#' && n++ < 2)
+        {
+            std::istringstream row(line);
+            std::vector<std::string> f;
+            for (std::string w; row >> w;) f.push_back(w);
+            if (n == 1) first = f;
+            else
+            {
+                for (int k = 1; k <= 3; ++k) f[k] = first[k];
+                line.clear();
+                for (const auto& w : f) line += (line.empty() ? "" : " ") + w;
+            }
+        }
+        out += line + "\n";
+    }
+    writeFile(particles, out);
+    const std::string e = errorOf(readInto);
+    EXPECT_NE(e.find(" " + first[0] + " "), std::string::npos) << e;  // either id first
+    EXPECT_NE(e.find("same position"), std::string::npos) << e;
 }
 }
