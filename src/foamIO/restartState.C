@@ -164,7 +164,8 @@ void checkContinuation(const Time& runTime, const dictionary& demProperties)
     }
     // A case with loading stages needs their state too.
     wordList also;
-    if (isFile(runTime.path()/runTime.constant()/"loadingProperties")) also.append("poroDemStages");
+    // (constant/ is the case's, also in a parallel run)
+    if (isFile(runTime.globalPath()/runTime.constant()/"loadingProperties")) also.append("poroDemStages");
     const fileName missing = missingStatePart(runTime.timePath()/"uniform", also);
     if (missing.empty()) return;
     if (missing.name() == restartCompleteMarker)
