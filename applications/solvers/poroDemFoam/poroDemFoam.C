@@ -24,6 +24,10 @@ Description
     written time continues exactly from <time>/uniform (particles, contact
     histories, walls, time, the stage and its servo state); endTime reached
     before the last stage finished stops the run with that state written.
+    A start time > 0 whose state is missing or incomplete (no
+    uniform/poroDemRestart.complete, written last) stops the run before
+    anything is written; startFrom latestTime skips incomplete directories.
+    <case>/.poroDemFoam.lock keeps a second solver out of the case.
 
 Usage
     poroDemFoam [-case dir]
@@ -37,8 +41,10 @@ Usage
 #include "fvMesh.H"
 #include "clockTime.H"
 
+#include "caseLock.H"
 #include "demDictionaries.H"
 #include "demGuard.H"
+#include "restartState.H"
 #include "demOutput.H"
 #include "triaxialIO.H"
 #include "meshCouplingIO.H"
@@ -57,7 +63,13 @@ int main(int argc, char *argv[])
     // Line-buffered even into a file: a killed run keeps its last progress lines.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     #include "setRootCase.H"
-    #include "createTime.H"
+    // createTime.H with a Time that can move its start time back
+    Info<< "Create time\n" << endl;
+    demIO::poroDemTime runTime(Time::controlDictName, args);
+    // One solver per case, before anything is read or written; then the
+    // start time: startFrom latestTime skips incomplete time directories.
+    demIO::lockCase(runTime.globalPath());
+    demIO::selectCompleteStartTime(runTime);
     #include "createScene.H"
 
     try
