@@ -42,6 +42,27 @@ ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSp
     if (spec_.checkInterval == 0) dem::fail("isotropicConsolidation: checkInterval must be at least 1");
     if (!(spec_.loadRate >= 0.0) || !std::isfinite(spec_.loadRate))
         dem::fail("isotropicConsolidation: loadRate must be >= 0 (0: a step), got ", spec_.loadRate);
+    // (checked by the servos too, but only at start(): after the output is open)
+    if (!(spec_.servoAlpha > 0.0 && spec_.servoAlpha <= 1.0))
+        dem::fail("isotropicConsolidation: servoAlpha must be in (0, 1], got ", spec_.servoAlpha);
+    if (!(spec_.maxWallRate > 0.0) || !std::isfinite(spec_.maxWallRate))
+        dem::fail("isotropicConsolidation: maxWallRate must be positive, got ", spec_.maxWallRate);
+}
+
+void checkVoidRatio(const TriaxialCell& cell, double solidVolume, const char* stage)
+{
+    // A cell smaller than its balls: the walls have run through them (a wall
+    // rate or stress too large for the contacts). Every result after this is
+    // meaningless, so the run stops. O(1): the solid volume is the stage's.
+    const double V = cell.volume();
+    if (!(V > solidVolume))
+    {
+        std::ostringstream os;
+        os << stage << ": the void ratio V/V_s - 1 = " << V/solidVolume - 1 << " is not positive (cell volume " << V
+           << " m3, ball volume " << solidVolume << " m3): the walls have passed through the balls; "
+           << "reduce the wall rates or the target stress, or stiffen the contacts";
+        throw dem::Error(os.str());
+    }
 }
 
 bool ConsolidationStage::rampTargets(double t)
@@ -60,6 +81,7 @@ bool ConsolidationStage::rampTargets(double t)
 
 void ConsolidationStage::start()
 {
+    solidVolume_ = solidVolume(cell_.world());
     const TriaxialCell* c = &cell_;
     auto plateArea = [c] { return pi*c->radius()*c->radius(); };
     auto plateStress = [c, plateArea](const dem::Wall* w) { return [w, plateArea] { return w->normalForce/plateArea(); }; };
@@ -155,6 +177,7 @@ bool ConsolidationStage::step()
     const bool ramped = rampTargets(world.time() - startTime_);
     world.step();
     ++steps_;
+    checkVoidRatio(cell_, solidVolume_, type());
     maxError_ = maxError();
 
     // The unbalanced-force ratio is O(N): evaluate it every checkInterval steps.
@@ -248,6 +271,7 @@ ShearStage::ShearStage(TriaxialCell& cell, const ShearSpec& spec, PorePressureCo
 
 void ShearStage::start()
 {
+    solidVolume_ = solidVolume(cell_.world());
     dem::PlaneWall& bottom = cell_.bottom();
     dem::PlaneWall& top = cell_.top();
     bottom.setController(std::make_shared<dem::ConstantRate>(0.0));
@@ -282,6 +306,7 @@ void ShearStage::resume(const RestartState& s)
     // rates as restored.
     cell_.bottom().setController(std::make_shared<dem::ConstantRate>(0.0));
     cell_.top().setController(std::make_shared<dem::ConstantRate>(spec_.axialRate));
+    solidVolume_ = solidVolume(cell_.world());
     measurement_.setReference(restartValue(s, "referenceHeight"), restartValue(s, "referenceVolume"));
     h0_ = restartValue(s, "h0");
     RestartState c;
@@ -304,6 +329,7 @@ bool ShearStage::step()
     if (!started_) dem::fail("triaxialShear: step() before start()");
     if (axialStrain() >= spec_.maxAxialStrain) return true;
     cell_.world().step();
+    checkVoidRatio(cell_, solidVolume_, type());
     return axialStrain() >= spec_.maxAxialStrain;
 }
 

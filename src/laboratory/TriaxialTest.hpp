@@ -133,6 +133,7 @@ private:
     std::size_t steps_ = 0;
     bool done_ = false;
     bool resuming_ = false;   // in resume(): the coupling resumes its undrained loading
+    double solidVolume_ = 0.0;  // of the balls (constant radii), for the void ratio check
     std::shared_ptr<StressServo> bottomServo_, topServo_, radialServo_;
     double rampFrom_[3] = {0.0, 0.0, 0.0};  // loadRate: the stresses (bottom, top, radial) at the start
 
@@ -176,8 +177,13 @@ private:
     PorePressureCoupling& coupling_;
     TriaxialMeasurement measurement_;
     double h0_ = 0.0;
+    double solidVolume_ = 0.0;  // of the balls, for the void ratio check
     bool started_ = false;
 };
+
+// Throws dem::Error when the cell's volume is not above solidVolume (void
+// ratio <= 0): checked by the stages after every step.
+void checkVoidRatio(const TriaxialCell& cell, double solidVolume, const char* stage);
 
 // Behaviour class after NOTES.md (Table 2, paper Figs 5, 7, 8).
 //
