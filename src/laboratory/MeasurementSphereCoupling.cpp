@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lab
 {
@@ -63,5 +64,29 @@ MeasurementSphereCoupling::ExchangeLimit MeasurementSphereCoupling::exchangeLimi
     const double sub = std::ceil(e.timeStep/e.limit);
     e.subCycles = std::isfinite(sub) ? std::max(1, static_cast<int>(sub)) : 1;
     return e;
+}
+
+MeasurementSphereCoupling::WaterSpringLimit MeasurementSphereCoupling::waterSpringLimit(const dem::World& world,
+                                                                                       double porosity) const
+{
+    porePressure::MeasurementSpheres s(spheres_.parameters());
+    s.findElements(world.particles, world.walls);
+    if (spheres_.parameters().waterStrain == porePressure::MeasurementSphereParameters::WaterStrain::pores)
+        s.setPorosity(porosity);
+    const double inf = std::numeric_limits<double>::infinity();
+    const double f = dem::World::maxTimeStepFactor;
+    const double N = spheres_.parameters().couplingInterval;
+    const double crit = world.criticalTimeStep();
+    const double wc = std::isfinite(crit) && crit > 0.0 ? 1.0/crit : 0.0;
+    WaterSpringLimit l;
+    l.omega = s.waterSpringFrequency(world.particles);
+    l.stiffness = world.particles.empty() ? 0.0 : world.particles.minMass()*l.omega*l.omega;
+    l.timeStepLimit = l.omega > 0.0 ? std::min(f/std::sqrt(wc*wc + l.omega*l.omega), f/(N*l.omega)) : inf;
+    const double dt = world.timeStep();
+    // The largest omega_w this step allows, and Ew ~ omega_w^2
+    const double wMax = dt > 0.0 ? std::min(std::sqrt(std::max(0.0, f*f/(dt*dt) - wc*wc)), f/(N*dt)) : inf;
+    l.maxWaterModulus = l.omega > 0.0 ? spheres_.parameters().waterModulus*(wMax/l.omega)*(wMax/l.omega) : inf;
+    l.exceeded = dt > l.timeStepLimit;
+    return l;
 }
 }

@@ -56,6 +56,24 @@ public:
     };
     ExchangeLimit exchangeLimit(const dem::World& world) const;
 
+    // The mechanical limit: the water spring of the spheres built on the
+    // world's current configuration (MeasurementSpheres::waterSpringFrequency,
+    // omega_w; porosity n for waterStrain pores) against the DEM step. The
+    // spring acts with the contacts every step, and with couplingInterval N
+    // its force is updated from the displacement of N steps and held, i.e.
+    // it is integrated with step N dt. With the DEM's factor f =
+    // World::maxTimeStepFactor (0.5) and omega_c = 1/World::criticalTimeStep():
+    //     dt <= f / sqrt(omega_c^2 + omega_w^2)   and   N dt <= f / omega_w.
+    struct WaterSpringLimit
+    {
+        double omega;            // omega_w [1/s] (0: no spring)
+        double stiffness;        // m_min omega_w^2 [N/m], for messages
+        double timeStepLimit;    // the largest allowed DEM step [s] (infinite without a spring)
+        double maxWaterModulus;  // the largest Ew the current DEM step and N allow [Pa]
+        bool exceeded;           // the world's time step is above timeStepLimit
+    };
+    WaterSpringLimit waterSpringLimit(const dem::World& world, double porosity = 1.0) const;
+
 private:
     porePressure::MeasurementSpheres spheres_;
     bool active_ = false;

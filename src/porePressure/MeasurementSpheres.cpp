@@ -600,6 +600,30 @@ double MeasurementSpheres::stableTimeStep() const
     return maxRate > 0.0 ? 1.0/maxRate : std::numeric_limits<double>::infinity();
 }
 
+double MeasurementSpheres::waterSpringFrequency(const dem::Particles& particles) const
+{
+    // Per sphere: sum pi r_B^2 L_AB and sum m_B L_AB^2 over the balls it pushes
+    std::vector<double> num(R_.size(), 0.0), den(R_.size(), 0.0);
+    for (const Pair& q : pairs_)
+    {
+        const double L = q.distance;
+        if (q.bInA)
+        {
+            num[q.a] += pi*particles.radius[q.b]*particles.radius[q.b]*L;
+            den[q.a] += particles.mass[q.b]*L*L;
+        }
+        if (q.aInB)
+        {
+            num[q.b] += pi*particles.radius[q.a]*particles.radius[q.a]*L;
+            den[q.b] += particles.mass[q.a]*L*L;
+        }
+    }
+    double w2 = 0.0;
+    for (std::size_t a = 0; a < num.size(); ++a)
+        if (den[a] > 0.0) w2 = std::max(w2, 3.0*waterStiffness()*num[a]/den[a]);
+    return std::sqrt(w2);
+}
+
 void MeasurementSpheres::exchange(double dt)
 {
     netInflow_ = 0.0;

@@ -199,6 +199,19 @@ public:
     // without pairs or with drained = false.
     double stableTimeStep() const;
 
+    // The water spring (after findElements): the largest angular frequency
+    // [1/s] of a sphere's "breathing" mode, in which the balls whose force
+    // the sphere sets (eq 6: B != A inside A) move radially by eps L_AB.
+    // The fit of eqs 1-4 is exact for that affine motion, so tr(B) dt =
+    // -3 eps and P_A rises by 3 K eps (K = waterStiffness(): Ew, or Ew/n);
+    // ball B is pushed back with 3 K eps pi r_B^2. The mode's Rayleigh
+    // quotient (restoring work over kinetic mass, balls of mass m_B):
+    //     omega_A^2 = 3 K sum_B pi r_B^2 L_AB / sum_B m_B L_AB^2
+    // i.e. per ball a spring k = 3 K pi r^2 / L (equal balls at one
+    // distance L). The DEM step must resolve it like a contact spring
+    // (doc/porePressure.md). 0 without pairs.
+    double waterSpringFrequency(const dem::Particles& particles) const;
+
     // Per sphere, in the particles' current local order.
     std::size_t size() const { return P_.size(); }
     const std::vector<double>& pressure() const { return P_; }
