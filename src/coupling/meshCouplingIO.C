@@ -11,16 +11,6 @@ namespace Foam
 namespace poroDem
 {
 
-namespace
-{
-IOobject couplingPropertiesIO(const Time& runTime)
-{
-    return IOobject("couplingProperties", runTime.constant(), runTime,
-                    IOobject::READ_IF_PRESENT, IOobject::NO_WRITE);
-}
-}
-
-
 wordList couplingModelNames()
 {
     wordList names(demIO::toWordList(lab::couplingModelNames()));
@@ -31,10 +21,9 @@ wordList couplingModelNames()
 
 bool couplingNeedsFvMesh(const Time& runTime)
 {
-    IOobject io(couplingPropertiesIO(runTime));
-    if (!io.typeHeaderOk<IOdictionary>(true)) return false;
-    const IOdictionary dict(io);
-    return dict.getOrDefault<word>("couplingModel", "none") == "meshDarcy";
+    // An unreadable file stops here (demIO::optionalDictionary), before the mesh is read
+    const autoPtr<IOdictionary> dict = demIO::optionalDictionary(runTime, "couplingProperties");
+    return dict && dict->getOrDefault<word>("couplingModel", "none") == "meshDarcy";
 }
 
 
@@ -46,16 +35,16 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
     const lab::TriaxialCell* cell
 )
 {
-    IOobject io(couplingPropertiesIO(runTime));
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    const autoPtr<IOdictionary> dictPtr = demIO::optionalDictionary(runTime, "couplingProperties");
+    if (!dictPtr)
     {
-        return demIO::readCoupling(runTime, world);
+        return demIO::readCoupling(runTime, world, cell);
     }
-    const IOdictionary dict(io);
+    const IOdictionary& dict = *dictPtr;
     const word name = demIO::readModelName(dict, "couplingModel", couplingModelNames());
     if (name != "meshDarcy")
     {
-        return demIO::readCoupling(runTime, world);
+        return demIO::readCoupling(runTime, world, cell);
     }
 
     Info<< "Pore-pressure coupling: " << name << nl;

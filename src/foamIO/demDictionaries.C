@@ -1,5 +1,8 @@
 #include "demDictionaries.H"
 #include "IOstreams.H"
+#include "mathematicalConstants.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 
 #include "dem/Error.hpp"
 #include "demGuard.H"
@@ -8,6 +11,8 @@
 #include "triaxialIO.H"
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
 #include <random>
 
 namespace Foam
@@ -42,6 +47,62 @@ void checkEntries(const dictionary& dict, const wordList& allowed)
                 << exit(FatalIOError);
         }
     }
+}
+
+
+autoPtr<IOdictionary> optionalDictionary(const Time& runTime, const word& name)
+{
+    const fileName path = runTime.path()/runTime.constant()/name;
+    // exists() without the gzip check: a directory of that name counts too
+    const bool plain = Foam::exists(path, false);
+    if (!plain && !isFile(path + ".gz", false)) return nullptr;
+
+    auto refuse = [&path](const std::string& what)
+    {
+        FatalIOError("Foam::demIO::optionalDictionary", __FILE__, __LINE__, path, 1)
+            << path << " " << what.c_str() << nl
+            << "    A file of this name must be a readable OpenFOAM dictionary (FoamFile header,"
+            << " class dictionary); remove it to run without it" << exit(FatalIOError);
+    };
+    if (plain && isDir(path)) refuse("is a directory, not a dictionary file");
+    if (plain)
+    {
+        // Empty and binary files are recognised before the parser sees them,
+        // so that the message says so.
+        std::ifstream in(path, std::ios::binary);
+        char buf[4096];
+        in.read(buf, sizeof buf);
+        const std::streamsize n = in.gcount();
+        bool blank = true, binary = false;
+        for (std::streamsize i = 0; i < n; ++i)
+        {
+            const unsigned char c = static_cast<unsigned char>(buf[i]);
+            if (!std::isspace(c)) blank = false;
+            if (c == 0 || (c < 32 && !std::isspace(c)) || c == 127) binary = true;
+        }
+        if (!in.good() && !in.eof()) refuse("cannot be read");
+        if (blank) refuse("is empty");
+        if (binary) refuse("is binary (control or NUL bytes), not a text dictionary");
+    }
+    {
+        IFstream is(path);
+        if (!is.good()) refuse("cannot be opened for reading");
+        const token first(is);
+        if (!(is.good() && first.isWord() && first.wordToken() == "FoamFile"))
+        {
+            refuse("has no FoamFile header (the first entry must be FoamFile { ... })");
+        }
+        const dictionary header(is);
+        const word cls = header.getOrDefault<word>("class", word::null);
+        if (cls != IOdictionary::typeName)
+        {
+            refuse("has class '" + cls + "' in its FoamFile header, expected 'dictionary'");
+        }
+    }
+    return autoPtr<IOdictionary>::New
+    (
+        IOobject(name, runTime.constant(), runTime, IOobject::MUST_READ, IOobject::NO_WRITE)
+    );
 }
 
 
@@ -160,6 +221,13 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
         const scalar spacing = c.get<scalar>("spacing");
         const scalar radius = c.get<scalar>("radius");
         const scalar jitter = c.getOrDefault<scalar>("jitter", 0);
+        // A lattice with no ball along one axis is an empty scene, not a demo
+        if (min(n.x(), min(n.y(), n.z())) < 1)
+        {
+            FatalIOErrorInFunction(c)
+                << "n " << n << " in " << c.name() << ": the lattice needs at least one ball"
+                << " along each axis" << exit(FatalIOError);
+        }
         // Radii vary by +-jitter; centres move at most half the remaining gap,
         // so neighbours never overlap.
         const scalar rMax = radius*(1 + jitter);
@@ -184,6 +252,35 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
                     }
         });
     }
+}
+
+
+namespace
+{
+// The void ratio the specimen would have in the cell, from packedVoidRatio
+// or nParticles: below the densest packing of equal spheres (FCC, e =
+// 3 sqrt(2)/pi - 1 = 0.350) the balls cannot be placed at all, at or below
+// zero they hold more solid than the cell's volume.
+void checkSpecimenVoidRatio(const dictionary& c, const lab::TriaxialCell& cell, const lab::SpecimenSpec& spec)
+{
+    if (!(spec.ballDiameter > 0) || (spec.nParticles == 0 && !(spec.packedVoidRatio > 0))) return;  // the generator says so
+    const scalar Vb = constant::mathematical::pi*pow3(spec.ballDiameter)/6;
+    const scalar V = constant::mathematical::pi*sqr(cell.radius())*cell.height();
+    const scalar N = spec.nParticles ? scalar(spec.nParticles) : std::floor(V/(Vb*(1 + spec.packedVoidRatio)));
+    const scalar e = N > 0 ? V/(N*Vb) - 1 : GREAT;
+    const scalar eMin = 3*std::sqrt(2.0)/constant::mathematical::pi - 1;
+    if (e < eMin)
+    {
+        FatalIOErrorInFunction(c)
+            << (spec.nParticles ? "nParticles " : "packedVoidRatio ")
+            << (spec.nParticles ? scalar(spec.nParticles) : spec.packedVoidRatio) << " in " << c.name()
+            << ": " << N << " balls of diameter " << spec.ballDiameter << " m (solid volume " << N*Vb
+            << " m3) in the cell of volume " << V << " m3 give a void ratio " << e
+            << (e <= 0 ? ", not positive" : "")
+            << ", below " << eMin << ", that of the densest packing of equal spheres: they cannot be placed"
+            << exit(FatalIOError);
+    }
+}
 }
 
 
@@ -316,6 +413,7 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
         }
         checkEntries(particles, {"type", "density", "specimenCoeffs"});
         lab::SpecimenSpec spec = readSpecimenSpec(particles);
+        checkSpecimenVoidRatio(particles.subDict("specimenCoeffs"), *scene.cell, spec);
         spec.forceTimeStep = demProperties.getOrDefault<bool>("forceTimeStep", false);
         setTimeStep(demProperties, runTime, world);
         Info<< "Generating the specimen ..." << endl;
@@ -346,6 +444,111 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
     const bool restart = particles.get<word>("type") == "state";
     if (!scene.generated && !restart) guarded(demProperties, [&] { world.checkInitialState(tolerance); });
     return scene;
+}
+
+
+void checkControlDict(const fileName& path)
+{
+    // Before Time is constructed: Time's own check covers writeControl
+    // timeStep only, writeInterval 0 traps (SIGFPE) in Time::readDict and a
+    // negative one never writes. A file that does not parse is left to Time.
+    if (!isFile(path)) return;
+    IFstream is(path);
+    const dictionary dict(is);
+    if (!dict.found("writeInterval")) return;  // Time's default
+    const scalar w = dict.get<scalar>("writeInterval");
+    if (!(w > 0) || !std::isfinite(w))
+    {
+        FatalIOErrorInFunction(dict)
+            << "writeInterval " << w << " in system/controlDict must be positive (the interval"
+            << " of the particle output and restart files: time, or steps for writeControl timeStep)"
+            << exit(FatalIOError);
+    }
+}
+
+
+scalar minRadius(const dem::World& world)
+{
+    const auto& r = world.particles.radius;
+    return r.empty() ? 0 : *std::min_element(r.begin(), r.end());
+}
+
+
+void checkMotion(const dictionary& demProperties, const Time& runTime, const dem::World& world)
+{
+    const scalar dt = world.timeStep();
+    const scalar rMin = minRadius(world);
+    if (!(rMin > 0) || !(dt > 0)) return;
+    const scalar dxMax = maxStepMotion*rMin;
+
+    // Wall motions: refused, a wall that jumps into the balls is not a
+    // loading but a numerical artefact (contact forces from the jump).
+    const dictionary& walls = demProperties.subDict("walls");
+    for (const entry& e : walls)
+    {
+        if (!e.isDict()) continue;
+        const dictionary* motion = e.dict().findDict("motion");
+        if (!motion || motion->getOrDefault<word>("type", "fixed") != "constantRate") continue;
+        const scalar rate = motion->get<scalar>("rate");
+        if (!(mag(rate)*dt <= dxMax))
+        {
+            FatalIOErrorInFunction(*motion)
+                << "rate " << rate << " m/s of wall '" << e.keyword() << "' in " << motion->name()
+                << " moves it " << mag(rate)*dt << " m per DEM step (deltaT " << dt << " s), more than "
+                << maxStepMotion*100 << " % of the smallest ball radius " << rMin << " m" << nl
+                << "    The limit is |rate| <= " << dxMax/dt << " m/s at this deltaT" << exit(FatalIOError);
+        }
+    }
+
+    // Gravity: warned. The speed after falling the scene's height H,
+    // sqrt(2 g H), times dt; the contacts may still stop the balls in time
+    // (the time step limit is checked on its own), but a fall that fast is
+    // worth a word.
+    const dem::Vec3 g = world.gravity;
+    const scalar gMag = g.norm();
+    if (gMag > 0 && world.particles.size())
+    {
+        const dem::Vec3 down = g/gMag;
+        scalar lo = GREAT, hi = -GREAT;
+        for (const auto& x : world.particles.x)
+        {
+            lo = min(lo, scalar(x.dot(down)));
+            hi = max(hi, scalar(x.dot(down)));
+        }
+        // plane walls facing against gravity below the balls (a floor)
+        for (const auto& w : world.walls)
+        {
+            if (const auto* p = dynamic_cast<const dem::PlaneWall*>(w.get()))
+            {
+                if (p->normal().dot(down) < -0.5) hi = max(hi, scalar(p->point().dot(down)));
+            }
+        }
+        const scalar H = hi - lo;
+        const scalar v = std::sqrt(2*gMag*max(H, scalar(0)));
+        if (v*dt > dxMax)
+        {
+            IOWarningInFunction(demProperties)
+                << "gravity " << toVector(g) << " in " << demProperties.name() << ": a ball falling the"
+                << " scene's height " << H << " m reaches sqrt(2 g H) = " << v << " m/s and moves "
+                << v*dt << " m per DEM step (deltaT " << dt << " s), more than " << maxStepMotion*100
+                << " % of the smallest ball radius " << rMin << " m; reduce deltaT below "
+                << dxMax/v << " s for resolved impacts" << endl;
+        }
+    }
+
+    // A forced time step above the limit: warned (forcing is deliberate).
+    if (demProperties.getOrDefault<bool>("forceTimeStep", false))
+    {
+        const scalar crit = world.criticalTimeStep();
+        if (std::isfinite(crit) && dt > dem::World::maxTimeStepFactor*crit)
+        {
+            IOWarningInFunction(demProperties)
+                << "forceTimeStep yes in " << demProperties.name() << ": deltaT " << dt << " s is "
+                << dt/crit << " x the critical step sqrt(m_min/k_max) = " << crit << " s, above the limit "
+                << dem::World::maxTimeStepFactor << " x; contacts are not resolved and the run may"
+                << " blow up (the results are not checked for it)" << endl;
+        }
+    }
 }
 
 

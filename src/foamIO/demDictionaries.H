@@ -46,7 +46,9 @@ SourceFiles
 #define demDictionaries_H
 
 #include "dictionary.H"
+#include "IOdictionary.H"
 #include "Time.H"
+#include "autoPtr.H"
 #include "wordList.H"
 
 #include "dem/World.hpp"
@@ -83,6 +85,15 @@ struct demScene
 //  Keywords starting with '_' are left alone: they are variables for $macro
 //  expansion.
 void checkEntries(const dictionary& dict, const wordList& allowed);
+
+//- An optional dictionary constant/<name> (couplingProperties,
+//  loadingProperties): null only when no such file exists (neither <name>
+//  nor <name>.gz). A file that exists is read (MUST_READ) or refused with a
+//  FatalIOError naming it and what is wrong: a directory, empty, binary,
+//  no FoamFile header, a header class other than dictionary (an unreadable
+//  file must never be taken as absent: that would silently run a drained
+//  test or no stages).
+autoPtr<IOdictionary> optionalDictionary(const Time& runTime, const word& name);
 
 //- Read a selectable name and check it against the valid ones.
 word readModelName(const dictionary& dict, const word& key, const wordList& valid);
@@ -121,6 +132,25 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
 //  printed); a deliberately changed deltaT is used as given.
 void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::World& world,
                  scalar restartTimeStep = 0);
+
+//- The largest motion of a ball or wall in one DEM step, relative to the
+//  smallest ball radius, that start-up accepts (checkMotion, the stages).
+constexpr scalar maxStepMotion = 0.05;
+
+//- The smallest ball radius (0 without particles).
+scalar minRadius(const dem::World& world);
+
+//- system/controlDict (its path; called before Time reads it):
+//  writeInterval must be positive (0 traps in Time, a negative one writes
+//  nothing after the start).
+void checkControlDict(const fileName& path);
+
+//- After setTimeStep: what moves balls or walls in one DEM step, against
+//  maxStepMotion x the smallest radius. Refused (FatalIOError on the entry):
+//  a wall's constantRate `rate`. Warned: gravity (the speed after falling
+//  the scene's height, sqrt(2 g H)), and forceTimeStep yes with deltaT
+//  above World::maxTimeStepFactor x the critical step.
+void checkMotion(const dictionary& demProperties, const Time& runTime, const dem::World& world);
 
 inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
 inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }

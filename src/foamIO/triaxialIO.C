@@ -40,17 +40,28 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     checkEntries(c, {"ballDiameter", "packedVoidRatio", "nParticles", "radiusFactor",
         "seed", "growthSteps", "maxRelaxSteps", "relaxTolerance", "velocityResetInterval",
         "generationFriction", "generationRolling"});
+    // Counts are read signed: a negative one would wrap to a huge size_t
+    auto count = [&c](const char* key, label deflt)
+    {
+        const label n = c.getOrDefault<label>(key, deflt);
+        if (n < 0)
+        {
+            FatalIOErrorInFunction(c)
+                << key << " " << n << " in " << c.name() << " must not be negative" << exit(FatalIOError);
+        }
+        return std::size_t(n);
+    };
     lab::SpecimenSpec s;
     s.density = particles.get<scalar>("density");
     s.ballDiameter = c.get<scalar>("ballDiameter");
-    s.nParticles = c.getOrDefault<label>("nParticles", 0);
+    s.nParticles = count("nParticles", 0);
     if (s.nParticles == 0) s.packedVoidRatio = c.get<scalar>("packedVoidRatio");
     s.radiusFactor = c.getOrDefault<scalar>("radiusFactor", s.radiusFactor);
     s.seed = c.getOrDefault<label>("seed", 1);
-    s.growthSteps = c.getOrDefault<label>("growthSteps", label(s.growthSteps));
-    s.maxRelaxSteps = c.getOrDefault<label>("maxRelaxSteps", label(s.maxRelaxSteps));
+    s.growthSteps = count("growthSteps", label(s.growthSteps));
+    s.maxRelaxSteps = count("maxRelaxSteps", label(s.maxRelaxSteps));
     s.relaxTolerance = c.getOrDefault<scalar>("relaxTolerance", s.relaxTolerance);
-    s.velocityResetInterval = c.getOrDefault<label>("velocityResetInterval", label(s.velocityResetInterval));
+    s.velocityResetInterval = count("velocityResetInterval", label(s.velocityResetInterval));
     // Low friction while the balls grow (0.05 unless given) lets them
     // rearrange before they jam, so consolidation starts from a state near
     // the packed void ratio instead of a MPa-stressed frame (Table 2's e0).
@@ -114,21 +125,34 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
     readChoice("strainMeasure", p.strainMeasure, porePressure::parseStrainMeasure);
     readChoice("wallElements", p.wallElements, porePressure::parseWallElements);
     guarded(c, [&] { p.check(); return 0; });
+    // R = radiusRatio r: a sphere no larger than its ball holds no pore water
+    // and reaches only overlapping neighbours (the paper: 2)
+    if (!(p.radiusRatio > 1))
+    {
+        FatalIOErrorInFunction(c)
+            << "radiusRatio " << p.radiusRatio << " in " << c.name() << ": the measurement sphere"
+            << " (radius radiusRatio x ball radius) must be larger than its ball, radiusRatio > 1"
+            << " (the paper: 2)" << exit(FatalIOError);
+    }
     return p;
 }
 }
 
 
-std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime, const dem::World& world)
+std::unique_ptr<lab::PorePressureCoupling> readCoupling
+(
+    const Time& runTime,
+    const dem::World& world,
+    const lab::TriaxialCell* cell
+)
 {
-    IOobject io("couplingProperties", runTime.constant(), runTime,
-                IOobject::READ_IF_PRESENT, IOobject::NO_WRITE);
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    const autoPtr<IOdictionary> dictPtr = optionalDictionary(runTime, "couplingProperties");
+    if (!dictPtr)
     {
         Info<< "No constant/couplingProperties: couplingModel none (dry/drained)" << nl;
         return lab::makeCoupling("none");
     }
-    IOdictionary dict(io);
+    const IOdictionary& dict = *dictPtr;
     const word name = readModelName(dict, "couplingModel", toWordList(lab::couplingModelNames()));
     Info<< "Pore-pressure coupling: " << name << nl;
     lab::CouplingParameters parameters;
@@ -149,8 +173,75 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime, con
         Info<< "Darcy exchange: limit " << e.limit << " s, exchange step " << e.timeStep
             << " s, sub-cycles " << e.subCycles << " (" << label(e.pairs)
             << " overlapping sphere pairs at start-up)" << nl;
+        // The water spring against the DEM step (MeasurementSphereCoupling.hpp):
+        // an explicit spring above its limit blows the specimen up (Ew 2.1e9
+        // at deltaT 6e-6 s ran to p' < 0 and phi' = 90 deg). Refused, not
+        // lowered: the step is the user's and the fix may be Ew.
+        const scalar n = cell && cell->volume() > 0
+            ? max(1e-3, 1 - lab::solidVolume(world)/cell->volume()) : 1;
+        const auto w = ms->waterSpringLimit(world, n);
+        Info<< "Measurement spheres: water spring omega " << w.omega << " 1/s (k_w " << w.stiffness
+            << " N/m on the lightest ball), DEM step limit " << w.timeStepLimit << " s (deltaT "
+            << world.timeStep() << " s, couplingInterval " << p.couplingInterval << ")" << nl;
+        if (w.exceeded)
+        {
+            const dictionary& c = dict.subDict("measurementSphereCoeffs");
+            FatalIOErrorInFunction(c)
+                << "waterModulus " << p.waterModulus << " Pa in " << c.name() << ": the water spring of the"
+                << " measurement spheres (omega " << w.omega << " 1/s, k_w ~ 3 Ew pi r^2/L = " << w.stiffness
+                << " N/m per ball; doc/porePressure.md) limits the DEM step to " << w.timeStepLimit
+                << " s, but deltaT is " << world.timeStep() << " s (system/controlDict) with couplingInterval "
+                << p.couplingInterval << nl
+                << "    Use deltaT <= " << w.timeStepLimit << " s, or waterModulus <= " << w.maxWaterModulus
+                << " Pa (the paper reduces Ew to 2.1e6 Pa for this reason)"
+                << (p.couplingInterval > 1 ? ", or a smaller couplingInterval" : "") << exit(FatalIOError);
+        }
     }
     return coupling;
+}
+
+
+namespace
+{
+// A target stress whose mean contact force, about sigma d^2, overlaps the
+// balls by more than 10 % of their diameter (sigma d^2/k_n > 0.1 d) is
+// outside the range of a linear contact law: refused, naming the entry.
+void checkStressOverlap(const dictionary& s, const char* key, scalar sigma, const dem::World& world)
+{
+    const dem::ContactModel& m = world.particleContact;
+    if (world.particles.empty() || m.normal != dem::NormalType::linear || !(m.kn > 0)) return;
+    scalar rSum = 0;
+    for (const double r : world.particles.radius) rSum += r;
+    const scalar d = 2*rSum/world.particles.size();
+    const scalar overlap = sigma*d*d/m.kn;
+    if (overlap > 0.1*d)
+    {
+        FatalIOErrorInFunction(s)
+            << key << " " << sigma << " Pa in " << s.name() << ": the mean contact overlap, about"
+            << " sigma d^2/k_n = " << overlap << " m, is " << 100*overlap/d << " % of the mean ball diameter d "
+            << d << " m (contact stiffness k_n " << m.kn << " N/m), above 10 %" << nl
+            << "    The largest stress this contact law represents is about " << 0.1*m.kn/d << " Pa"
+            << exit(FatalIOError);
+    }
+}
+
+// A wall rate that moves the wall more than maxStepMotion x the smallest
+// radius in one DEM step is refused, naming the entry (the wall would jump
+// into the balls: contact forces from the jump, not from the loading).
+void checkWallRate(const dictionary& s, const char* key, scalar rate, const char* what, const dem::World& world)
+{
+    const scalar dt = world.timeStep(), rMin = minRadius(world);
+    if (!(rMin > 0) || !(dt > 0)) return;
+    if (!(mag(rate)*dt <= maxStepMotion*rMin))
+    {
+        FatalIOErrorInFunction(s)
+            << key << " " << rate << " m/s in " << s.name() << " moves " << what << " " << mag(rate)*dt
+            << " m per DEM step (deltaT " << dt << " s), more than " << 100*maxStepMotion
+            << " % of the smallest ball radius " << rMin << " m" << nl
+            << "    The limit is " << key << " <= " << maxStepMotion*rMin/dt << " m/s at this deltaT"
+            << exit(FatalIOError);
+    }
+}
 }
 
 
@@ -161,6 +252,7 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
     lab::PorePressureCoupling& coupling
 )
 {
+    const dem::World& world = cell.world();
     std::vector<std::unique_ptr<lab::Stage>> stages;
     const dictionary& dict = loading.subDict("stages");
     for (const entry& e : dict)
@@ -191,6 +283,8 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
             c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
             stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c, &coupling); }));
+            checkStressOverlap(s, "stress", c.stress, world);
+            checkWallRate(s, "maxWallRate", c.maxWallRate, "a servo-controlled wall up to", world);
         }
         else
         {
@@ -200,6 +294,8 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
             c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
             c.confiningStress = s.get<scalar>("confiningStress");
             stages.push_back(guarded(s, [&] { return std::make_unique<lab::ShearStage>(cell, c, coupling); }));
+            checkStressOverlap(s, "confiningStress", c.confiningStress, world);
+            checkWallRate(s, "axialRate", c.axialRate, "the top plate", world);
         }
         // Optional for any stage: the rolling model and its limit while it runs (lab::StageRolling)
         if (s.found("rolling"))

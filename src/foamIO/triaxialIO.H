@@ -51,8 +51,15 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles);
 //- The coupling named in constant/couplingProperties (none if absent).
 //  measurementSphere reads measurementSphereCoeffs (all five entries
 //  required) and prints the limit of the explicit Darcy exchange on the
-//  world's current configuration.
-std::unique_ptr<lab::PorePressureCoupling> readCoupling(const Time& runTime, const dem::World& world);
+//  world's current configuration, and refuses a DEM step above the limit
+//  of the water spring (MeasurementSphereCoupling::waterSpringLimit; the
+//  cell, if any, gives the porosity for waterStrain pores).
+std::unique_ptr<lab::PorePressureCoupling> readCoupling
+(
+    const Time& runTime,
+    const dem::World& world,
+    const lab::TriaxialCell* cell = nullptr
+);
 
 //- The stages of constant/loadingProperties, in order.
 std::vector<std::unique_ptr<lab::Stage>> readStages

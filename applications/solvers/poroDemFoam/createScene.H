@@ -1,5 +1,8 @@
 // The DEM scene, its output and (for a triaxial test) the coupling and the
-// loading stages.
+// loading stages. Every dictionary is read and checked (scene, coupling,
+// stages, their derived limits, a continued run's stage state) before any
+// output file is opened or a time directory written: a refused input
+// leaves the results of earlier runs untouched.
 
 IOdictionary demProperties
 (
@@ -28,33 +31,18 @@ demIO::setTimeStep(demProperties, runTime, world, scene.restartTimeStep);
 if (!scene.restarted) world.setTime(runTime.value());
 Info<< "DEM scene: " << label(world.particles.size()) << " particles, "
     << label(world.walls.size()) << " walls" << nl << endl;
+demIO::checkMotion(demProperties, runTime, world);
 
-demIO::demOutput output
-(
-    runTime, world, meshPtr.get(),
-    demProperties.getOrDefault<label>("progressInterval", 1000)
-);
-// (a restart's files at the start time are those just read)
-if (!scene.restarted) output.writeFields();
-
-// The pore-pressure coupling adds its forces every step.
+// The pore-pressure coupling (it adds its forces every step, registered
+// below). meshDarcy moves the mesh onto the walls when it is built: the
+// points of the mesh as read are kept for the cloud of the start time.
+fvMesh* fvMeshPtr = dynamic_cast<fvMesh*>(meshPtr.get());
+const pointField meshPointsAsRead(fvMeshPtr ? fvMeshPtr->points() : pointField());
 std::shared_ptr<lab::PorePressureCoupling> coupling
 (
-    poroDem::readCoupling(runTime, dynamic_cast<fvMesh*>(meshPtr.get()), world, scene.cell.get())
+    poroDem::readCoupling(runTime, fvMeshPtr, world, scene.cell.get())
 );
-world.addForceContributor(coupling);
-if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
-{
-    // A continued run reads the fluid state of <time>/uniform/meshDarcyState
-    // back (triaxial stages: resumeShearing / resumeUndrainedLoading; a
-    // static scene: at its first step).
-    // p, porosity, epsilonDot, Us on the mesh and p at the particles
-    output.setFieldWriter([md, &world] { md->writeFields(world.particles); });
-    output.setParticlePressure
-    (
-        [md, &world](std::vector<double>& pp) { return md->particlePressure(world.particles, pp); }
-    );
-}
+
 
 // Loading stages (triaxial test) if constant/loadingProperties exists.
 std::vector<std::unique_ptr<lab::Stage>> stages;
@@ -63,11 +51,11 @@ lab::StageRolling stageRolling(world);
 autoPtr<demIO::triaxialOutput> triaxial;
 scalar outputInterval = 0;
 {
-    IOobject io("loadingProperties", runTime.constant(), runTime,
-                IOobject::READ_IF_PRESENT, IOobject::NO_WRITE);
-    if (io.typeHeaderOk<IOdictionary>(true))
+    // An unreadable file is refused, not taken as absent (no stages)
+    const autoPtr<IOdictionary> loadingPtr = demIO::optionalDictionary(runTime, "loadingProperties");
+    if (loadingPtr)
     {
-        IOdictionary loading(io);
+        const IOdictionary& loading = *loadingPtr;
         demIO::checkEntries(loading, {"FoamFile", "stages", "outputInterval"});
         if (!scene.cell)
         {
@@ -90,6 +78,14 @@ scalar outputInterval = 0;
             }
         }
         outputInterval = loading.getOrDefault<scalar>("outputInterval", 1e-3);
+        // 0 or negative wrote a row every step
+        if (!(outputInterval > 0) || !std::isfinite(outputInterval))
+        {
+            FatalIOErrorInFunction(loading)
+                << "outputInterval " << outputInterval << " in " << loading.name()
+                << " must be positive (the time between rows of postProcessing/triaxial/0/triaxial.dat, s)"
+                << exit(FatalIOError);
+        }
     }
 }
 
@@ -124,6 +120,44 @@ if (scene.continued && !stages.empty())
     }
     resumeStage = progress.started;
 }
+// ---- Everything is read and checked: output from here on ----
+
+demIO::demOutput output
+(
+    runTime, world, meshPtr.get(),
+    demProperties.getOrDefault<label>("progressInterval", 1000)
+);
+// (a restart's files at the start time are those just read)
+if (!scene.restarted)
+{
+    // The start time's cloud on the mesh as read (as before the coupling moved it)
+    if (fvMeshPtr && fvMeshPtr->points() != meshPointsAsRead)
+    {
+        const pointField moved(fvMeshPtr->points());
+        fvMeshPtr->movePoints(meshPointsAsRead);
+        output.writeFields();
+        fvMeshPtr->movePoints(moved);
+    }
+    else
+    {
+        output.writeFields();
+    }
+}
+
+world.addForceContributor(coupling);
+if (auto* md = dynamic_cast<poroDem::meshDarcyCoupling*>(coupling.get()))
+{
+    // A continued run reads the fluid state of <time>/uniform/meshDarcyState
+    // back (triaxial stages: resumeShearing / resumeUndrainedLoading; a
+    // static scene: at its first step).
+    // p, porosity, epsilonDot, Us on the mesh and p at the particles
+    output.setFieldWriter([md, &world] { md->writeFields(world.particles); });
+    output.setParticlePressure
+    (
+        [md, &world](std::vector<double>& pp) { return md->particlePressure(world.particles, pp); }
+    );
+}
+
 if (!stages.empty())
 {
     triaxial.reset(new demIO::triaxialOutput(runTime, scene.continued ? progress.tableRows : -1));

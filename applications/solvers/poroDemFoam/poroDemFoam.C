@@ -52,6 +52,8 @@ int main(int argc, char *argv[])
 {
     argList::addNote("DEM solver for saturated granular soils (poroDEM)");
     #include "setRootCase.H"
+    // (before Time, which traps on writeInterval 0)
+    demIO::checkControlDict(args.path()/"system"/"controlDict");
     #include "createTime.H"
     #include "createScene.H"
 
