@@ -63,6 +63,15 @@ set_tests_properties(cases.okada2007.test08short PROPERTIES TIMEOUT 600)
 add_test(NAME app.poroDemFoam.badInput
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInput "${tutorials}/dem/settlingBox" "${tutorials}/triaxialDrained" "${scratch}/badInput")
 
+# Issue 15, silent wrong physics: inputs that ran to the end with wrong
+# physics are refused at start-up (or warned about) with the entry named,
+# earlier results untouched (tests/foam/badInputLib.sh); one test per class.
+foreach(class unreadable waterSpring motion ranges)
+    add_test(NAME app.poroDemFoam.badInputPhysics.${class}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputPhysics ${class} "${tutorials}" "${scratch}/badInputPhysics")
+    set_tests_properties(app.poroDemFoam.badInputPhysics.${class} PROPERTIES TIMEOUT 120)
+endforeach()
+
 # The triaxial plotting utility (synthetic data, PNGs checked).
 add_test(NAME tools.plotTriaxial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/testPlotTriaxial)
 
