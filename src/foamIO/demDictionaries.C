@@ -277,7 +277,7 @@ void checkSpecimenVoidRatio(const dictionary& c, const lab::TriaxialCell& cell, 
             << ": " << N << " balls of diameter " << spec.ballDiameter << " m (solid volume " << N*Vb
             << " m3) in the cell of volume " << V << " m3 give a void ratio " << e
             << (e <= 0 ? ", not positive" : "")
-            << ", below " << eMin << ", that of the densest packing of equal spheres: they cannot be placed"
+            << ", below " << eMin << ", that of the densest packing of equal spheres: the generator cannot place balls this densely"
             << exit(FatalIOError);
     }
 }
