@@ -34,8 +34,9 @@ demOutput::demOutput(const Time& runTime, const dem::World& world, const polyMes
 }
 
 
-void demOutput::writeFields() const
+void demOutput::writeFields(const polyMesh* cloudMesh) const
 {
+    const polyMesh* mesh = cloudMesh ? cloudMesh : mesh_;
     const fileName uniformDir = runTime_.timePath()/"uniform";
     mkDir(uniformDir);
     // demParticles.dat, demWalls.dat, demContacts.dat: an exact restart
@@ -43,19 +44,19 @@ void demOutput::writeFields() const
     if (stateWriter_) stateWriter_(uniformDir);
     if (fieldWriter_) fieldWriter_();
 
-    if (!mesh_) return;
+    if (!mesh) return;
 
     // A lagrangian cloud: each particle must sit in a mesh cell. Particles
     // outside the mesh are left out of the cloud (but not of the text file).
     const dem::Particles& p = world_.particles;
-    passiveParticleCloud cloud(*mesh_, cloudName_, false);
+    passiveParticleCloud cloud(*mesh, cloudName_, false);
     DynamicList<label> inCloud(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         const vector x = toVector(p.x[i]);
-        const label celli = mesh_->findCell(x);
+        const label celli = mesh->findCell(x);
         if (celli < 0) continue;
-        cloud.addParticle(new passiveParticle(*mesh_, x, celli));
+        cloud.addParticle(new passiveParticle(*mesh, x, celli));
         inCloud.append(label(i));
     }
     if (inCloud.size() < label(p.size()))

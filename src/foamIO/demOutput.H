@@ -76,8 +76,9 @@ public:
     //  restart state (loading stages).
     void setStateWriter(std::function<void(const fileName&)> f) { stateWriter_ = std::move(f); }
 
-    //- Write particle state files for the current time.
-    void writeFields() const;
+    //- Write particle state files for the current time (the cloud on
+    //  cloudMesh if given, else on the mesh of the constructor).
+    void writeFields(const polyMesh* cloudMesh = nullptr) const;
 
     //- Append one row to postProcessing/dem/<t0>/dem.dat.
     void writeLog();

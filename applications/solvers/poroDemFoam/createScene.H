@@ -130,13 +130,18 @@ demIO::demOutput output
 // (a restart's files at the start time are those just read)
 if (!scene.restarted)
 {
-    // The start time's cloud on the mesh as read (as before the coupling moved it)
+    // The start time's cloud on the mesh as read: meshDarcy has moved the
+    // mesh onto the walls, so the cloud goes on a fresh copy of it (as
+    // before the coupling was read first; the tet decomposition that the
+    // cloud's coordinates refer to is that of the mesh as read)
     if (fvMeshPtr && fvMeshPtr->points() != meshPointsAsRead)
     {
-        const pointField moved(fvMeshPtr->points());
-        fvMeshPtr->movePoints(meshPointsAsRead);
-        output.writeFields();
-        fvMeshPtr->movePoints(moved);
+        const polyMesh meshAsRead
+        (
+            IOobject(polyMesh::defaultRegion, runTime.timeName(), runTime, IOobject::MUST_READ,
+                     IOobject::NO_WRITE, false)
+        );
+        output.writeFields(&meshAsRead);
     }
     else
     {
