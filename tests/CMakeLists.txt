@@ -69,6 +69,15 @@ add_test(NAME app.poroDemFoam.badInputTraps
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputTraps "${tutorials}" "${scratch}/badInputTraps")
 set_tests_properties(app.poroDemFoam.badInputTraps PROPERTIES TIMEOUT 300)
 
+# Issue 15, silent wrong physics: inputs that ran to the end with wrong
+# physics are refused at start-up (or warned about) with the entry named,
+# earlier results untouched (tests/foam/badInputLib.sh); one test per class.
+foreach(class unreadable waterSpring motion ranges)
+    add_test(NAME app.poroDemFoam.badInputPhysics.${class}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputPhysics ${class} "${tutorials}" "${scratch}/badInputPhysics")
+    set_tests_properties(app.poroDemFoam.badInputPhysics.${class} PROPERTIES TIMEOUT 120)
+endforeach()
+
 # The triaxial plotting utility (synthetic data, PNGs checked).
 add_test(NAME tools.plotTriaxial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/testPlotTriaxial)
 

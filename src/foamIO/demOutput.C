@@ -39,8 +39,9 @@ void demOutput::openLog()
 }
 
 
-void demOutput::writeFields() const
+void demOutput::writeFields(const polyMesh* cloudMesh) const
 {
+    const polyMesh* mesh = cloudMesh ? cloudMesh : mesh_;
     const fileName uniformDir = runTime_.timePath()/"uniform";
     mkDir(uniformDir);
     beginStateWrite(uniformDir);
@@ -49,28 +50,29 @@ void demOutput::writeFields() const
     DynamicList<word> files{"demParticles.dat", "demWalls.dat", "demContacts.dat"};
     if (stateWriter_) files.append(stateWriter_(uniformDir));
     if (fieldWriter_) files.append(fieldWriter_());
-    if (mesh_) writeCloud();
+    if (mesh) writeCloud(*mesh);
     // Last: the time's state is complete (what a continued run requires)
     markStateComplete(uniformDir, files);
 }
 
 
-void demOutput::writeCloud() const
+void demOutput::writeCloud(const polyMesh& cloudMesh) const
 {
+    const polyMesh* mesh = &cloudMesh;
 
     // A lagrangian cloud: each particle must sit in a mesh cell. Particles
     // outside the mesh are left out of the cloud (but not of the text file).
     const dem::Particles& p = world_.particles;
     // An empty cloud: the (mesh, name) constructor would read the cloud
     // already in this time directory (a rerun) and append to it.
-    passiveParticleCloud cloud(*mesh_, cloudName_, IDLList<passiveParticle>());
+    passiveParticleCloud cloud(*mesh, cloudName_, IDLList<passiveParticle>());
     DynamicList<label> inCloud(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         const vector x = toVector(p.x[i]);
-        const label celli = mesh_->findCell(x);
+        const label celli = mesh->findCell(x);
         if (celli < 0) continue;
-        cloud.addParticle(new passiveParticle(*mesh_, x, celli));
+        cloud.addParticle(new passiveParticle(*mesh, x, celli));
         inCloud.append(label(i));
     }
     if (inCloud.size() < label(p.size()))

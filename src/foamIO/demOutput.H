@@ -63,7 +63,7 @@ class demOutput
     fileName logDir_;
 
     //- The particles as a lagrangian cloud (needs the mesh)
-    void writeCloud() const;
+    void writeCloud(const polyMesh& cloudMesh) const;
 
 public:
 
@@ -86,10 +86,11 @@ public:
     //  restart state (loading stages); returns the files it wrote there.
     void setStateWriter(std::function<wordList(const fileName&)> f) { stateWriter_ = std::move(f); }
 
-    //- Write particle state files for the current time: the restart state
-    //  between the removal and the rewrite of its completion marker
+    //- Write particle state files for the current time (the cloud on
+    //  cloudMesh if given, else on the mesh of the constructor): the restart
+    //  state between the removal and the rewrite of its completion marker
     //  (restartState.H), which lists the restart files written.
-    void writeFields() const;
+    void writeFields(const polyMesh* cloudMesh = nullptr) const;
 
     //- Append one row to postProcessing/dem/<t0>/dem.dat.
     void writeLog();

@@ -63,6 +63,8 @@ int main(int argc, char *argv[])
     // Line-buffered even into a file: a killed run keeps its last progress lines.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     #include "setRootCase.H"
+    // (before Time, which traps on writeInterval 0)
+    demIO::checkControlDict(args.path()/"system"/"controlDict");
     // createTime.H with a Time that can move its start time back
     Info<< "Create time\n" << endl;
     demIO::poroDemTime runTime(Time::controlDictName, args);
