@@ -306,17 +306,25 @@ namespace
 void checkSpecimenVoidRatio(const dictionary& c, const lab::TriaxialCell& cell, const lab::SpecimenSpec& spec)
 {
     if (!(spec.ballDiameter > 0) || (spec.nParticles == 0 && !(spec.packedVoidRatio > 0))) return;  // the generator says so
+    // The laboratory's own count and void ratio: they check the ball's size
+    // against the cell before any volume is computed (no overflow).
+    lab::CellGeometry g;
+    g.diameter = 2*cell.radius();
+    g.height = cell.height();
+    const std::size_t N = spec.nParticles
+        ? std::size_t(spec.nParticles)
+        : guarded(c, [&] { return lab::ballNumber(g, spec.ballDiameter, spec.packedVoidRatio); });
+    if (N == 0) return;  // the generator says so
+    const scalar e = guarded(c, [&] { return lab::voidRatioOf(g, spec.ballDiameter, N); });
     const scalar Vb = constant::mathematical::pi*pow3(spec.ballDiameter)/6;
     const scalar V = constant::mathematical::pi*sqr(cell.radius())*cell.height();
-    const scalar N = spec.nParticles ? scalar(spec.nParticles) : std::floor(V/(Vb*(1 + spec.packedVoidRatio)));
-    const scalar e = N > 0 ? V/(N*Vb) - 1 : GREAT;
     const scalar eMin = 3*std::sqrt(2.0)/constant::mathematical::pi - 1;
     if (e < eMin)
     {
         FatalIOErrorInFunction(c)
             << (spec.nParticles ? "nParticles " : "packedVoidRatio ")
             << (spec.nParticles ? scalar(spec.nParticles) : spec.packedVoidRatio) << " in " << c.name()
-            << ": " << N << " balls of diameter " << spec.ballDiameter << " m (solid volume " << N*Vb
+            << ": " << label(N) << " balls of diameter " << spec.ballDiameter << " m (solid volume " << N*Vb
             << " m3) in the cell of volume " << V << " m3 give a void ratio " << e
             << (e <= 0 ? ", not positive" : "")
             << ", below " << eMin << ", that of the densest packing of equal spheres: the generator cannot place balls this densely"

@@ -186,7 +186,7 @@ std::size_t ballNumber(const CellGeometry& cell, double ballDiameter, double voi
 double voidRatioOf(const CellGeometry& cell, double ballDiameter, std::size_t n)
 {
     checkGeometry(cell);
-    checkDiameter(ballDiameter);
+    checkBallSize(cell, ballDiameter);
     if (n == 0) dem::fail("specimen: the void ratio of 0 balls is undefined");
     const double v = 0.25*pi*cell.diameter*cell.diameter*cell.height;
     return v/(static_cast<double>(n)*ballVolume(ballDiameter)) - 1.0;
