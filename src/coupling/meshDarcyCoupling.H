@@ -104,6 +104,20 @@ Description
     contacts' normal force on it (total load = water + contacts; also
     written in a triaxial test, from the start of the coupled stage).
 
+Structure (issue 16): this class is the orchestrator; its jobs are
+    classes of their own in src/coupling:
+        meshStretch          mesh motion: cylinderStretch, boxStretch
+        storageSource        Vs, Vvoid, porosity, epsilonDot (skeletonSolid:
+                             sourceParticles skeleton)
+        fluidLoads           the loads on particles (heldParticleForces) and walls
+        stabilityEstimate    the fluid stiffness -> couplingLimits (fluidStiffness)
+        meshDarcyState       the restart state <time>/uniform/meshDarcyState
+        meshDarcyTable       the time series postProcessing/meshDarcy/0/meshDarcy.dat
+        waterStiffenedServo  the cylinder's servo with the water in its gain
+    update() runs a fluid step when one is due; stabilityLimits() returns
+    the limits that the solver is to apply (applied here for now, in
+    applyLimits/setTimeStep).
+
 SourceFiles
     meshDarcyCoupling.C
 
@@ -115,11 +129,15 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "dictionary.H"
-#include "OFstream.H"
-#include "autoPtr.H"
 
 #include "darcyPressure.H"
 #include "particleMeshMap.H"
+#include "meshStretch.H"
+#include "storageSource.H"
+#include "fluidLoads.H"
+#include "fluidStiffness.H"
+#include "stabilityEstimate.H"
+#include "meshDarcyTable.H"
 
 #include "laboratory/Coupling.hpp"
 #include "laboratory/TriaxialCell.hpp"
@@ -137,129 +155,46 @@ class meshDarcyCoupling
 :
     public lab::PorePressureCoupling
 {
-public:
-
-    //- The water as a spring on the solid (see Description)
-    struct fluidStiffness
-    {
-        scalar particleStiffness = 0;   //!< largest measured k_f of a ball [N/m]
-        scalar particleOmega = 0;       //!< its sqrt(k_f/m) [1/s]
-        label sampled = 0;              //!< balls measured
-        scalar cellOmega = 0;           //!< 2 sqrt(Kf/(n rho_s))/h, largest over cells [1/s]
-        scalar contactOmega = 0;        //!< 1/World::criticalTimeStep() [1/s]
-        scalar dampingRatio = 0;        //!< of the particle contacts
-        scalar omega() const { return max(particleOmega, cellOmega); }
-        //- Stable fluid step T_max [s] and DEM step [s]
-        scalar couplingStepLimit() const;
-        scalar timeStepLimit() const;
-    };
-
-private:
-
     Time& runTime_;
     fvMesh& mesh_;
-    //- The blockMesh points (constant/polyMesh/points) the stretch starts
-    //  from; the mesh is put back onto them before the map is built (a
-    //  restart reads the stretched points of its start time)
-    pointField points0_;
+    //- Triaxial cell (null: a static scene of plane walls)
+    const lab::TriaxialCell* cell_;
+    //- First: puts the mesh back onto the blockMesh points (a restart reads
+    //  the stretched points of its start time) before anything is built on it
+    std::unique_ptr<meshStretch> motion_;
     dictionary mapDict_;        //!< meshDarcyCoeffs without our own entries
     darcyPressure fluid_;
     particleMeshMap map_;
 
     label couplingInterval_;
     bool forceInterval_;
-    scalar minPorosity_;
-    bool solidAdvection_;       //!< the water carried by the solid across moving faces
-    //- sourceParticles skeleton: the source from the displacements of the
-    //  balls with at least skeletonMinContacts contacts (walls included);
-    //  the others (rattlers) are taken to move with the skeleton around them
-    bool skeletonSource_;
-    label skeletonMinContacts_;
-    scalar skeletonMinShare_;   //!< below it a cell keeps all balls' change
-    //- skeleton: the ids of the rattlers (fewer contacts) at the last fluid
-    //  step, sorted, and the solid volume per cell of the other balls then
-    std::vector<dem::ParticleId> rattlerIds_;
-    scalarField VsSkeleton_;
 
-    //- The blockMesh geometry the stretch starts from
-    scalar radius0_, z0_, z1_;
-    //- The cell's radius, bottom and top at the last fluid step (restart)
-    scalar lastGeometry_[3] = {0, 0, 0};
-
-    //- Triaxial cell (null: a static scene of plane walls)
-    const lab::TriaxialCell* cell_;
-    //- The patches that load walls and the walls' indices in world.walls
-    labelList loadPatches_;
-    std::vector<std::size_t> loadWalls_;
-    //- Scene: mesh bounds and, per axis, the lower/upper bounding wall (-1: none)
-    point lo0_, hi0_;
-    label boundWall_[3][2];
-    scalarField lastMap_;       //!< the last stretch (lo, hi per axis)
-    mutable autoPtr<OFstream> table_;   //!< postProcessing/meshDarcy/0/meshDarcy.dat
-    //- A continued run's rows of it, until its first row (table())
-    mutable std::unique_ptr<std::string> tableKept_;
-    //- The table, opened (rewritten with the kept rows) when needed
-    OFstream& table() const;
+    storageSource storage_;
+    fluidLoads loads_;
+    stabilityEstimate stability_;
+    mutable meshDarcyTable table_;   // flushed at write times
 
     bool active_ = false;
-    bool resumeScene_ = false;  //!< scene continued: read the state at the first step
+    bool resumeScene_ = false;  //!< scene continued: read the state at the first update
     fileName startDir_;         //!< <startTime>/uniform: a continued run's state
     scalar lastUpdate_ = 0;     //!< world time of the last fluid step
     label fluidSteps_ = 0;
 
-    scalarField Vs_;            //!< solid volume per cell [m3]
-    scalarField Vvoid_;         //!< void volume per cell at the last update [m3]
-
-    //- Wall loads of the current p: force and compressive normal force
-    struct wallLoad { dem::Vec3 force = dem::Vec3::Zero(); double normal = 0; };
-    std::vector<wallLoad> loads_;
-
-    //- Fluid force on each particle at the last fluid step, and their ids
-    std::vector<dem::Vec3> forces_;
-    std::vector<dem::ParticleId> forceIds_;
-
-    //- Stretch the mesh onto the cell's walls (or the scene's bounding walls)
-    void moveMesh(const dem::World& world);
-    //- Triaxial cell: stretch the mesh onto radius R, z from zb to zt
-    void moveMeshTo(scalar R, scalar zb, scalar zt);
-    //- Scene: stretch the mesh bounds onto map (lo, hi per axis)
-    void moveMeshToMap(const scalarField& map);
-    //- Open postProcessing/meshDarcy/0/meshDarcy.dat (append: continued
-    //  run, the rows after `upTo` dropped)
-    void openTable(const dem::World& world, bool append, scalar upTo);
-    //- <time>/uniform/meshDarcyState of the start time (resumeShearing)
-    void readState(dem::World& world);
-    //- Continue a coupled stage from that state (`what` for the log)
-    void resume(dem::World& world, const char* what);
-    //- Scene: match patches to plane walls by name, find the bounding walls
-    void matchSceneWalls(const dem::World& world);
-    //- Scene: one row of the time series
-    void writeSceneRow(const dem::World& world);
-    //- Vs_ and the void volume per cell for the current particles
-    void mapSolid(const dem::Particles& particles, scalarField& Vvoid);
-    //- skeleton source: mask of the rattlers, the balls with fewer than
-    //  skeletonMinContacts contacts (walls included)
-    std::vector<char> rattlerMask(const dem::World& world) const;
-    //- skeleton source: mask of the balls whose ids are in rattlerIds_
-    std::vector<char> lastRattlers(const dem::Particles& particles) const;
-    //- skeleton source: start rattlerIds_ and VsSkeleton_ on the current
-    //  state (Vs_ mapped)
-    void startSkeleton(const dem::World& world);
-    //- skeleton source: the solid volume change per cell since the last
-    //  fluid step of the balls that were the skeleton then (scaled by
-    //  Vs/Vs_skeleton: rattlers follow it); updates rattlerIds_, VsSkeleton_
-    tmp<scalarField> skeletonSolidChange(const dem::World& world, const scalarField& dVsAll);
-    //- Clamped porosity from a void volume field
-    void setPorosity(const scalarField& Vvoid);
     //- One fluid step over deltaT_f
-    void update(dem::World& world);
-    //- loads_ and forces_ from the current p
-    void computeWallLoads(const dem::World& world);
-    void computeParticleForces(const dem::Particles& particles);
-    //- Apply the stability limits (startShearing)
-    void applyLimits(dem::World& world, const fluidStiffness& s);
+    void fluidStep(dem::World& world);
     //- Switch the fluid on with p = 0 on the current state (`what` for the log)
     void activate(dem::World& world, const char* what);
+    //- Continue a coupled stage from <startTime>/uniform/meshDarcyState
+    void resume(dem::World& world, const char* what);
+    void readState(dem::World& world);
+    //- One row of the time series
+    void writeRow(const dem::World& world);
+    std::vector<std::string> loadWallNames(const dem::World& world) const;
+
+    //- The solver's job, done here until the simulation object takes it
+    //  over: apply the stability limits (startShearing) and set the DEM step
+    void applyLimits(dem::World& world, const fluidStiffness& s);
+    void setTimeStep(dem::World& world, scalar dt);
 
 public:
 
@@ -291,11 +226,23 @@ public:
         double confiningStress
     ) override;
     double porePressure(const lab::TriaxialCell& cell) const override;
-    void addForces(dem::World& world) override;
     bool wallStressesAreTotal() const override { return true; }
+
+    //- Once per DEM step, after the DEM forces and before addForces
+    //  (positions at world.time(), before this step's integration): a
+    //  static scene switches the fluid on at its first step; a fluid step
+    //  once couplingInterval DEM steps have passed
+    void update(dem::World& world);
+
+    //- The held loads of the last fluid step on the particles and walls
+    void addForces(dem::World& world) override;
 
     //- The water's stiffness on the current configuration (mesh, porosity)
     fluidStiffness stiffness(const dem::World& world) const;
+
+    //- The largest stable DEM step and fluid step now: for the solver to
+    //  apply (applyLimits does, for now)
+    couplingLimits stabilityLimits(const dem::World& world) const;
 
     bool active() const { return active_; }
     label couplingInterval() const { return couplingInterval_; }
@@ -304,14 +251,13 @@ public:
     const particleMeshMap& map() const { return map_; }
 
     //- Void volume of the mesh now [m3] (sum of V - Vs at the last update)
-    scalar voidVolume() const { return gSum(Vvoid_); }
+    scalar voidVolume() const { return storage_.voidVolume(); }
 
     //- At write times, when active: p, porosity, epsilonDot, the solid
     //  velocity Us (solid-volume weighted mean of the balls' velocities,
     //  zero in empty cells), the moved mesh points and the exact restart
-    //  state <time>/uniform/meshDarcyState (17 digits: times, counters,
-    //  per-cell void and solid volume and p, held forces and wall loads);
-    //  returns whether it wrote them (false when inactive)
+    //  state <time>/uniform/meshDarcyState; returns whether it wrote them
+    //  (false when inactive)
     bool writeFields(const dem::Particles& particles) const;
 
     //- Pore pressure at each particle; false (pp untouched) when inactive

@@ -1,0 +1,58 @@
+#include "fluidStiffness.H"
+
+#include "dem/ContactKernel.hpp"
+
+#include <cmath>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+// (The comparisons are written as OpenFOAM's min and max are, so that the
+// limits are bit for bit the ones of the OpenFOAM-typed original.)
+
+long couplingLimits::stableInterval(const double dt) const
+{
+    const double M = std::floor(couplingStep/dt);
+    return M > 1 ? long(M) : 1;
+}
+
+
+double fluidStiffness::couplingStepLimit() const
+{
+    const double w = omega();
+    if (!(w > 0)) return couplingLimits::none;
+    const double a = 1/w, b = 2*dampingRatio*contactOmega/(w*w);
+    return a < b ? a : b;
+}
+
+
+double fluidStiffness::timeStepLimit() const
+{
+    const double w = omega();
+    const double w2 = w*w + contactOmega*contactOmega;
+    return w2 > 0 ? dem::World::maxTimeStepFactor/std::sqrt(w2) : couplingLimits::none;
+}
+
+
+double contactDampingRatio(const dem::World& world)
+{
+    const dem::ContactModel& m = world.particleContact;
+    if (world.particles.empty() || m.normal == dem::NormalType::none || !(m.kn > 0)) return 0;
+    const double mEff = 0.5*world.particles.minMass();
+    return dem::dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
+}
+
+
+fluidStiffness contactStiffness(const dem::World& world)
+{
+    fluidStiffness s;
+    s.dampingRatio = contactDampingRatio(world);
+    const double crit = world.criticalTimeStep();
+    s.contactOmega = std::isfinite(crit) && crit > 0 ? 1/crit : 0;
+    return s;
+}
+
+} // End namespace poroDem
+} // End namespace Foam

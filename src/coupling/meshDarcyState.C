@@ -1,0 +1,231 @@
+#include "meshDarcyState.H"
+
+#include "OSspecific.H"
+#include "error.H"
+
+#include <charconv>
+#include <cstdlib>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+const char* const meshDarcyState::fileName_ = "meshDarcyState";
+
+
+void meshDarcyState::bad(const std::string& what) const
+{
+    FatalErrorInFunction
+        << "couplingModel meshDarcy: cannot continue from " << file_ << ": " << what.c_str()
+        << exit(FatalError);
+    std::abort();   // not reached
+}
+
+
+void meshDarcyState::rangeError(const std::string& entry, const scalar v, const char* rule) const
+{
+    std::ostringstream os;
+    os << std::setprecision(17) << "entry " << entry << " = " << v << " " << rule;
+    bad(os.str());
+}
+
+
+void meshDarcyState::write(const fileName& dir) const
+{
+    mkDir(dir);
+    std::ofstream os(dir/fileName_);
+    os  << std::setprecision(std::numeric_limits<double>::max_digits10);
+    os  << "lastUpdate " << lastUpdate << "\nfluidSteps " << fluidSteps
+        << "\ncouplingInterval " << couplingInterval << "\ntimeStep " << timeStep
+        << "\ngeometry";
+    for (const scalar v : geometry) os << ' ' << v;
+    os  << '\n';
+    auto field = [&os](const char* key, const scalarField& f)
+    {
+        os << key << ' ' << f.size() << '\n';
+        for (const scalar v : f) os << v << '\n';
+    };
+    field("Vvoid", Vvoid);
+    field("Vs", Vs);
+    field("p", p);
+    field("epsilonDot", epsilonDot);
+    os  << "wallLoads " << wallLoads.size() << '\n';
+    for (const fluidLoads::wallLoad& l : wallLoads)
+    {
+        os << l.force.x() << ' ' << l.force.y() << ' ' << l.force.z() << ' ' << l.normal << '\n';
+    }
+    os  << "particleForces " << forces.size() << '\n';
+    for (std::size_t i = 0; i < forces.size(); ++i)
+    {
+        os << forceIds[i] << ' ' << forces[i].x() << ' ' << forces[i].y() << ' ' << forces[i].z() << '\n';
+    }
+    if (skeleton)
+    {
+        field("VsSkeleton", VsSkeleton);
+        os  << "rattlers " << rattlers.size() << '\n';
+        for (const dem::ParticleId id : rattlers) os << id << '\n';
+    }
+    if (!os.flush())
+    {
+        FatalErrorInFunction << "cannot write " << (dir/fileName_) << exit(FatalError);
+    }
+}
+
+
+void meshDarcyState::read
+(
+    const fileName& dir,
+    const label nCells,
+    const label nGeometry,
+    const label nLoads,
+    const scalar time,
+    const scalar worldTimeStep
+)
+{
+    file_ = dir/fileName_;
+    std::ifstream in(file_);
+    if (!in) bad("no such file (written at every write time of a coupled stage)");
+    in.seekg(0, std::ios::end);
+    const std::streamoff fileSize = in.tellg();
+    in.seekg(0);
+    auto token = [&](const std::string& what)
+    {
+        std::string t;
+        if (!(in >> t)) bad("unexpected end of file, expected " + what);
+        return t;
+    };
+    auto expect = [&](const char* key)
+    {
+        const std::string k = token(std::string("'") + key + "'");
+        if (k != key) bad(std::string("expected '") + key + "', read '" + k + "'");
+    };
+    auto number = [&](const std::string& what)
+    {
+        const std::string t = token(what);
+        double v = 0;
+        const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
+        {
+            bad(what + ": '" + t + "' is not a finite number");
+        }
+        return v;
+    };
+    auto count = [&](const std::string& what, const int fields)
+    {
+        const std::string t = token(what);
+        long long n = 0;
+        const auto r = std::from_chars(t.data(), t.data() + t.size(), n);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size()) bad(what + ": '" + t + "' is not a whole number");
+        if (n < 0) bad(what + " " + t + " cannot be negative");
+        const std::streamoff left = fileSize - in.tellg();
+        if (fields > 0 && n > left/(2*fields))
+        {
+            bad(what + " " + t + ": the rest of the file (" + std::to_string(left) + " bytes) cannot hold that many");
+        }
+        return n;
+    };
+    auto sized = [&](const char* key, const std::size_t n)
+    {
+        expect(key);
+        const long long m = count(std::string(key) + " count", 0);
+        if (std::size_t(m) != n)
+        {
+            bad(std::string(key) + " has " + std::to_string(m) + " entries, expected " + std::to_string(n));
+        }
+    };
+    auto field = [&](const char* key, scalarField& f)
+    {
+        sized(key, std::size_t(nCells));
+        f.setSize(nCells);
+        forAll(f, i) f[i] = number(std::string(key) + " of cell " + std::to_string(i));
+    };
+
+    expect("lastUpdate");
+    lastUpdate = number("lastUpdate");
+    expect("fluidSteps");
+    fluidSteps = label(count("fluidSteps", 0));
+    expect("couplingInterval");
+    couplingInterval = label(count("couplingInterval", 0));
+    expect("timeStep");
+    timeStep = number("timeStep");
+    expect("geometry");
+    const bool cylinder = nGeometry == 3;
+    geometry.setSize(nGeometry);
+    for (scalar& v : geometry)
+    {
+        v = number(cylinder ? "geometry (radius bottom top)" : "geometry (lower and upper bound per axis)");
+    }
+    // The state is of the restart time: its last fluid step is not later.
+    if (lastUpdate > time + 1e-9*max(mag(time), worldTimeStep))
+    {
+        rangeError("lastUpdate", lastUpdate, "is later than the restart time");
+    }
+    if (couplingInterval < 1) rangeError("couplingInterval", couplingInterval, "must be at least 1");
+    if (!(timeStep > 0)) rangeError("timeStep", timeStep, "must be positive");
+    if (cylinder && !(geometry[0] > 0)) rangeError("geometry (radius)", geometry[0], "must be positive");
+    if (cylinder && !(geometry[2] > geometry[1]))
+    {
+        rangeError("geometry (top)", geometry[2], "must be above the bottom");
+    }
+    field("Vvoid", Vvoid);
+    field("Vs", Vs);
+    field("p", p);
+    field("epsilonDot", epsilonDot);
+
+    sized("wallLoads", std::size_t(nLoads));
+    wallLoads.assign(nLoads, fluidLoads::wallLoad());
+    for (fluidLoads::wallLoad& l : wallLoads)
+    {
+        l.force.x() = number("wallLoads");
+        l.force.y() = number("wallLoads");
+        l.force.z() = number("wallLoads");
+        l.normal = number("wallLoads");
+    }
+    expect("particleForces");
+    const std::size_t n = std::size_t(count("particleForces", 4));
+    forces.assign(n, dem::Vec3::Zero());
+    forceIds.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        forceIds[i] = dem::ParticleId(count("particleForces id", 0));
+        for (int k = 0; k < 3; ++k) forces[i][k] = number("particleForces");
+    }
+    if (skeleton)
+    {
+        field("VsSkeleton", VsSkeleton);
+        forAll(VsSkeleton, i)
+        {
+            if (VsSkeleton[i] < 0) rangeError("VsSkeleton of cell " + std::to_string(i), VsSkeleton[i], "must be >= 0");
+        }
+        expect("rattlers");
+        const std::size_t nr = std::size_t(count("rattlers", 1));
+        rattlers.assign(nr, 0);
+        for (dem::ParticleId& id : rattlers) id = dem::ParticleId(count("rattlers id", 0));
+    }
+}
+
+
+void meshDarcyState::checkVolumes(const scalarField& V) const
+{
+    // Each cell's void is its volume less the solid in it (storageSource::
+    // mapSolid) on the mesh of the last fluid step
+    forAll(V, i)
+    {
+        if (Vs[i] < 0) rangeError("Vs of cell " + std::to_string(i), Vs[i], "must be >= 0");
+        if (mag(Vvoid[i] + Vs[i] - V[i]) > 1e-6*V[i])
+        {
+            rangeError("Vvoid of cell " + std::to_string(i), Vvoid[i],
+                       "must be the cell's volume less its solid volume Vs (V - Vs here)");
+        }
+    }
+    if (!(gSum(Vvoid) > 0)) rangeError("Vvoid (sum over the cells)", gSum(Vvoid), "must be positive");
+}
+
+} // End namespace poroDem
+} // End namespace Foam

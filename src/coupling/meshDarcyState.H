@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::poroDem::meshDarcyState
+
+Description
+    meshDarcy's exact restart state <time>/uniform/meshDarcyState (17
+    digits): times, counters, the mesh geometry, per cell the void and
+    solid volume, p and epsilonDot, the held wall loads and particle forces
+    and (sourceParticles skeleton) the skeleton's solid volume and rattlers.
+
+    read() takes every entry as a token: numbers with std::from_chars
+    (exact, as written), finite, counts as signed (no wrap-around) and no
+    larger than the rest of the file can hold; a bad entry stops the run
+    naming the file and the entry. checkVolumes() checks Vs and Vvoid
+    against the cell volumes of the restored mesh.
+
+SourceFiles
+    meshDarcyState.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef poroDem_meshDarcyState_H
+#define poroDem_meshDarcyState_H
+
+#include "fileName.H"
+#include "scalarField.H"
+
+#include "fluidLoads.H"
+
+#include <string>
+#include <vector>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+struct meshDarcyState
+{
+    static const char* const fileName_;    //!< "meshDarcyState"
+
+    scalar lastUpdate = 0;          //!< world time of the last fluid step
+    label fluidSteps = 0;
+    label couplingInterval = 1;
+    scalar timeStep = 0;            //!< the DEM step
+    scalarField geometry;           //!< meshStretch::geometry()
+    scalarField Vvoid, Vs, p, epsilonDot;
+    std::vector<fluidLoads::wallLoad> wallLoads;
+    std::vector<dem::ParticleId> forceIds;
+    std::vector<dem::Vec3> forces;
+    bool skeleton = false;          //!< sourceParticles skeleton: the two below
+    scalarField VsSkeleton;
+    std::vector<dem::ParticleId> rattlers;
+
+    //- Write to dir/meshDarcyState
+    void write(const fileName& dir) const;
+
+    //- Read dir/meshDarcyState: nCells cells, a geometry of nGeometry
+    //  entries (3: the cylinder's radius, bottom, top), nLoads wall loads
+    //  and the skeleton's entries if skeleton is set; the restart time
+    //  (lastUpdate not later) and DEM step for the range checks
+    void read
+    (
+        const fileName& dir,
+        label nCells,
+        label nGeometry,
+        label nLoads,
+        scalar time,
+        scalar worldTimeStep
+    );
+
+    //- Vs >= 0 and Vvoid = V - Vs in each cell of the restored mesh (V),
+    //  sum of Vvoid > 0
+    void checkVolumes(const scalarField& V) const;
+
+private:
+
+    fileName file_;     //!< the file read (for the messages)
+    [[noreturn]] void bad(const std::string& what) const;
+    [[noreturn]] void rangeError(const std::string& entry, scalar v, const char* rule) const;
+};
+
+} // End namespace poroDem
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,84 @@
+#include "meshDarcyTable.H"
+
+#include "OSspecific.H"
+
+#include <fstream>
+#include <sstream>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+meshDarcyTable::meshDarcyTable(const fileName& dir)
+:
+    dir_(dir)
+{}
+
+
+void meshDarcyTable::open(const std::vector<std::string>& walls, const bool append, const double upTo)
+{
+    if (opened()) return;
+    const fileName file(this->file());
+    if (append && isFile(file))
+    {
+        std::ifstream in(file);
+        std::ostringstream kept;
+        std::string line;
+        while (std::getline(in, line))
+        {
+            if (!line.empty() && line[0] != '#' && std::stod(line) > upTo*(1 + 1e-12)) break;
+            kept << line << '\n';
+        }
+        kept_.reset(new std::string(kept.str()));
+        return;
+    }
+    mkDir(dir_);
+    os_.reset(new OFstream(file));
+    os_().precision(12);
+    os_()
+        << "# time pMean pVoidMean voidVolume meshVolume";
+    for (const std::string& w : walls) os_() << " load_" << w.c_str();
+    for (const std::string& w : walls) os_() << " position_" << w.c_str();
+    for (const std::string& w : walls) os_() << " contact_" << w.c_str();
+    os_()
+        << nl << "# pMean volume-weighted, pVoidMean void-weighted mean excess pressure [Pa];"
+        << " volumes [m3]; load_<wall>: the water's compressive normal force on the wall [N];"
+        << " position_<wall>: the wall's offset (plane: along its normal; cylinder: radius) [m];"
+        << " contact_<wall>: the contacts' compressive normal force on the wall this DEM step [N]"
+        << " (the wall's total load is load + contact)" << nl;
+}
+
+
+OFstream& meshDarcyTable::stream()
+{
+    if (kept_)
+    {
+        std::ofstream(file(), std::ios::trunc) << *kept_;
+        kept_.reset();
+        os_.reset(new OFstream(file(), IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true));
+        os_().precision(12);
+    }
+    return os_();
+}
+
+
+void meshDarcyTable::write(const std::vector<double>& row)
+{
+    OFstream& os = stream();
+    for (std::size_t i = 0; i < row.size(); ++i)
+    {
+        if (i) os << ' ';
+        os << row[i];
+    }
+    os  << nl;
+}
+
+
+void meshDarcyTable::flush()
+{
+    if (os_) os_().flush();
+}
+
+} // End namespace poroDem
+} // End namespace Foam
