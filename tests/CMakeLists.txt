@@ -32,6 +32,21 @@ addUnitTests(dem demCore)                                   # DEM core
 addUnitTests(laboratory triaxialLab demCore)                # triaxial laboratory
 addUnitTests(porePressure porePressure demCore)             # measurement spheres
 
+# The parts of meshDarcy without an OpenFOAM type (src/coupling): their
+# sources compiled into each test (libporoDemCoupling links OpenFOAM).
+set(couplingSources heldParticleForces.C fluidStiffness.C waterStiffenedServo.C)
+list(TRANSFORM couplingSources PREPEND "$ENV{PORODEM_DIR}/src/coupling/")
+set_source_files_properties(${couplingSources} PROPERTIES LANGUAGE CXX)
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.cpp)
+foreach(src IN LISTS sources)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src} ${couplingSources})
+    target_include_directories(${name} PRIVATE "$ENV{PORODEM_DIR}/src/coupling")
+    target_compile_options(${name} PRIVATE -Wall -Wextra -O2)
+    target_link_libraries(${name} PRIVATE triaxialLab demCore GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX coupling.)
+endforeach()
+
 # OpenFOAM applications: does the solver start with the runtime environment
 # (WM_PROJECT_DIR for etc/controlDict, LD_LIBRARY_PATH for libdemCore)?
 set(poroDemFoam "$ENV{PORODEM_APPBIN}/poroDemFoam")
