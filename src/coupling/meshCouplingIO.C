@@ -59,7 +59,7 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
     {
         FatalIOErrorInFunction(dict)
             << "couplingModel meshDarcy needs a sub-dictionary meshDarcyCoeffs"
-            << " { couplingInterval <DEM steps>; mapping subParticle; particleForce darcy; }"
+            << " { couplingInterval <DEM steps>; mapping kernel; particleForce darcy; }"
             << " in " << dict.name() << exit(FatalIOError);
     }
     return std::make_unique<meshDarcyCoupling>

@@ -33,15 +33,26 @@
 //     conserved to round-off. Walls are undrained: no exchange with walls.
 //     The step is sub-cycled when dt exceeds stableTimeStep().
 //
-// Pressures are kept by particle id, so neighbour-list reordering of the
-// particles does not scramble them.
+// Pressures are kept by particle id (dem::IdOrder), so neighbour-list
+// reordering of the particles does not scramble them.
+//
+// Files: MeasurementSphereParameters (parameters, names), SpherePairCandidates
+// (the spheres' own linked-cell grid), MeasurementSpheres.cpp (update,
+// elements, state by id), MeasurementSphereStrain.cpp (step 2),
+// MeasurementSphereForces.cpp (step 3), MeasurementSphereExchange.cpp (step 4).
 #pragma once
 
 #include "dem/Particles.hpp"
 #include "dem/Walls.hpp"
 #include "dem/World.hpp"
 
+#include "porePressure/MeasurementSphereExchange.hpp"
+#include "porePressure/MeasurementSphereParameters.hpp"
+#include "porePressure/MeasurementSphereStrain.hpp"
+#include "porePressure/SpherePairCandidates.hpp"
 #include "porePressure/StrainRateFit.hpp"
+
+#include "dem/HeldById.hpp"
 
 #include <memory>
 #include <string>
@@ -50,131 +61,6 @@
 
 namespace porePressure
 {
-struct MeasurementSphereParameters
-{
-    double radiusRatio = 2.0;       // R / r (paper: 2)
-    double waterModulus = 2.1e6;    // Ew [Pa] (paper's reduced value)
-    double conductivity = 1.0e-3;   // k, hydraulic conductivity [m/s]
-    double waterDensity = 1000.0;   // rho_w [kg/m^3]
-    double gravity = 9.81;          // g [m/s^2], only to turn k into a permeability
-    double rankTolerance = 1.0e-6;  // eigenvalue cut of the pseudo-inverse, relative
-    // How a wall that cuts sphere A enters eqs 1-4:
-    //   wallVelocity  (default) as the wall point closest to A's centre with
-    //                 the velocity of the wall surface there;
-    //   none          walls are not elements (only the balls). In the
-    //                 triaxial runs both give the same mean pressure to ~20 %.
-    enum class WallElements { wallVelocity, none };
-    WallElements wallElements = WallElements::wallVelocity;
-    // How the volumetric strain increment of sphere A is measured:
-    //   velocityFit    eqs 1-5: trace of the least-squares velocity gradient
-    //                  of A's elements times dt (the paper's scheme; exact
-    //                  for an affine motion);
-    //   solidFraction  from the solid fraction phi_A = Vs_A / Vin_A of the
-    //                  sphere: Vs_A the ball volume inside it (A's ball plus
-    //                  the lens of every intersecting ball, closed form),
-    //                  Vin_A its volume on the particles' side of the walls
-    //                  (sphere minus the cap cut by each wall; the cylinder
-    //                  as its tangent plane); d_eps_v = ln(phi_A/phi_A,old)
-    //                  (compression positive). Smooth and ~10x cheaper than
-    //                  the fit, but not exact for an affine motion: a ball's
-    //                  own volume does not scale, and the neighbours' lenses
-    //                  depend on the fabric (a cubic lattice at spacing 1.9 r
-    //                  reads 1.33 Ew eps_v, a random cloud ~0.8).
-    enum class StrainMeasure { velocityFit, solidFraction };
-    StrainMeasure strainMeasure = StrainMeasure::velocityFit;
-    // Water balance of a closed (undrained) specimen. Neither strain measure
-    // is conservative: spheres centred on balls overlap and do not tile the
-    // specimen, so the sum of their volume changes is not the specimen's
-    // (measured in the paper's triaxial test: the mean sphere strain is
-    // 0.05-0.6 of the specimen's and can have the opposite sign when balls
-    // migrate between the interior and the walls; doc/porePressure.md).
-    //   none      the spheres' own increments (eqs 5-6 as written);
-    //   specimen  every sphere's increment is shifted by one common amount
-    //             so that their volume-weighted mean equals the specimen's
-    //             volumetric strain increment (setMeanStrainIncrement, given
-    //             by the coupling from the walls): the stored water then
-    //             changes exactly with the specimen's volume, the local
-    //             differences that drive the Darcy exchange are kept.
-    enum class VolumeBalance { none, specimen };
-    VolumeBalance volumeBalance = VolumeBalance::none;
-    // Whose volumetric strain Ew multiplies in dP = Ew d_eps (eqs 5-6):
-    //   sphere  the sphere's (skeleton's) strain, as eq 6 is written;
-    //   pores   the water's: solids are rigid, so the pores lose the
-    //           sphere's volume change out of a volume n V, dP = Ew d_eps_v / n
-    //           (n: setPorosity, the specimen's, from the coupling). This is
-    //           the water's bulk modulus acting on the water, as in the mesh
-    //           coupling's storage term (n/Kf) dp/dt = -eps_v_dot. The Darcy
-    //           exchange uses the same Ew/n (dP = Ew dQ/(n V), eq 9).
-    enum class WaterStrain { sphere, pores };
-    WaterStrain waterStrain = WaterStrain::sphere;
-    // How the sphere pressures load balls and walls (eqs 6-7):
-    //   paper           as written: sphere A pushes every other ball B inside
-    //                   it with P_A pi r_B^2 along x_B - x_A, and a wall that
-    //                   cuts it with P_A pi (R^2 - L^2). A pair of balls then
-    //                   repels with (P_A + P_B)/2 pi r^2 even when P is
-    //                   uniform, and the discs of neighbouring spheres
-    //                   overlap (~4(1 - n) P A on a wall): a uniform pore
-    //                   pressure loads the contacts, ~4x u on the walls of
-    //                   the triaxial cell (doc/porePressure.md);
-    //   effectiveStress each pair keeps the net force eq 6 gives it,
-    //                   (P_A pi r_B^2 - P_B pi r_A^2) along x_B - x_A, shared
-    //                   equally by its two balls (no mutual repulsion), and a
-    //                   wall carries its area times the disc-weighted mean
-    //                   pressure of the spheres that cut it (setWallAreas).
-    //                   A uniform P then leaves every ball unloaded and puts
-    //                   P A on every wall: Terzaghi's effective stress,
-    //                   sigma' = sigma - u, is what the contacts carry.
-    enum class PoreForces { paper, effectiveStress };
-    PoreForces poreForces = PoreForces::paper;
-    // Which balls belong to sphere A (eq 1 fit and eq 6 forces): true, those
-    // that intersect it (|x_B - x_A| < R_A + r_B, the issue's "balls
-    // intersecting the sphere"); false, those whose centre lies inside it
-    // (with R = 2r and equal balls that is only the touching neighbours, too
-    // few for a full-rank fit at coordination ~3).
-    bool intersectingBalls = true;
-    bool drained = true;            // false: no Darcy exchange at all
-    // Steps 1-4 every couplingInterval DEM steps (1: every step, the paper).
-    // In between, the balls and walls carry the pore forces of the last
-    // update unchanged (held by particle id across reordering). At an update
-    // the strain is that of the steps since the previous one: the velocity
-    // fit uses each element's mean velocity, its displacement over that time
-    // (exact for an affine motion, like the per-step fit), and the exchange
-    // runs over the same time. The first update after construction only
-    // takes the reference positions (no strain). Like CFDEM's coupling
-    // interval: the coupling costs ~80 % of a paper-mode step.
-    int couplingInterval = 1;
-
-    void check() const;             // throws dem::Error on non-physical values
-};
-
-// "wallVelocity", "none"; parse throws dem::Error listing them.
-const std::vector<std::string>& wallElementNames();
-MeasurementSphereParameters::WallElements parseWallElements(const std::string& name);
-// "velocityFit", "solidFraction"
-const std::vector<std::string>& strainMeasureNames();
-MeasurementSphereParameters::StrainMeasure parseStrainMeasure(const std::string& name);
-// "sphere", "pores"
-const std::vector<std::string>& waterStrainNames();
-MeasurementSphereParameters::WaterStrain parseWaterStrain(const std::string& name);
-// "paper", "effectiveStress"
-const std::vector<std::string>& poreForceNames();
-MeasurementSphereParameters::PoreForces parsePoreForces(const std::string& name);
-// "none", "specimen"
-const std::vector<std::string>& volumeBalanceNames();
-MeasurementSphereParameters::VolumeBalance parseVolumeBalance(const std::string& name);
-
-// Volume of the part of a ball (radius r) inside a sphere (radius R >= r)
-// whose centre is at distance d: the ball, the lens, or zero.
-double ballVolumeInSphere(double R, double r, double d);
-// Volume of the part of a sphere (radius R) beyond a plane at distance h
-// from its centre (h >= 0; zero for h >= R).
-double sphereCapVolume(double R, double h);
-
-// The issue's diffusion-analogy estimate of the explicit exchange limit,
-// dt < rho_w g L^2 / (6 k Ew), with L the sphere spacing.
-double diffusionStabilityLimit(double waterDensity, double gravity, double spacing,
-                               double conductivity, double waterModulus);
-
 class MeasurementSpheres : public dem::ForceContributor
 {
 public:
@@ -256,9 +142,6 @@ private:
     void addStrainPressure(const dem::Particles& particles, const std::vector<dem::Vec3>& velocity, double dt);
     void exchangeStep(double dt);
     void applyEffectiveStressForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
-    // Verlet-style candidate pairs within R_a + R_b + skin_ of the last build
-    bool candidatesStale(const dem::Particles& particles) const;
-    void buildCandidates(const dem::Particles& particles);
 
     struct Pair
     {
@@ -277,7 +160,7 @@ private:
     double cutDisc(const Cut& c) const;
 
     MeasurementSphereParameters p_;
-    std::vector<dem::ParticleId> ids_;
+    dem::IdOrder order_;                   // the ids of the per-sphere state below
     std::vector<double> P_, R_, dEpsV_;
     double porosity_ = 1.0;
     std::vector<double> wallAreas_;
@@ -301,15 +184,9 @@ private:
     std::vector<dem::Vec3> heldWallForce_;
     std::vector<double> heldWallNormalForce_;
 
-    // Candidate list (rebuilt only when some ball moved more than skin/2,
+    // Candidate pairs (rebuilt only when some ball moved more than skin/2,
     // or the particles / radii changed); pairs_ is filtered from it each step.
-    std::vector<std::pair<std::size_t, std::size_t>> candidates_;
-    std::vector<dem::Vec3> xRef_;          // positions at the last build
-    std::vector<double> rRef_;             // ball radii at the last build
-    double skin_ = 0.0;
-    bool candidatesValid_ = false;
-    // flat-grid scratch of buildCandidates (counting sort)
-    std::vector<std::size_t> cellStart_, cellItems_, cellOf_;
+    SpherePairCandidates candidates_;
     double netInflow_ = 0.0;
 };
 }

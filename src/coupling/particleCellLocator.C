@@ -1,0 +1,161 @@
+#include "particleCellLocator.H"
+
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::poroDem::particleCellLocator::particleCellLocator(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    maxWalkSteps_(max(label(100), label(4*std::cbrt(scalar(mesh.nCells()))))),
+    centreCell_(-1),
+    lastCell_(-1),
+    treeChecked_(false)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::poroDem::particleCellLocator::walk
+(
+    const point& pt,
+    label celli
+) const
+{
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    const cellList& cells = mesh_.cells();
+    const label nInternal = mesh_.nInternalFaces();
+
+    for (label step = 0; step <= maxWalkSteps_; ++step)
+    {
+        // The face plane pt is furthest beyond (outward normal distance)
+        scalar worst = 0;
+        label worstFace = -1;
+        for (const label facei : cells[celli])
+        {
+            scalar s = (pt - Cf[facei]) & Sf[facei];
+            if (own[facei] != celli)
+            {
+                s = -s;
+            }
+            if (s > 0)
+            {
+                s /= mag(Sf[facei]);
+                if (s > worst)
+                {
+                    worst = s;
+                    worstFace = facei;
+                }
+            }
+        }
+
+        if (worstFace < 0)
+        {
+            return celli;
+        }
+        if (worstFace >= nInternal)
+        {
+            return -1;
+        }
+        celli = (own[worstFace] == celli) ? nei[worstFace] : own[worstFace];
+        ++stats_.walkSteps;
+    }
+
+    return -2;
+}
+
+
+Foam::label Foam::poroDem::particleCellLocator::globalFind(const point& pt) const
+{
+    if (!treeChecked_)
+    {
+        // Once per public call: rebuild the octree if the mesh has moved
+        const pointField& points = mesh_.points();
+        if (!search_.valid() || treePoints_.size() != points.size() || treePoints_ != points)
+        {
+            search_.reset(new meshSearch(mesh_, polyMesh::CELL_TETS));
+            treePoints_ = points;
+        }
+        treeChecked_ = true;
+    }
+    ++stats_.globalSearches;
+    return search_->findCell(pt, -1, true);
+}
+
+
+Foam::label Foam::poroDem::particleCellLocator::locateCentre
+(
+    const dem::Particles& particles,
+    const std::size_t i
+) const
+{
+    const point pt = toFoamVector(particles.x[i]);
+    label seed = centreCell_[i];
+    if (seed < 0 || seed >= mesh_.nCells())
+    {
+        seed = (lastCell_ >= 0 && lastCell_ < mesh_.nCells()) ? lastCell_ : 0;
+    }
+
+    label celli = walk(pt, seed);
+    if (celli < 0)
+    {
+        celli = globalFind(pt);
+    }
+    if (celli < 0)
+    {
+        FatalErrorInFunction
+            << "Particle id " << particles.id[i] << " at " << pt
+            << " (radius " << particles.radius[i] << ") is outside the mesh"
+            << " (bounds " << mesh_.bounds() << ")" << exit(FatalError);
+    }
+
+    ++stats_.centres;
+    centreCell_[i] = celli;
+    lastCell_ = celli;
+    return celli;
+}
+
+
+void Foam::poroDem::particleCellLocator::locateAllCentres
+(
+    const dem::Particles& particles
+) const
+{
+    beginSearch();
+    sync(particles);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        locateCentre(particles, i);
+    }
+}
+
+
+Foam::scalar Foam::poroDem::particleCellLocator::insideDistance
+(
+    const point& pt,
+    const label celli
+) const
+{
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelUList& own = mesh_.faceOwner();
+
+    scalar d = GREAT;
+    for (const label facei : mesh_.cells()[celli])
+    {
+        scalar s = ((Cf[facei] - pt) & Sf[facei])/mag(Sf[facei]);
+        if (own[facei] != celli)
+        {
+            s = -s;
+        }
+        d = min(d, s);
+    }
+    return d;
+}
+
+
+// ************************************************************************* //

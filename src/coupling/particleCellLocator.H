@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::poroDem::particleCellLocator
+
+Description
+    Cell location of the particle-mesh map (particleMeshMap): the cell of
+    every particle centre, and of any point from a seed cell.
+
+    Incremental: the cell of every centre is remembered (dem::HeldById,
+    keyed by particle id, so reordering is harmless) and the next search
+    walks from it across faces (face-plane test); the octree of meshSearch
+    (CELL_TETS) is only the fallback for new particles or failed walks, and
+    is rebuilt when the mesh points have moved (checked once per
+    beginSearch()). Walks longer than max(100, 4 nCells^(1/3)) steps fall
+    back to the octree. Serial only.
+
+    The search counters (searchStatistics) are shared with the solid-volume
+    mapping, which counts its sample searches here too.
+
+SourceFiles
+    particleCellLocator.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef poroDem_particleCellLocator_H
+#define poroDem_particleCellLocator_H
+
+#include "fvMesh.H"
+#include "autoPtr.H"
+#include "meshSearch.H"
+
+#include "dem/HeldById.hpp"
+#include "dem/Particles.hpp"
+
+namespace Foam
+{
+namespace poroDem
+{
+
+//- dem::Vec3 as an OpenFOAM vector
+inline vector toFoamVector(const dem::Vec3& x)
+{
+    return vector(x[0], x[1], x[2]);
+}
+
+class particleCellLocator
+{
+public:
+
+    //- Counters of the cell searches since the last resetStatistics()
+    struct searchStatistics
+    {
+        label centres = 0;          //!< centres located
+        label wholeInCell = 0;      //!< spheres mapped in one go
+        label samples = 0;          //!< sample points located
+        label walkSteps = 0;        //!< face crossings of all walks
+        label globalSearches = 0;   //!< octree searches (fallback)
+        label outsideSamples = 0;   //!< samples outside the mesh
+    };
+
+private:
+
+    const fvMesh& mesh_;
+
+    //- Walks longer than this fall back to the octree
+    label maxWalkSteps_;
+
+    // Location hints (every use is re-verified)
+    mutable dem::HeldById<label> centreCell_;
+    mutable label lastCell_;
+
+    // Octree fallback, rebuilt when the points differ from treePoints_
+    mutable autoPtr<meshSearch> search_;
+    mutable pointField treePoints_;
+    mutable bool treeChecked_;
+
+    mutable searchStatistics stats_;
+
+public:
+
+    explicit particleCellLocator(const fvMesh& mesh);
+
+    particleCellLocator(const particleCellLocator&) = delete;
+    void operator=(const particleCellLocator&) = delete;
+
+    const fvMesh& mesh() const { return mesh_; }
+
+    //- Start of a public call of the map: the octree is checked against
+    //  the mesh points again at its next use
+    void beginSearch() const { treeChecked_ = false; }
+
+    //- Bring the centre hints in line with the particles' ids
+    void sync(const dem::Particles& particles) const { centreCell_.sync(particles.id); }
+
+    //- Walk from seed to the cell whose face planes contain pt.
+    //  -1: left the mesh through a boundary face, -2: did not converge
+    label walk(const point& pt, label seed) const;
+
+    //- Octree search (CELL_TETS); -1 if outside the mesh
+    label globalFind(const point& pt) const;
+
+    //- Cell of particle i's centre (hint -> walk -> octree), after sync();
+    //  FatalError naming the particle when it is outside the mesh
+    label locateCentre(const dem::Particles& particles, std::size_t i) const;
+
+    //- beginSearch(), sync() and locateCentre() of every particle
+    void locateAllCentres(const dem::Particles& particles) const;
+
+    //- The cell of particle i's centre found last
+    label centreCell(std::size_t i) const { return centreCell_[i]; }
+
+    //- Distance from pt to the nearest face plane of celli (> 0 inside)
+    scalar insideDistance(const point& pt, label celli) const;
+
+    const searchStatistics& statistics() const { return stats_; }
+
+    //- The counters, for the mapping's sample searches
+    searchStatistics& counters() const { return stats_; }
+    void resetStatistics() { stats_ = searchStatistics(); }
+};
+
+} // End namespace poroDem
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,163 @@
+#include "particleFluidForce.H"
+
+#include "fvcGrad.H"
+#include "fvcSnGrad.H"
+#include "interpolationCellPoint.H"
+
+#include "dem/SphereGeometry.hpp"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::poroDem::particleFluidForce::particleFluidForce
+(
+    const fvMesh& mesh,
+    const particleCellLocator& locator,
+    const forceModel force,
+    const interpolationMethod interpolation,
+    const scalar maxPorosity
+)
+:
+    mesh_(mesh),
+    locator_(locator),
+    force_(force),
+    interpolation_(interpolation),
+    maxPorosity_(maxPorosity)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::poroDem::particleFluidForce::particlePressure
+(
+    const volScalarField& p,
+    const dem::Particles& particles,
+    std::vector<double>& pp
+) const
+{
+    locator_.locateAllCentres(particles);
+    pp.resize(particles.size());
+
+    if (interpolation_ == interpolationMethod::cell)
+    {
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            pp[i] = p[locator_.centreCell(i)];
+        }
+        return;
+    }
+
+    const interpolationCellPoint<scalar> interp(p);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        pp[i] = interp.interpolate(toFoamVector(particles.x[i]), locator_.centreCell(i));
+    }
+}
+
+
+void Foam::poroDem::particleFluidForce::fluidForces
+(
+    const volScalarField& p,
+    const volScalarField& porosity,
+    const dem::Particles& particles,
+    std::vector<dem::Vec3>& F
+) const
+{
+    F.assign(particles.size(), dem::Vec3::Zero());
+    if (force_ == forceModel::none || particles.empty())
+    {
+        return;
+    }
+
+    locator_.locateAllCentres(particles);
+
+    const tmp<volVectorField> tgradP(fvc::grad(p));
+    const volVectorField& gradP = tgradP();
+    autoPtr<interpolationCellPoint<vector>> interp;
+    tmp<surfaceScalarField> tsn;
+    if (interpolation_ == interpolationMethod::cellPoint)
+    {
+        interp.reset(new interpolationCellPoint<vector>(gradP));
+    }
+    else if (interpolation_ == interpolationMethod::faceGradient)
+    {
+        tsn = fvc::snGrad(p);
+    }
+
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const label celli = locator_.centreCell(i);
+        const vector g =
+            tsn.valid() ? faceGradient(tsn(), toFoamVector(particles.x[i]), celli)
+          : interp.valid() ? interp->interpolate(toFoamVector(particles.x[i]), celli)
+          : gradP[celli];
+
+        scalar factor = 1;
+        if (force_ == forceModel::darcy)
+        {
+            // 1/(1-n) with n clamped to [0, maxPorosity]: never singular
+            const scalar n = min(max(porosity[celli], 0.0), maxPorosity_);
+            factor = 1/(1 - n);
+        }
+
+        const vector f = -dem::sphereVolume(particles.radius[i])*factor*g;
+        F[i] = dem::Vec3(f.x(), f.y(), f.z());
+    }
+}
+
+
+Foam::vector Foam::poroDem::particleFluidForce::faceGradient
+(
+    const surfaceScalarField& sn,
+    const point& x,
+    const label celli
+) const
+{
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    // Distances below this fraction of the cell size count as on the face
+    const scalar tiny = 1e-6*Foam::cbrt(mesh_.V()[celli]);
+
+    symmTensor T(Zero);
+    vector v(Zero);
+    for (const label facei : mesh_.cells()[celli])
+    {
+        scalar g;
+        if (facei < mesh_.nInternalFaces())
+        {
+            g = sn[facei];
+        }
+        else
+        {
+            const label patchi = patches.whichPatch(facei);
+            const fvsPatchScalarField& snp = sn.boundaryField()[patchi];
+            if (snp.empty()) continue;      // empty patches (2D)
+            g = snp[facei - patches[patchi].start()];
+        }
+        const scalar magS = mag(Sf[facei]);
+        const scalar w = 1/max(mag((x - Cf[facei]) & Sf[facei])/magS, tiny);
+        T += (w/magS)*sqr(Sf[facei]);
+        v += w*Sf[facei]*g;
+    }
+    return inv(T) & v;
+}
+
+
+Foam::vector Foam::poroDem::particleFluidForce::patchForce
+(
+    const volScalarField& p,
+    const label patchi
+)
+{
+    const fvMesh& mesh = p.mesh();
+    if (patchi < 0 || patchi >= mesh.boundary().size())
+    {
+        FatalErrorInFunction
+            << "No patch " << patchi << " in the mesh of " << p.name()
+            << " (" << mesh.boundary().size() << " patches)" << exit(FatalError);
+    }
+    return gSum(p.boundaryField()[patchi]*mesh.Sf().boundaryField()[patchi]);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::poroDem::solidVolumeKernel
+
+Description
+    The `kernel` solid-volume mapping of particleMeshMap (the default):
+    each sphere's volume is spread over the cells whose centre lies within
+    their support H_c of the sphere's centre, with weights
+    psi(|x_c - x_p|/H_c) V_c normalised to sum 1 (exactly conservative).
+    psi is Wendland's C2 kernel (1 - q)^4 (1 + 4q): weights enter and leave
+    at zero with two vanishing derivatives, so every cell's Vs is a C2
+    function of the particle positions (and of the mesh points).
+    H_c = max(support h_c, 2.41 r_p), h_c = 2 R_c/sqrt(3) (R_c: largest
+    centre-to-point distance of the cell; h_c = edge for a cube); support
+    >= 1 puts the own cell's centre always inside, 2.41 r_p keeps an
+    isolated sphere's peak solid fraction <= 1 in cells much smaller than
+    it. Cells are found on a bin grid of cell centres (bins of the largest
+    H), rebuilt by update() (every solidVolume call, after mesh motion).
+
+    \verbatim
+    kernelCoeffs            { support 2; }  // H_c / h_c, in [1, 100]
+    \endverbatim
+
+SourceFiles
+    solidVolumeKernel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef poroDem_solidVolumeKernel_H
+#define poroDem_solidVolumeKernel_H
+
+#include "fvMesh.H"
+
+#include <vector>
+
+namespace Foam
+{
+namespace poroDem
+{
+
+class solidVolumeKernel
+{
+    const fvMesh& mesh_;
+
+    //- Support factor, support radius H_c of each cell [m] and the bin grid
+    //  of the cell centres
+    scalar support_;
+    scalarField H_;
+    point binOrigin_;
+    scalar binSize_;
+    label nBins_[3];
+    labelList binStart_;
+    labelList binCells_;
+    mutable std::vector<label> cells_;
+    mutable std::vector<scalar> weights_;
+
+public:
+
+    //- support = kernelCoeffs.support (checked by the caller)
+    solidVolumeKernel(const fvMesh& mesh, scalar support);
+
+    solidVolumeKernel(const solidVolumeKernel&) = delete;
+    void operator=(const solidVolumeKernel&) = delete;
+
+    //- A sphere's support radius is at least this times its radius
+    //  (14^(1/3) = 2.41)
+    static const scalar particleSupport;
+
+    scalar support() const { return support_; }
+
+    //- H_c of each cell at the last update()
+    const scalarField& supportRadius() const { return H_; }
+
+    //- H_c of every cell and the bin grid for spheres up to rMax
+    void update(scalar rMax);
+
+    //- The cells within reach of a sphere (centre x, radius r, its centre
+    //  in centreCell) and their normalised weights: cells(), weights()
+    void weigh(const point& x, scalar r, label centreCell) const;
+
+    const std::vector<label>& cells() const { return cells_; }
+    const std::vector<scalar>& weights() const { return weights_; }
+};
+
+} // End namespace poroDem
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,106 @@
+// MeasurementSpheres, step 3: the forces of the sphere pressures on balls
+// and walls (eqs 6-7; poreForces paper or effectiveStress), and the water
+// spring of the breathing mode they make.
+#include "porePressure/MeasurementSpheres.hpp"
+
+#include "dem/Error.hpp"
+#include "dem/SphereGeometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace porePressure
+{
+using dem::pi;
+
+void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const
+{
+    if (p_.poreForces == MeasurementSphereParameters::PoreForces::effectiveStress)
+    {
+        applyEffectiveStressForces(particles, walls);
+        return;
+    }
+    for (const Pair& q : pairs_)
+    {
+        const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
+        if (q.bInA) particles.force[q.b] += (P_[q.a]*pi*particles.radius[q.b]*particles.radius[q.b])*e;
+        if (q.aInB) particles.force[q.a] -= (P_[q.b]*pi*particles.radius[q.a]*particles.radius[q.a])*e;
+    }
+    for (const Cut& c : cuts_)
+    {
+        const double L = c.point.distance;
+        const double F = P_[c.sphere]*pi*(R_[c.sphere]*R_[c.sphere] - L*L);
+        dem::Wall& w = *walls[c.wall];
+        w.force -= F*c.point.normal;  // the normal points into the specimen
+        w.normalForce += F;
+    }
+}
+
+double MeasurementSpheres::cutDisc(const Cut& c) const
+{
+    const double L = c.point.distance;
+    return pi*(R_[c.sphere]*R_[c.sphere] - L*L);
+}
+
+void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
+                                                    std::vector<std::unique_ptr<dem::Wall>>& walls) const
+{
+    for (const Pair& q : pairs_)
+    {
+        const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
+        double net = 0.0;  // eq 6's net force on the pair, along e
+        if (q.bInA) net += P_[q.a]*pi*particles.radius[q.b]*particles.radius[q.b];
+        if (q.aInB) net -= P_[q.b]*pi*particles.radius[q.a]*particles.radius[q.a];
+        const dem::Vec3 half = (0.5*net)*e;
+        particles.force[q.a] += half;
+        particles.force[q.b] += half;
+    }
+    if (cuts_.empty()) return;
+    // Per wall: the disc area of its cuts and the disc-weighted pressure sum,
+    // then its force, area x the mean pressure, shared by the cuts in
+    // proportion to their discs along their own normals.
+    discSum_.assign(walls.size(), 0.0);
+    wallForce_.assign(walls.size(), 0.0);
+    for (const Cut& c : cuts_)
+    {
+        const double disc = cutDisc(c);
+        discSum_[c.wall] += disc;
+        wallForce_[c.wall] += P_[c.sphere]*disc;
+    }
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        if (!(discSum_[w] > 0.0)) continue;
+        if (w >= wallAreas_.size() || !(wallAreas_[w] > 0.0))
+            dem::fail("measurement spheres: poreForces effectiveStress needs the area of wall '",
+                      walls[w]->name(), "' (setWallAreas)");
+        wallForce_[w] = wallAreas_[w]*wallForce_[w]/discSum_[w];
+        walls[w]->normalForce += wallForce_[w];
+    }
+    for (const Cut& c : cuts_)
+        walls[c.wall]->force -= (wallForce_[c.wall]*cutDisc(c)/discSum_[c.wall])*c.point.normal;
+}
+
+double MeasurementSpheres::waterSpringFrequency(const dem::Particles& particles) const
+{
+    // Per sphere: sum pi r_B^2 L_AB and sum m_B L_AB^2 over the balls it pushes
+    std::vector<double> num(R_.size(), 0.0), den(R_.size(), 0.0);
+    for (const Pair& q : pairs_)
+    {
+        const double L = q.distance;
+        if (q.bInA)
+        {
+            num[q.a] += pi*particles.radius[q.b]*particles.radius[q.b]*L;
+            den[q.a] += particles.mass[q.b]*L*L;
+        }
+        if (q.aInB)
+        {
+            num[q.b] += pi*particles.radius[q.a]*particles.radius[q.a]*L;
+            den[q.b] += particles.mass[q.a]*L*L;
+        }
+    }
+    double w2 = 0.0;
+    for (std::size_t a = 0; a < num.size(); ++a)
+        if (den[a] > 0.0) w2 = std::max(w2, 3.0*waterStiffness()*num[a]/den[a]);
+    return std::sqrt(w2);
+}
+}
