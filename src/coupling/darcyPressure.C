@@ -14,57 +14,6 @@ namespace poroDem
 namespace
 {
 
-const wordList transportEntries
-{
-    "permeability", "fluidBulkModulus", "rhoW", "g", "porosity"
-};
-
-
-const dictionary& checkedTransportProperties(const dictionary& dict)
-{
-    for (const entry& e : dict)
-    {
-        // '_' keywords are the user's variables for $macro expansion
-        if (e.keyword().size() && e.keyword()[0] == '_') continue;
-        if (!transportEntries.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in dictionary "
-                << dict.name() << nl << "Valid entries are " << transportEntries
-                << exit(FatalIOError);
-        }
-    }
-    return dict;
-}
-
-
-//- dict.get<scalar>(key), stopping unless value > 0 (or >= 0 if zeroAllowed)
-//  and value <= maxValue. The upper bounds are far beyond any soil and
-//  water (they say so in the message) and keep the matrix coefficients and
-//  residuals finite: 1e300 would overflow them into a floating-point trap.
-scalar readPositive
-(
-    const dictionary& dict,
-    const word& key,
-    bool zeroAllowed,
-    scalar maxValue,
-    const char* unit
-)
-{
-    const scalar value = dict.get<scalar>(key);
-    if (!std::isfinite(value) || value < 0 || (!zeroAllowed && value == 0) || value > maxValue)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in dictionary " << dict.name()
-            << " is " << value << "; it must be "
-            << (zeroAllowed ? "non-negative" : "positive") << " and at most "
-            << maxValue << " " << unit << " (the physical range, with a wide margin)"
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-
 //- Uniform porosity for the field constructor: the transportProperties
 //  value, or (when <time>/porosity exists and will be read instead) 1.
 scalar uniformPorosity(const fvMesh& mesh, const dictionary& dict)
@@ -111,15 +60,10 @@ darcyPressure::darcyPressure(const fvMesh& mesh)
             IOobject::MUST_READ, IOobject::NO_WRITE
         )
     ),
-    // Unknown entries are rejected before the first value is read
-    permeability_
-    (
-        readPositive(checkedTransportProperties(transportProperties_), "permeability", true, 1e3, "m/s")
-    ),
-    fluidBulkModulus_(readPositive(transportProperties_, "fluidBulkModulus", false, 1e13, "Pa")),
-    rhoW_(readPositive(transportProperties_, "rhoW", false, 1e5, "kg/m3")),
-    g_(readPositive(transportProperties_, "g", false, 1e3, "m/s2")),
-    Dp_("Dp", dimArea/(dimPressure*dimTime), permeability_/(rhoW_*g_)),
+    // The water (demIO::readWaterProperties: ranges checked, unknown
+    // entries refused; porosity is this solver's own entry)
+    water_(demIO::readWaterProperties(transportProperties_, true, {"porosity"})),
+    Dp_("Dp", dimArea/(dimPressure*dimTime), water_.conductivity()),
     p_
     (
         IOobject
@@ -226,7 +170,7 @@ solverPerformance darcyPressure::solve(const scalar deltaT)
     checkPorosity();
 
     const dimensionedScalar dt("deltaT", dimTime, deltaT);
-    const dimensionedScalar Kf("Kf", dimPressure, fluidBulkModulus_);
+    const dimensionedScalar Kf("Kf", dimPressure, water_.fluidBulkModulus);
 
     // (n/Kf)/deltaT: implicit Euler storage, p_old = p before this call
     const volScalarField::Internal storage(porosity_()/(Kf*dt));

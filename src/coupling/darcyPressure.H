@@ -49,6 +49,7 @@ SourceFiles
 #include "volFields.H"
 #include "IOdictionary.H"
 #include "SolverPerformance.H"
+#include "waterProperties.H"
 
 namespace Foam
 {
@@ -62,14 +63,8 @@ class darcyPressure
     //- constant/transportProperties
     IOdictionary transportProperties_;
 
-    //- Hydraulic conductivity k [m/s]
-    scalar permeability_;
-
-    //- Bulk modulus of the water Kf [Pa]
-    scalar fluidBulkModulus_;
-
-    scalar rhoW_;
-    scalar g_;
+    //- The water: Kf, k, rhoW, g (demIO::readWaterProperties)
+    demIO::waterProperties water_;
 
     //- k/(rhoW g): the coefficient of the Laplacian [m2/(Pa s)]
     dimensionedScalar Dp_;
@@ -109,10 +104,10 @@ public:
     const volScalarField& epsilonDot() const { return epsilonDot_; }
 
     //- Kf [Pa]
-    scalar fluidBulkModulus() const { return fluidBulkModulus_; }
+    scalar fluidBulkModulus() const { return water_.fluidBulkModulus; }
 
     //- k [m/s]
-    scalar permeability() const { return permeability_; }
+    scalar permeability() const { return water_.permeability; }
 
     //- k/(rhoW g) [m2/(Pa s)]
     scalar conductivity() const { return Dp_.value(); }
@@ -121,7 +116,7 @@ public:
     //  [m2/s], for porosity n
     scalar consolidationCoefficient(scalar n) const
     {
-        return conductivity()*fluidBulkModulus_/n;
+        return conductivity()*water_.fluidBulkModulus/n;
     }
 
     //- Advance p over deltaT (> 0) with the current porosity and

@@ -8,6 +8,7 @@
 #include "dem/Error.hpp"
 #include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
+#include "waterProperties.H"
 
 #include <algorithm>
 #include <cmath>
@@ -70,40 +71,97 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
 
 namespace
 {
-// measurementSphereCoeffs: every entry required (the paper's values are a
-// choice, not a default), unknown ones rejected.
-porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dictionary& dict)
+// measurementSphereCoeffs: radiusRatio required (the paper's value is a
+// choice, not a default), unknown ones rejected. The water comes from
+// constant/transportProperties, as for meshDarcy (waterProperties.H); Ew is
+// the water's fluidBulkModulus under `waterStrain pores`, and the paper's
+// apparent modulus of the sphere's strain, sphereModulus, under `waterStrain
+// sphere` (doc/porePressure.md: which is which).
+porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dictionary& dict, const Time& runTime)
 {
     if (!dict.found("measurementSphereCoeffs"))
     {
         FatalIOErrorInFunction(dict)
             << "couplingModel measurementSphere needs a sub-dictionary "
-            << "measurementSphereCoeffs { waterModulus; conductivity; waterDensity; "
-            << "gravity; radiusRatio; } in " << dict.name() << exit(FatalIOError);
+            << "measurementSphereCoeffs { radiusRatio; sphereModulus (waterStrain sphere); } in "
+            << dict.name() << " and the water in constant/transportProperties" << exit(FatalIOError);
     }
     const dictionary& c = dict.subDict("measurementSphereCoeffs");
-    const wordList keys{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio"};
+    // The water's entries moved to constant/transportProperties (one water
+    // dictionary for both couplings): no silent aliases.
+    const std::vector<std::pair<const char*, const char*>> moved
+    {
+        {"waterModulus", "sphereModulus in measurementSphereCoeffs (waterStrain sphere: the paper's Ew acting"
+            " on the sphere's strain) or fluidBulkModulus in constant/transportProperties (waterStrain pores:"
+            " the water's bulk modulus)"},
+        {"conductivity", "permeability (hydraulic conductivity [m/s]) in constant/transportProperties"},
+        {"waterDensity", "rhoW in constant/transportProperties"},
+        {"gravity", "g in constant/transportProperties"},
+    };
+    for (const auto& [old, now] : moved)
+    {
+        if (c.found(old))
+        {
+            FatalIOErrorInFunction(c)
+                << "Entry '" << old << "' in " << c.name() << " has moved: use " << now
+                << exit(FatalIOError);
+        }
+    }
     // Optional readings (MeasurementSpheres.hpp): strainMeasure, volumeBalance, waterStrain, poreForces,
     // wallElements, intersectingBalls, couplingInterval
-    checkEntries(c, wordList{"waterModulus", "conductivity", "waterDensity", "gravity", "radiusRatio",
+    checkEntries(c, wordList{"sphereModulus", "radiusRatio",
                              "wallElements", "intersectingBalls", "strainMeasure", "volumeBalance", "waterStrain",
                              "poreForces", "couplingInterval"});
-    wordList missing;
-    for (const word& k : keys)
-    {
-        if (!c.found(k)) missing.append(k);
-    }
-    if (!missing.empty())
+    if (!c.found("radiusRatio"))
     {
         FatalIOErrorInFunction(c)
-            << "Missing entries " << missing << " in " << c.name()
-            << nl << "Required entries are " << keys << exit(FatalIOError);
+            << "Missing entry radiusRatio (measurement sphere radius / ball radius; the paper: 2) in "
+            << c.name() << exit(FatalIOError);
     }
     porePressure::MeasurementSphereParameters p;
-    p.waterModulus = c.get<scalar>("waterModulus");
-    p.conductivity = c.get<scalar>("conductivity");
-    p.waterDensity = c.get<scalar>("waterDensity");
-    p.gravity = c.get<scalar>("gravity");
+    if (c.found("waterStrain"))
+    {
+        const word w = c.get<word>("waterStrain");
+        p.waterStrain = guarded(c, [&] { return porePressure::parseWaterStrain(w); });
+    }
+    const bool pores = p.waterStrain == porePressure::MeasurementSphereParameters::WaterStrain::pores;
+
+    const autoPtr<IOdictionary> transport = optionalDictionary(runTime, "transportProperties");
+    if (!transport)
+    {
+        FatalIOErrorInFunction(c)
+            << "couplingModel measurementSphere reads the water from constant/transportProperties,"
+            << " which does not exist: give permeability [m/s], rhoW [kg/m3] and g [m/s2]"
+            << (pores ? " and fluidBulkModulus [Pa] (waterStrain pores)" : "") << exit(FatalIOError);
+    }
+    // (porosity: meshDarcy's and darcyFoam's uniform n, unused here)
+    const waterProperties water = readWaterProperties(*transport, pores, {"porosity"});
+    if (pores)
+    {
+        if (c.found("sphereModulus"))
+        {
+            FatalIOErrorInFunction(c)
+                << "sphereModulus in " << c.name() << " is the modulus of waterStrain sphere; with waterStrain"
+                << " pores the water's fluidBulkModulus of constant/transportProperties acts: remove it"
+                << exit(FatalIOError);
+        }
+        p.waterModulus = water.fluidBulkModulus;
+    }
+    else
+    {
+        if (!c.found("sphereModulus"))
+        {
+            FatalIOErrorInFunction(c)
+                << "Missing entry sphereModulus in " << c.name() << ": under waterStrain sphere (the default)"
+                << " the paper's Ew acts on the strain of the measurement sphere (2.1e6 Pa in the paper);"
+                << " it is not the water's bulk modulus (fluidBulkModulus, used by waterStrain pores)"
+                << exit(FatalIOError);
+        }
+        p.waterModulus = readBounded(c, "sphereModulus", false, 1e13, "Pa");
+    }
+    p.conductivity = water.permeability;
+    p.waterDensity = water.rhoW;
+    p.gravity = water.g;
     p.radiusRatio = c.get<scalar>("radiusRatio");
     p.intersectingBalls = c.getOrDefault<bool>("intersectingBalls", p.intersectingBalls);
     p.couplingInterval = readCountOrDefault(c, "couplingInterval", p.couplingInterval, 1);
@@ -116,7 +174,6 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
             field = guarded(c, [&] { return parse(w); });
         }
     };
-    readChoice("waterStrain", p.waterStrain, porePressure::parseWaterStrain);
     readChoice("poreForces", p.poreForces, porePressure::parsePoreForces);
     readChoice("volumeBalance", p.volumeBalance, porePressure::parseVolumeBalance);
     readChoice("strainMeasure", p.strainMeasure, porePressure::parseStrainMeasure);
@@ -153,7 +210,7 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
     const word name = readModelName(dict, "couplingModel", toWordList(lab::couplingModelNames()));
     Info<< "Pore-pressure coupling: " << name << nl;
     lab::CouplingParameters parameters;
-    if (name == "measurementSphere") parameters.measurementSphere = readMeasurementSphereCoeffs(dict);
+    if (name == "measurementSphere") parameters.measurementSphere = readMeasurementSphereCoeffs(dict, runTime);
     std::unique_ptr<lab::PorePressureCoupling> coupling =
         guarded(dict, [&] { return lab::makeCoupling(name, parameters); });
 
@@ -183,13 +240,15 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
         if (w.exceeded)
         {
             const dictionary& c = dict.subDict("measurementSphereCoeffs");
+            const bool pores = p.waterStrain == porePressure::MeasurementSphereParameters::WaterStrain::pores;
+            const char* modulus = pores ? "fluidBulkModulus (constant/transportProperties)" : "sphereModulus";
             FatalIOErrorInFunction(c)
-                << "waterModulus " << p.waterModulus << " Pa in " << c.name() << ": the water spring of the"
+                << "Ew = " << modulus << " " << p.waterModulus << " Pa: the water spring of the"
                 << " measurement spheres (omega " << w.omega << " 1/s, k_w ~ 3 Ew pi r^2/L = " << w.stiffness
                 << " N/m per ball; doc/porePressure.md) limits the DEM step to " << w.timeStepLimit
                 << " s, but deltaT is " << world.timeStep() << " s (system/controlDict) with couplingInterval "
                 << p.couplingInterval << nl
-                << "    Use deltaT <= " << w.timeStepLimit << " s, or waterModulus <= " << w.maxWaterModulus
+                << "    Use deltaT <= " << w.timeStepLimit << " s, or " << modulus << " <= " << w.maxWaterModulus
                 << " Pa (the paper reduces Ew to 2.1e6 Pa for this reason)"
                 << (p.couplingInterval > 1 ? ", or a smaller couplingInterval" : "") << exit(FatalIOError);
         }
