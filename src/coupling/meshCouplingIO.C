@@ -1,53 +1,22 @@
 #include "meshCouplingIO.H"
 #include "meshDarcyCoupling.H"
 
-#include "IOdictionary.H"
 #include "demDictionaries.H"
-#include "demGuard.H"
-#include "triaxialIO.H"
 
 namespace Foam
 {
 namespace poroDem
 {
 
-wordList couplingModelNames()
-{
-    wordList names(demIO::toWordList(lab::couplingModelNames()));
-    names.append("meshDarcy");
-    return names;
-}
-
-
-bool couplingNeedsFvMesh(const Time& runTime)
-{
-    // An unreadable file stops here (demIO::optionalDictionary), before the mesh is read
-    const autoPtr<IOdictionary> dict = demIO::optionalDictionary(runTime, "couplingProperties");
-    return dict && dict->getOrDefault<word>("couplingModel", "none") == "meshDarcy";
-}
-
-
-std::unique_ptr<lab::PorePressureCoupling> readCoupling
+std::unique_ptr<lab::PorePressureCoupling> newMeshDarcyCoupling
 (
+    const dictionary& dict,
     Time& runTime,
     fvMesh* mesh,
     const dem::World& world,
     const lab::TriaxialCell* cell
 )
 {
-    const autoPtr<IOdictionary> dictPtr = demIO::optionalDictionary(runTime, "couplingProperties");
-    if (!dictPtr)
-    {
-        return demIO::readCoupling(runTime, world, cell);
-    }
-    const IOdictionary& dict = *dictPtr;
-    const word name = demIO::readModelName(dict, "couplingModel", couplingModelNames());
-    if (name != "meshDarcy")
-    {
-        return demIO::readCoupling(runTime, world, cell);
-    }
-
-    Info<< "Pore-pressure coupling: " << name << nl;
     demIO::checkEntries(dict, {"FoamFile", "couplingModel", "meshDarcyCoeffs"});
     if (!mesh)
     {
@@ -65,6 +34,29 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
     return std::make_unique<meshDarcyCoupling>
     (
         runTime, *mesh, dict.subDict("meshDarcyCoeffs"), world, cell
+    );
+}
+
+
+void connectMeshDarcyOutput
+(
+    lab::PorePressureCoupling& coupling,
+    demIO::demOutput& output,
+    const dem::World& world
+)
+{
+    // A continued run reads the fluid state of <time>/uniform/meshDarcyState
+    // back (triaxial stages: resumeShearing / resumeUndrainedLoading; a
+    // static scene: at its first step).
+    auto* md = &dynamic_cast<meshDarcyCoupling&>(coupling);
+    const dem::World* w = &world;
+    output.setFieldWriter
+    (
+        [md, w] { return md->writeFields(w->particles) ? wordList{"meshDarcyState"} : wordList(); }
+    );
+    output.setParticlePressure
+    (
+        [md, w](std::vector<double>& pp) { return md->particlePressure(w->particles, pp); }
     );
 }
 

@@ -3,11 +3,11 @@ Namespace
     Foam::poroDem
 
 Description
-    Creation of the pore-pressure coupling named in constant/couplingProperties
-    when the couplings that solve on the mesh are available: meshDarcy is
-    built here (it needs the fvMesh), every other name is delegated to
-    demIO::readCoupling (src/foamIO, which knows nothing of this library).
-    An unknown name lists all valid ones, meshDarcy included.
+    couplingModel meshDarcy in the table of couplings
+    (src/simulation/couplingModels.C): its reader, which checks
+    constant/couplingProperties and builds the coupling on the fvMesh, and
+    the output it adds to a run (its fields, restart state and the pore
+    pressure at the particles at write times).
 
 SourceFiles
     meshCouplingIO.C
@@ -19,8 +19,8 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "Time.H"
-#include "wordList.H"
 
+#include "demOutput.H"
 #include "dem/World.hpp"
 #include "laboratory/Coupling.hpp"
 #include "laboratory/TriaxialCell.hpp"
@@ -32,24 +32,26 @@ namespace Foam
 namespace poroDem
 {
 
-//- lab::couplingModelNames() and meshDarcy
-wordList couplingModelNames();
-
-//- True if constant/couplingProperties selects a coupling that solves on
-//  the mesh (meshDarcy): the solver then reads the mesh as an fvMesh
-//  (system/fvSchemes and fvSolution needed), otherwise as a polyMesh.
-bool couplingNeedsFvMesh(const Time& runTime);
-
-//- The coupling of constant/couplingProperties (none if absent).
-//  meshDarcy needs the fvMesh; with a triaxial cell it couples the
-//  undrained stages, without one (cell null: a static scene of plane walls)
-//  it is active from the first step. mesh may be null for the other models.
-std::unique_ptr<lab::PorePressureCoupling> readCoupling
+//- couplingModel meshDarcy of dict (constant/couplingProperties). It needs
+//  the fvMesh (null: refused, the case has no constant/polyMesh); with a
+//  triaxial cell it couples the undrained stages, without one (cell null:
+//  a static scene of plane walls) it is active from the first step.
+std::unique_ptr<lab::PorePressureCoupling> newMeshDarcyCoupling
 (
+    const dictionary& dict,
     Time& runTime,
     fvMesh* mesh,
     const dem::World& world,
     const lab::TriaxialCell* cell
+);
+
+//- At write times: p, porosity, epsilonDot, Us on the mesh, the restart
+//  state <time>/uniform/meshDarcyState and p at the particles
+void connectMeshDarcyOutput
+(
+    lab::PorePressureCoupling& coupling,
+    demIO::demOutput& output,
+    const dem::World& world
 );
 
 } // End namespace poroDem

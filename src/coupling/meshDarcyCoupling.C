@@ -887,7 +887,7 @@ double meshDarcyCoupling::porePressure(const lab::TriaxialCell&) const
 }
 
 
-void meshDarcyCoupling::update(dem::World& world)
+void meshDarcyCoupling::fluidStep(dem::World& world)
 {
     const scalar dtf = world.time() - lastUpdate_;
     moveMesh(world);
@@ -1119,7 +1119,7 @@ void meshDarcyCoupling::addForces(dem::World& world)
     // world.time() now, before this step's integration).
     if (world.time() - lastUpdate_ > (couplingInterval_ - 0.5)*world.timeStep())
     {
-        update(world);
+        fluidStep(world);
     }
     // The forces of the last fluid step, held until the next one (the
     // particles may have been reordered since: match them by id).

@@ -135,7 +135,8 @@ namespace poroDem
 
 class meshDarcyCoupling
 :
-    public lab::PorePressureCoupling
+    public lab::PorePressureCoupling,
+    public lab::UndrainedLoading
 {
 public:
 
@@ -252,7 +253,7 @@ private:
     //- Clamped porosity from a void volume field
     void setPorosity(const scalarField& Vvoid);
     //- One fluid step over deltaT_f
-    void update(dem::World& world);
+    void fluidStep(dem::World& world);
     //- loads_ and forces_ from the current p
     void computeWallLoads(const dem::World& world);
     void computeParticleForces(const dem::Particles& particles);
@@ -282,7 +283,6 @@ public:
         double confiningStress,
         const lab::RestartState& state
     ) override;
-    bool couplesIsotropicLoading() const override { return true; }
     void startUndrainedLoading(lab::TriaxialCell& cell) override;
     void resumeUndrainedLoading(lab::TriaxialCell& cell) override;
     std::shared_ptr<dem::WallController> radialController

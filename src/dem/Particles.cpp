@@ -1,4 +1,5 @@
 #include "dem/Particles.hpp"
+#include "dem/Geometry.hpp"
 #include "dem/Error.hpp"
 
 #include <algorithm>
@@ -8,7 +9,7 @@ namespace dem
 {
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
+using dem::pi;
 
 template<class T>
 void permute(std::vector<T>& a, const std::vector<std::size_t>& order)

@@ -25,16 +25,24 @@ World::World()
 
 // ---------------------------------------------------------------- time step
 
+double World::dampingRatio(const ContactModel& m, double mEff)
+{
+    return dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
+}
+
+double World::particleDampingRatio() const
+{
+    const ContactModel& m = particleContact;
+    if (particles.empty() || m.normal == NormalType::none || !(m.kn > 0.0)) return 0.0;
+    return dampingRatio(m, 0.5*particles.minMass());
+}
+
 double World::criticalTimeStep() const
 {
     if (particles.empty()) return std::numeric_limits<double>::infinity();
     double mMin = particles.minMass();
     double iMin = *std::min_element(particles.inertia.begin(), particles.inertia.end());
     double kn = 0.0, ks = 0.0, kr = 0.0, zeta = 0.0;
-    // Normal damping ratio of a contact of effective mass mEff.
-    auto dampingRatio = [](const ContactModel& m, double mEff) {
-        return dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
-    };
     double rollingDashpotStep = std::numeric_limits<double>::infinity();
     auto consider = [&](const ContactModel& m, double mEff, double iEff) {
         if (m.normal == NormalType::none) return;
@@ -80,21 +88,35 @@ void World::setTimeStep(double dt, bool force)
 
 void World::step()
 {
+    updateNeighbours();
+    resetForces();
+    contactForces();
+    externalForces();
+    controlWalls();
+    integrate();
+    advanceTime();
+}
+
+void World::updateNeighbours()
+{
     if (!(dt_ > 0.0)) fail("World::step: the time step has not been set");
+    neighbours_.update(particles, walls);
+}
+
+void World::resetForces()
+{
     Particles& p = particles;
-
-    // 1. neighbours (may reorder particles; history follows the ids)
-    neighbours_.update(p, walls);
-
-    // 2. reset accumulators, body force
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.force[i] = p.mass[i]*gravity;
         p.torque[i].setZero();
     }
     for (auto& w : walls) w->resetForces();
+}
 
-    // 3. particle-particle contacts, specialised on the active axes
+void World::contactForces()
+{
+    // particle-particle contacts, specialised on the active axes
     if (particleContact.normal != NormalType::none)
     {
         const bool t = particleContact.hasTangential(), r = particleContact.hasRolling();
@@ -103,22 +125,29 @@ void World::step()
         else if (r) particleContacts<false, true>();
         else particleContacts<false, false>();
     }
-
-    // 4. particle-wall contacts; walls record the reaction
+    // particle-wall contacts; walls record the reaction
     allWallContacts();
+}
 
-    // 5. external forces (pore pressure, fluid coupling)
+void World::externalForces()
+{
     for (auto& c : contributors_) c->addForces(*this);
+}
 
-    // 6. wall controllers set the walls' rates from the forces they received
+void World::controlWalls()
+{
     for (auto& w : walls)
         if (w->controller()) w->controller()->update(*w, time_, dt_);
+}
 
-    // 7. leapfrog (eqs 31-34) for particles, first-order motion for walls
-    integrate();
+void World::integrate()
+{
+    integrateParticles();
     for (auto& w : walls) w->advance(dt_);
+}
 
-    // 8. time
+void World::advanceTime()
+{
     time_ += dt_;
     ++steps_;
 }
@@ -341,7 +370,7 @@ void World::wallContacts(std::size_t w, std::size_t& k)
     }
 }
 
-void World::integrate()
+void World::integrateParticles()
 {
     Particles& p = particles;
     const double dt = dt_;

@@ -5,6 +5,11 @@
 //   wall contacts -> external forces (fluid coupling) -> wall controllers ->
 //   leapfrog integration of particles and walls -> advance time
 //
+// Each arrow is a public phase, so that a caller can put its own work
+// between them (poroDem::simulation::step(): a coupling's update and the
+// communication points of dem/Communicator.hpp); step() is those phases
+// in that order.
+//
 // The World owns particles, walls and contact history; it knows nothing of
 // OpenFOAM. Coupling layers add forces through ForceContributor.
 #pragma once
@@ -88,6 +93,29 @@ public:
     void step();
     void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
 
+    // The phases of step(), in its order:
+    // 1. the neighbour list (may reorder particles; history follows the ids);
+    //    fails if the time step has not been set
+    void updateNeighbours();
+    // 2. forces and torques reset, the body force; wall accumulators reset
+    void resetForces();
+    // 3-4. particle-particle and particle-wall contacts (walls record the reaction)
+    void contactForces();
+    // 5. the registered ForceContributors (external forces)
+    void externalForces();
+    // 6. wall controllers set the walls' rates from the forces they received
+    void controlWalls();
+    // 7. leapfrog (eqs 31-34) for particles, first-order motion for walls
+    void integrate();
+    // 8. time and step count
+    void advanceTime();
+
+    // The normal damping ratio zeta of a contact law at effective mass mEff
+    // (the one criticalTimeStep() takes), and the largest one of the
+    // particle law at half the smallest mass (0 without particles or contacts).
+    static double dampingRatio(const ContactModel& m, double mEff);
+    double particleDampingRatio() const;
+
     double time() const { return time_; }
     std::uint64_t stepCount() const { return steps_; }
     void setTime(double t) { time_ = t; }
@@ -110,7 +138,7 @@ private:
     template<bool Tangential, bool Rolling> void particleContacts();
     template<bool Tangential, bool Rolling> void wallContacts(std::size_t w, std::size_t& k);
     void allWallContacts();
-    void integrate();
+    void integrateParticles();
 
     NeighbourList neighbours_;
     std::vector<std::shared_ptr<ForceContributor>> contributors_;

@@ -1,6 +1,6 @@
 #include "demDictionaries.H"
 #include "IOstreams.H"
-#include "mathematicalConstants.H"
+#include "dem/Geometry.hpp"
 #include "IFstream.H"
 #include "OSspecific.H"
 
@@ -306,11 +306,11 @@ namespace
 void checkSpecimenVoidRatio(const dictionary& c, const lab::TriaxialCell& cell, const lab::SpecimenSpec& spec)
 {
     if (!(spec.ballDiameter > 0) || (spec.nParticles == 0 && !(spec.packedVoidRatio > 0))) return;  // the generator says so
-    const scalar Vb = constant::mathematical::pi*pow3(spec.ballDiameter)/6;
-    const scalar V = constant::mathematical::pi*sqr(cell.radius())*cell.height();
+    const scalar Vb = dem::pi*pow3(spec.ballDiameter)/6;
+    const scalar V = dem::pi*sqr(cell.radius())*cell.height();
     const scalar N = spec.nParticles ? scalar(spec.nParticles) : std::floor(V/(Vb*(1 + spec.packedVoidRatio)));
     const scalar e = N > 0 ? V/(N*Vb) - 1 : GREAT;
-    const scalar eMin = 3*std::sqrt(2.0)/constant::mathematical::pi - 1;
+    const scalar eMin = 3*std::sqrt(2.0)/dem::pi - 1;
     if (e < eMin)
     {
         FatalIOErrorInFunction(c)

@@ -52,6 +52,7 @@ SourceFiles
 #include "wordList.H"
 
 #include "dem/World.hpp"
+#include "demVectors.H"
 #include "laboratory/Specimen.hpp"
 
 #include <memory>
@@ -158,8 +159,6 @@ void checkControlDict(const fileName& path);
 //  above World::maxTimeStepFactor x the critical step.
 void checkMotion(const dictionary& demProperties, const Time& runTime, const dem::World& world);
 
-inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
-inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
 
 } // End namespace demIO
 } // End namespace Foam

@@ -3,9 +3,9 @@
 #include "IOdictionary.H"
 #include "OSspecific.H"
 #include "IFstream.H"
-#include "mathematicalConstants.H"
 
 #include "dem/Error.hpp"
+#include "dem/Geometry.hpp"
 #include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
 
@@ -136,26 +136,16 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
 }
 
 
-std::unique_ptr<lab::PorePressureCoupling> readCoupling
+std::unique_ptr<lab::PorePressureCoupling> newMeasurementSphereCoupling
 (
-    const Time& runTime,
+    const dictionary& dict,
     const dem::World& world,
     const lab::TriaxialCell* cell
 )
 {
-    const autoPtr<IOdictionary> dictPtr = optionalDictionary(runTime, "couplingProperties");
-    if (!dictPtr)
-    {
-        Info<< "No constant/couplingProperties: couplingModel none (dry/drained)" << nl;
-        return lab::makeCoupling("none");
-    }
-    const IOdictionary& dict = *dictPtr;
-    const word name = readModelName(dict, "couplingModel", toWordList(lab::couplingModelNames()));
-    Info<< "Pore-pressure coupling: " << name << nl;
-    lab::CouplingParameters parameters;
-    if (name == "measurementSphere") parameters.measurementSphere = readMeasurementSphereCoeffs(dict);
+    const porePressure::MeasurementSphereParameters parameters = readMeasurementSphereCoeffs(dict);
     std::unique_ptr<lab::PorePressureCoupling> coupling =
-        guarded(dict, [&] { return lab::makeCoupling(name, parameters); });
+        guarded(dict, [&] { return std::make_unique<lab::MeasurementSphereCoupling>(parameters); });
 
     if (const auto* ms = dynamic_cast<const lab::MeasurementSphereCoupling*>(coupling.get()))
     {
@@ -242,14 +232,84 @@ void checkWallRate(const dictionary& s, const char* key, scalar rate, const char
 }
 
 
+namespace
+{
+// The consolidation stages (isotropicConsolidation, oedometricLoading)
+std::unique_ptr<lab::Stage> newConsolidationStage(const stageInput& in)
+{
+    const dictionary& s = in.dict;
+    checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
+        "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling", "rollingLimit"});
+    lab::ConsolidationSpec c;
+    c.stress = s.get<scalar>("stress");
+    c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
+    c.unbalancedForceRatio = s.getOrDefault<scalar>("unbalancedForceRatio", c.unbalancedForceRatio);
+    c.maxTime = s.getOrDefault<scalar>("maxTime", c.maxTime);
+    c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
+    c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
+    // drained no: undrained isotropic loading, the coupling's fluid on
+    c.drained = s.getOrDefault<bool>("drained", c.drained);
+    // oedometricLoading: bottom plate and cylinder fixed, the top plate servo-controlled
+    c.oedometric = s.get<word>("type") == "oedometricLoading";
+    c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
+    c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
+    if (!c.drained && !dynamic_cast<lab::UndrainedLoading*>(&in.coupling))
+    {
+        std::string which;
+        forAll(in.undrainedCouplings, i)
+        {
+            which += (i ? " or " : " ") + std::string(in.undrainedCouplings[i]);
+        }
+        FatalIOErrorInFunction(s)
+            << s.get<word>("type") << " with drained no (undrained isotropic loading) needs a coupling"
+            << " that loads the walls with the pore pressure (couplingModel" << which.c_str()
+            << "), not " << in.coupling.type() << exit(FatalIOError);
+    }
+    auto stage = guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(in.cell, c, &in.coupling); });
+    checkStressOverlap(s, "stress", c.stress, in.cell.world());
+    checkWallRate(s, "maxWallRate", c.maxWallRate, "a servo-controlled wall up to", in.cell.world());
+    return stage;
+}
+
+std::unique_ptr<lab::Stage> newShearStage(const stageInput& in)
+{
+    const dictionary& s = in.dict;
+    checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling", "rollingLimit"});
+    lab::ShearSpec c;
+    c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
+    c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
+    c.confiningStress = s.get<scalar>("confiningStress");
+    auto stage = guarded(s, [&] { return std::make_unique<lab::ShearStage>(in.cell, c, in.coupling); });
+    checkStressOverlap(s, "confiningStress", c.confiningStress, in.cell.world());
+    checkWallRate(s, "axialRate", c.axialRate, "the top plate", in.cell.world());
+    return stage;
+}
+}
+
+
+const std::vector<stageModel>& stageModels()
+{
+    // The one table of stage types: a new stage is one row here
+    static const std::vector<stageModel> models
+    {
+        {"isotropicConsolidation", newConsolidationStage},
+        {"oedometricLoading", newConsolidationStage},
+        {"triaxialShear", newShearStage},
+    };
+    return models;
+}
+
+
 std::vector<std::unique_ptr<lab::Stage>> readStages
 (
     const dictionary& loading,
     lab::TriaxialCell& cell,
-    lab::PorePressureCoupling& coupling
+    lab::PorePressureCoupling& coupling,
+    const wordList& undrainedCouplings
 )
 {
-    const dem::World& world = cell.world();
+    wordList names;
+    for (const stageModel& m : stageModels()) names.append(m.name);
     std::vector<std::unique_ptr<lab::Stage>> stages;
     const dictionary& dict = loading.subDict("stages");
     for (const entry& e : dict)
@@ -261,38 +321,10 @@ std::vector<std::unique_ptr<lab::Stage>> readStages
                 << exit(FatalIOError);
         }
         const dictionary& s = e.dict();
-        const word type = readModelName(s, "type", {"isotropicConsolidation", "oedometricLoading", "triaxialShear"});
-        if (type == "isotropicConsolidation" || type == "oedometricLoading")
+        const word type = readModelName(s, "type", names);
+        for (const stageModel& m : stageModels())
         {
-            checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling", "rollingLimit"});
-            lab::ConsolidationSpec c;
-            c.stress = s.get<scalar>("stress");
-            c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
-            c.unbalancedForceRatio = s.getOrDefault<scalar>("unbalancedForceRatio", c.unbalancedForceRatio);
-            c.maxTime = s.getOrDefault<scalar>("maxTime", c.maxTime);
-            c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
-            c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
-            // drained no: undrained isotropic loading, the coupling's fluid on (meshDarcy)
-            c.drained = s.getOrDefault<bool>("drained", c.drained);
-            // oedometricLoading: bottom plate and cylinder fixed, the top plate servo-controlled
-            c.oedometric = type == "oedometricLoading";
-            c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
-            c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
-            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c, &coupling); }));
-            checkStressOverlap(s, "stress", c.stress, world);
-            checkWallRate(s, "maxWallRate", c.maxWallRate, "a servo-controlled wall up to", world);
-        }
-        else
-        {
-            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling", "rollingLimit"});
-            lab::ShearSpec c;
-            c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
-            c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
-            c.confiningStress = s.get<scalar>("confiningStress");
-            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ShearStage>(cell, c, coupling); }));
-            checkStressOverlap(s, "confiningStress", c.confiningStress, world);
-            checkWallRate(s, "axialRate", c.axialRate, "the top plate", world);
+            if (m.name == type) stages.push_back(m.create({s, cell, coupling, undrainedCouplings}));
         }
         // Optional for any stage: the rolling model and its limit while it runs (lab::StageRolling)
         if (s.found("rolling"))
@@ -539,7 +571,7 @@ void triaxialOutput::writeSummary
             uPeak = max(uPeak, s.porePressure);
         }
         const lab::TriaxialState& last = history_.back();
-        os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/constant::mathematical::pi);
+        os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/dem::pi);
         // Steady state: the mean over the last 10 % of the strain range
         // (lab::finalMean, what the behaviour class uses); the last state's
         // values beside it.

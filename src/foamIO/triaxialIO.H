@@ -9,8 +9,8 @@ Description
     - `particles { type specimen; specimenCoeffs { ... } }` generates the
       specimen inside it (after the paper: N from the packed void ratio,
       random insertion at a reduced radius, radius growth with relaxation);
-    - constant/couplingProperties selects the pore-pressure coupling
-      (`couplingModel none | constantVolume;`);
+    - the reader of couplingModel measurementSphere (the table of
+      couplings is src/simulation/couplingModels.C);
     - constant/loadingProperties lists the stages (isotropicConsolidation,
       triaxialShear; isotropicConsolidation with `drained no;` is an
       undrained isotropic loading with the coupling's fluid on) and the
@@ -49,25 +49,50 @@ lab::CellGeometry readCellGeometry(const dictionary& dict);
 //- specimenCoeffs of `particles { type specimen; }`.
 lab::SpecimenSpec readSpecimenSpec(const dictionary& particles);
 
-//- The coupling named in constant/couplingProperties (none if absent).
-//  measurementSphere reads measurementSphereCoeffs (all five entries
-//  required) and prints the limit of the explicit Darcy exchange on the
-//  world's current configuration, and refuses a DEM step above the limit
-//  of the water spring (MeasurementSphereCoupling::waterSpringLimit; the
-//  cell, if any, gives the porosity for waterStrain pores).
-std::unique_ptr<lab::PorePressureCoupling> readCoupling
+//- couplingModel measurementSphere of constant/couplingProperties (dict):
+//  reads measurementSphereCoeffs (all five entries required), prints the
+//  limit of the explicit Darcy exchange on the world's current
+//  configuration, and refuses a DEM step above the limit of the water
+//  spring (MeasurementSphereCoupling::waterSpringLimit; the cell, if any,
+//  gives the porosity for waterStrain pores). A reader of the table of
+//  couplings (src/simulation/couplingModels.C).
+std::unique_ptr<lab::PorePressureCoupling> newMeasurementSphereCoupling
 (
-    const Time& runTime,
+    const dictionary& dict,
     const dem::World& world,
-    const lab::TriaxialCell* cell = nullptr
+    const lab::TriaxialCell* cell
 );
 
-//- The stages of constant/loadingProperties, in order.
+//- What a stage is built from: its sub-dictionary of loadingProperties
+//  stages, the cell, the coupling, and the couplings that can couple an
+//  undrained isotropic loading (for messages)
+struct stageInput
+{
+    const dictionary& dict;
+    lab::TriaxialCell& cell;
+    lab::PorePressureCoupling& coupling;
+    const wordList& undrainedCouplings;
+};
+
+//- A stage type: its name (`type` in loadingProperties) and its reader,
+//  which checks the entries and builds it
+struct stageModel
+{
+    word name;
+    std::unique_ptr<lab::Stage> (*create)(const stageInput&);
+};
+
+//- The one table of stage types (a new stage: one row there)
+const std::vector<stageModel>& stageModels();
+
+//- The stages of constant/loadingProperties, in order (an unknown type
+//  lists the valid ones).
 std::vector<std::unique_ptr<lab::Stage>> readStages
 (
     const dictionary& loading,
     lab::TriaxialCell& cell,
-    lab::PorePressureCoupling& coupling
+    lab::PorePressureCoupling& coupling,
+    const wordList& undrainedCouplings
 );
 
 //- Where a run of loading stages is, for a restart: written with the world's

@@ -1,23 +1,24 @@
-// The pore-pressure coupling of a triaxial test, selected at run time by
-// `couplingModel` in constant/couplingProperties:
+// The pore-pressure coupling of a triaxial test. The models of this layer:
 //   none            dry / drained: no fluid, u = 0, the cylinder servo holds
-//                   the radial stress at the confining stress
+//                   the radial stress at the confining stress (DrainedCoupling)
 //   constantVolume  undrained by constant volume (Ng & Dobry 1994): the
 //                   cylinder follows the axial compression so that the volume
 //                   stays constant, u = sigma3_total - sigma3' with
-//                   sigma3_total = the confining stress
+//                   sigma3_total = the confining stress (ConstantVolumeCoupling)
 //   measurementSphere  paper mode (Okada & Ochiai 2007): measurement spheres
 //                   around the balls (MeasurementSphereCoupling.hpp); their
 //                   pore forces act on balls and walls, the cylinder servo
 //                   holds the TOTAL radial stress at the confining stress
-// The couplings that add fluid forces (measurementSphere, later mesh Darcy)
-// do so through addForces and plug in without changes to the solver's loop.
+// A coupling is selected by name in the application's one table of
+// couplings (src/simulation/couplingModels.C), which also holds those of
+// layers above this one (they plug in through this interface).
 #pragma once
 
 #include "laboratory/RestartState.hpp"
+#include "laboratory/Servo.hpp"
 #include "laboratory/TriaxialCell.hpp"
-#include "porePressure/MeasurementSpheres.hpp"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,17 +32,6 @@ public:
 
     // Called when shearing starts (the consolidated state).
     virtual void startShearing(TriaxialCell& cell, double confiningStress) = 0;
-
-    // Undrained isotropic loading (isotropicConsolidation with `drained no`):
-    // true if the coupling can switch its fluid on for a stage whose three
-    // walls are servo-controlled on TOTAL stress (it loads the walls);
-    // startUndrainedLoading then switches it on, u = 0 on the current state.
-    // The default (drained, constantVolume, measurementSphere) cannot.
-    virtual bool couplesIsotropicLoading() const { return false; }
-    virtual void startUndrainedLoading(TriaxialCell& cell);
-    // ... and continues it from a restart (the coupling's own state); the
-    // default refuses with a dem::Error.
-    virtual void resumeUndrainedLoading(TriaxialCell& cell);
 
     // Restart mid-shear: the coupling's own state, and resumeShearing(),
     // which replaces startShearing() when a run continues from a state that
@@ -57,8 +47,23 @@ public:
     // Excess pore pressure of the specimen now [Pa].
     virtual double porePressure(const TriaxialCell& cell) const = 0;
 
-    // Fluid forces on particles and walls (none for these two models).
+    // The coupling's own update (a fluid step), called by the coupled step
+    // every DEM step before the coupling's forces, on the positions of the
+    // step's start; the coupling decides whether one is due. Default: none.
+    virtual void update(dem::World&) {}
+
+    // Fluid forces on particles and walls (none for the drained and
+    // constant-volume models).
     void addForces(dem::World&) override {}
+
+    // The limits the coupling puts on the DEM step on the current
+    // configuration (infinite: none). The solver (poroDem::simulation), not
+    // the coupling, sets the time step from them.
+    struct StabilityLimits
+    {
+        double timeStep = std::numeric_limits<double>::infinity();  // largest stable DEM step [s]
+    };
+    virtual StabilityLimits stabilityLimits(const dem::World&) const { return {}; }
 
     // True if the walls receive the pore-pressure force (couplings that add
     // fluid forces to the walls): wall stresses are then total stresses and
@@ -66,32 +71,59 @@ public:
     // contacts only: wall stresses are effective and total = wall + u.
     virtual bool wallStressesAreTotal() const { return true; }
 
-    // Gains of a stress servo on the cylinder (drained: the StressServo that
-    // holds the confining stress), see Servo.hpp. The defaults hold sigma3
-    // of the paper's specimens (~500 balls, 0.01 m/s) to a mean error of
-    // ~0.3 % (95 % of the steps within ~1 %); pure proportional control
-    // (integralSteps 0, alpha 0.5) lags a dilating specimen by ~8 %.
-    double servoAlpha = 0.8;
-    double servoMaxRate = 0.05;       // [m/s]
-    double servoIntegralSteps = 50.0; // integral action (StressServo::setIntegralSteps), 0 = off
-
 protected:
-    // A StressServo with these gains holding the cylinder's wall stress
-    // (cell.radialStress(): total when the coupling loads the walls) at target.
+    // A StressServo with the cylinder's gains (Servo.hpp, CylinderServoGains)
+    // holding the cylinder's wall stress (cell.radialStress(): total when
+    // the coupling loads the walls) at target.
     std::shared_ptr<dem::WallController> radialStressServo(TriaxialCell& cell, double target) const;
 };
 
-// "none", "constantVolume", "measurementSphere"
-const std::vector<std::string>& couplingModelNames();
-
-// The coefficients of the couplings that have any (the others ignore them).
-struct CouplingParameters
+// A coupling that can switch its fluid on for an undrained isotropic
+// loading stage (isotropicConsolidation with `drained no`), whose three
+// walls are servo-controlled on TOTAL stress (the coupling loads the walls):
+// startUndrainedLoading switches it on, u = 0 on the current state;
+// resumeUndrainedLoading continues it from a restart (the coupling's own
+// state). A coupling without this interface cannot couple such a stage.
+class UndrainedLoading
 {
-    porePressure::MeasurementSphereParameters measurementSphere;
+public:
+    virtual ~UndrainedLoading() = default;
+    virtual void startUndrainedLoading(TriaxialCell& cell) = 0;
+    virtual void resumeUndrainedLoading(TriaxialCell& cell) = 0;
 };
 
-// Throws dem::Error listing the valid names for an unknown one; the
-// one-argument form uses the default CouplingParameters.
-std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name);
-std::unique_ptr<PorePressureCoupling> makeCoupling(const std::string& name, const CouplingParameters& parameters);
+// Dry or drained: no fluid; the cylinder holds the radial stress.
+class DrainedCoupling : public PorePressureCoupling
+{
+public:
+    const char* type() const override { return "none"; }
+    void startShearing(TriaxialCell&, double) override {}
+    void resumeShearing(TriaxialCell&, double, const RestartState&) override {}
+    std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override
+    {
+        return radialStressServo(cell, confiningStress);
+    }
+    double porePressure(const TriaxialCell&) const override { return 0.0; }
+};
+
+// Undrained by constant volume (Ng & Dobry 1994): u = sigma3 - sigma3'.
+class ConstantVolumeCoupling : public PorePressureCoupling
+{
+public:
+    const char* type() const override { return "constantVolume"; }
+    void startShearing(TriaxialCell&, double confiningStress) override;
+    // No state besides the confining stress (the volume is the controller's).
+    void resumeShearing(TriaxialCell& cell, double confiningStress, const RestartState&) override
+    {
+        startShearing(cell, confiningStress);
+    }
+    std::shared_ptr<dem::WallController> radialController(TriaxialCell& cell, double confiningStress) override;
+    // Before shearing starts there is no excess pore pressure.
+    double porePressure(const TriaxialCell& cell) const override;
+    bool wallStressesAreTotal() const override { return false; }
+
+private:
+    double confiningStress_ = 0.0;
+    bool started_ = false;
+};
 }

@@ -1,4 +1,5 @@
 #include "laboratory/MeasurementSphereCoupling.hpp"
+#include "dem/Geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ void MeasurementSphereCoupling::startShearing(TriaxialCell& cell, double)
     cell_ = &cell;
     lastVolume_ = cell.volume();
     solidVolume_ = 0.0;
-    for (double r : cell.world().particles.radius) solidVolume_ += 4.0/3.0*3.14159265358979323846*r*r*r;
+    for (double r : cell.world().particles.radius) solidVolume_ += dem::sphereVolume(r);
 }
 
 std::shared_ptr<dem::WallController> MeasurementSphereCoupling::radialController(TriaxialCell& cell,

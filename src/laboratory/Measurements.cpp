@@ -1,14 +1,12 @@
 #include "laboratory/Measurements.hpp"
+#include "dem/Geometry.hpp"
 #include "dem/Error.hpp"
 
 #include <cmath>
 
 namespace lab
 {
-namespace
-{
-constexpr double pi = 3.14159265358979323846;
-}
+using dem::pi;
 
 double solidVolume(const dem::World& world)
 {

@@ -1,4 +1,5 @@
 #include "laboratory/Servo.hpp"
+#include "dem/Geometry.hpp"
 #include "dem/Error.hpp"
 
 #include <algorithm>
@@ -6,10 +7,7 @@
 
 namespace lab
 {
-namespace
-{
-constexpr double pi = 3.14159265358979323846;
-}
+using dem::pi;
 
 // ---------------------------------------------------------------- StressServo
 

@@ -86,6 +86,19 @@ private:
 // the servos on the cell's walls.
 double maxParticleMass(const dem::World& world);
 
+// Gains of the stress servo on the cylinder during shearing (drained and
+// every coupling whose walls feel the water: the StressServo that holds the
+// confining stress). They hold sigma3 of the paper's specimens (~500 balls,
+// 0.01 m/s) to a mean error of ~0.3 % (95 % of the steps within ~1 %); pure
+// proportional control (integralSteps 0, alpha 0.5) lags a dilating
+// specimen by ~8 %.
+struct CylinderServoGains
+{
+    double alpha = 0.8;
+    double maxRate = 0.05;       // [m/s]
+    double integralSteps = 50.0; // integral action (StressServo::setIntegralSteps), 0 = off
+};
+
 // Undrained constant volume (Ng & Dobry): the cylinder's radius follows the
 // axial compression so that pi R^2 H stays at its value when constructed.
 // Each step it sets the cylinder's rate so that, after this step's motion of

@@ -32,6 +32,7 @@
 // moments start from zero).
 // Gravity is whatever the caller set (the paper has none).
 #include "laboratory/Specimen.hpp"
+#include "dem/Geometry.hpp"
 #include "laboratory/Measurements.hpp"
 #include "dem/Error.hpp"
 
@@ -44,7 +45,7 @@ namespace lab
 {
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
+using dem::pi;
 
 // Consecutive failed attempts after which a ball is declared impossible to place.
 constexpr std::size_t maxAttemptsPerBall = 200000;

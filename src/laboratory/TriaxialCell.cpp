@@ -1,14 +1,12 @@
 #include "laboratory/TriaxialCell.hpp"
+#include "dem/Geometry.hpp"
 #include "dem/Error.hpp"
 
 #include <cmath>
 
 namespace lab
 {
-namespace
-{
-constexpr double pi = 3.14159265358979323846;
-}
+using dem::pi;
 
 // Bottom plate: origin (0,0,0), normal +z, so its z is position().
 // Top plate: origin (0,0,H), normal -z, so its z is H - position().

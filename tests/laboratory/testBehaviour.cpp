@@ -201,33 +201,30 @@ TEST(Behaviour, BadHistoriesThrow)
     EXPECT_THROW(lab::classify(noStress), dem::Error);
 }
 
+// The names are those of the solver's table of couplings
+// (src/simulation/couplingModels.C, tested by tests/foam/badInput).
 TEST(Coupling, NamesAndTypes)
 {
-    const std::vector<std::string> expected{"none", "constantVolume", "measurementSphere"};
-    EXPECT_EQ(lab::couplingModelNames(), expected);
-    for (const auto& name : lab::couplingModelNames())
-    {
-        auto c = lab::makeCoupling(name);
-        ASSERT_TRUE(c);
-        EXPECT_EQ(name, c->type());
-    }
-    EXPECT_TRUE(lab::makeCoupling("none")->wallStressesAreTotal());
-    EXPECT_FALSE(lab::makeCoupling("constantVolume")->wallStressesAreTotal());
-    EXPECT_TRUE(lab::makeCoupling("measurementSphere")->wallStressesAreTotal());
+    EXPECT_STREQ(lab::DrainedCoupling().type(), "none");
+    EXPECT_STREQ(lab::ConstantVolumeCoupling().type(), "constantVolume");
+    EXPECT_STREQ(lab::MeasurementSphereCoupling().type(), "measurementSphere");
+    EXPECT_TRUE(lab::DrainedCoupling().wallStressesAreTotal());
+    EXPECT_FALSE(lab::ConstantVolumeCoupling().wallStressesAreTotal());
+    EXPECT_TRUE(lab::MeasurementSphereCoupling().wallStressesAreTotal());
 }
 
 TEST(Coupling, MeasurementSphereParametersAndInactiveBeforeShearing)
 {
-    lab::CouplingParameters par;
-    par.measurementSphere.waterModulus = 3.0e6;
-    par.measurementSphere.radiusRatio = 1.5;
-    auto c = lab::makeCoupling("measurementSphere", par);
+    porePressure::MeasurementSphereParameters par;
+    par.waterModulus = 3.0e6;
+    par.radiusRatio = 1.5;
+    std::unique_ptr<lab::PorePressureCoupling> c = std::make_unique<lab::MeasurementSphereCoupling>(par);
     auto* ms = dynamic_cast<lab::MeasurementSphereCoupling*>(c.get());
     ASSERT_TRUE(ms);
     EXPECT_EQ(ms->spheres().parameters().waterModulus, 3.0e6);
     EXPECT_EQ(ms->spheres().parameters().radiusRatio, 1.5);
-    par.measurementSphere.waterModulus = -1.0;
-    EXPECT_THROW(lab::makeCoupling("measurementSphere", par), dem::Error);
+    par.waterModulus = -1.0;
+    EXPECT_THROW(lab::MeasurementSphereCoupling{par}, dem::Error);
 
     // Before startShearing: no fluid forces, u = 0.
     dem::World world;
@@ -244,24 +241,6 @@ TEST(Coupling, MeasurementSphereParametersAndInactiveBeforeShearing)
     EXPECT_EQ(c->porePressure(cell), 0.0);  // measured from the consolidated state
 }
 
-TEST(Coupling, UnknownNameListsValidNames)
-{
-    try
-    {
-        lab::makeCoupling("measurementSpheres");
-        FAIL() << "no error for an unknown coupling";
-    }
-    catch (const dem::Error& e)
-    {
-        const std::string what = e.what();
-        std::printf("  message: %s\n", what.c_str());
-        EXPECT_NE(what.find("'measurementSpheres'"), std::string::npos);
-        for (const auto& name : lab::couplingModelNames()) EXPECT_NE(what.find(" " + name), std::string::npos) << name;
-    }
-    EXPECT_THROW(lab::makeCoupling(""), dem::Error);
-    EXPECT_THROW(lab::makeCoupling("None"), dem::Error);
-}
-
 TEST(Coupling, PorePressures)
 {
     dem::World world;
@@ -270,8 +249,8 @@ TEST(Coupling, PorePressures)
     lab::TriaxialCell cell(world, lab::CellGeometry{}, wall);
     // 12 kPa on the cylinder: 12e3 * 2 pi R H.
     cell.cylinder().normalForce = 12.0e3*2.0*pi*cell.radius()*cell.height();
-    auto none = lab::makeCoupling("none");
-    auto cv = lab::makeCoupling("constantVolume");
+    auto none = std::make_unique<lab::DrainedCoupling>();
+    auto cv = std::make_unique<lab::ConstantVolumeCoupling>();
     EXPECT_EQ(none->porePressure(cell), 0.0);
     EXPECT_EQ(cv->porePressure(cell), 0.0);  // before shearing starts
     cv->startShearing(cell, sigma3);

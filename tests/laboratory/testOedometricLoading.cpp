@@ -7,7 +7,7 @@
 //               stage lasting at least minTime; the specimen compresses
 //               (e decreases) and the radial stress rises (K0 loading)
 //   undrained   drained = false needs a coupling that loads the walls
-//               (couplesIsotropicLoading): none, or no coupling, throws
+//               (an UndrainedLoading): none, or no coupling, throws
 //   bad input   minTime outside [0, maxTime) throws
 #include "triaxialTestHelpers.hpp"
 
@@ -94,8 +94,8 @@ TEST(OedometricLoading, UndrainedNeedsACouplingThatLoadsTheWalls)
     lab::ConsolidationSpec spec;
     spec.drained = false;
     EXPECT_THROW(lab::ConsolidationStage(*L.cell, spec), dem::Error);
-    auto none = lab::makeCoupling("none");
-    EXPECT_FALSE(none->couplesIsotropicLoading());
+    auto none = std::make_unique<lab::DrainedCoupling>();
+    EXPECT_EQ(dynamic_cast<lab::UndrainedLoading*>(none.get()), nullptr);
     try
     {
         lab::ConsolidationStage stage(*L.cell, spec, none.get());
@@ -104,9 +104,8 @@ TEST(OedometricLoading, UndrainedNeedsACouplingThatLoadsTheWalls)
     catch (const dem::Error& e)
     {
         std::printf("  message: %s\n", e.what());
-        EXPECT_NE(std::string(e.what()).find("meshDarcy"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("UndrainedLoading"), std::string::npos);
     }
-    EXPECT_THROW(none->startUndrainedLoading(*L.cell), dem::Error);
 }
 
 TEST(OedometricLoading, MinTimeMustLieBelowMaxTime)

@@ -102,9 +102,9 @@ TEST(RestartStages, ConsolidationAndShearContinueBitIdentical)
     // Drained shearing, written after 1500 steps.
     lab::ShearSpec ss;
     ss.confiningStress = labTest::sigma3;
-    auto coupling = lab::makeCoupling("none");
-    auto couplingB = lab::makeCoupling("none");
-    auto couplingC = lab::makeCoupling("none");
+    auto coupling = std::make_unique<lab::DrainedCoupling>();
+    auto couplingB = std::make_unique<lab::DrainedCoupling>();
+    auto couplingC = std::make_unique<lab::DrainedCoupling>();
     lab::ShearStage shear(*L.cell, ss, *coupling);
     lab::ShearStage shearB(*B.cell, ss, *couplingB);
     shear.start();
@@ -122,7 +122,7 @@ TEST(RestartStages, ConsolidationAndShearContinueBitIdentical)
     removeScratch(dir);
     lab::ShearStage shearC(*C.cell, ss, *couplingC);
     shearC.resume(shearState);
-    auto couplingD = lab::makeCoupling("none");
+    auto couplingD = std::make_unique<lab::DrainedCoupling>();
     lab::ShearStage shearD(*D.cell, ss, *couplingD);
     lab::RestartState noIntegral = shearState;
     noIntegral["cylinderController.0"] = 0.0;

@@ -61,7 +61,7 @@ TEST(Shear, ConstantVolumeDense)
 {
     Lab L(0.753, labTest::seed);
     L.consolidate();
-    auto coupling = lab::makeCoupling("constantVolume");
+    auto coupling = std::make_unique<lab::ConstantVolumeCoupling>();
     ASSERT_FALSE(coupling->wallStressesAreTotal());
     const double v0 = L.cell->volume(), r0 = L.cell->radius();
     double worst = 0.0;
@@ -92,7 +92,7 @@ TEST(Shear, ConstantVolumeLooseLiquefies)
 {
     Lab L(1.0, labTest::seed);
     L.consolidate();
-    auto coupling = lab::makeCoupling("constantVolume");
+    auto coupling = std::make_unique<lab::ConstantVolumeCoupling>();
     const double v0 = L.cell->volume();
     double worst = 0.0;
     const auto run = labTest::shear(L, *coupling, shearSpec(0.015), 0.0005, [&](const lab::ShearStage&) {
@@ -132,7 +132,7 @@ struct RadialErrors
 labTest::ShearRun drainedShearHoldingSigma3(Lab& L)
 {
     L.consolidate();
-    auto coupling = lab::makeCoupling("none");
+    auto coupling = std::make_unique<lab::DrainedCoupling>();
     RadialErrors err;
     auto run = labTest::shear(L, *coupling, shearSpec(0.05), 0.0002, [&](const lab::ShearStage& st) {
         if (st.axialStrain() > 0.001) err.add(L.cell->radialStress());

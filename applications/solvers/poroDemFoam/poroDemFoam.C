@@ -12,12 +12,14 @@ Description
                                 measurementSphere (paper mode) |
                                 meshDarcy (Darcy flow on the mesh)
     constant/loadingProperties  optional: the stages of a triaxial test
-                                (isotropicConsolidation, triaxialShear);
-                                without it the scene runs to endTime
+                                (isotropicConsolidation, oedometricLoading,
+                                triaxialShear); without it the scene runs
+                                to endTime
 
-    One DEM step is World::step() (src/dem/World.cpp); a stage decides when
-    it is finished. Output: lagrangian cloud + text state at write times and
-    at the end of every stage, postProcessing/dem/<startTime>/dem.dat,
+    The run is a poroDem::simulation (src/simulation): one coupled step is
+    simulation::step(), a stage decides when it is finished. Output:
+    lagrangian cloud + text state at write times and at the end of every
+    stage, postProcessing/dem/<startTime>/dem.dat,
     postProcessing/triaxial/0/triaxial.dat and postProcessing/triaxial/summary.
 
     Restart: a run whose start time (startFrom latestTime, or startTime) is a
@@ -36,23 +38,15 @@ Usage
 
 #include "argList.H"
 #include "Time.H"
-#include "IOdictionary.H"
-#include "polyMesh.H"
-#include "fvMesh.H"
-#include "clockTime.H"
 
 #include "caseLock.H"
 #include "demDictionaries.H"
 #include "demGuard.H"
 #include "restartState.H"
-#include "demOutput.H"
-#include "triaxialIO.H"
-#include "meshCouplingIO.H"
-#include "meshDarcyCoupling.H"
+#include "simulation.H"
 
 #include "dem/Error.hpp"
 #include <cstdio>
-#include "laboratory/StageRolling.hpp"
 
 using namespace Foam;
 
@@ -72,65 +66,31 @@ int main(int argc, char *argv[])
     // start time: startFrom latestTime skips incomplete time directories.
     demIO::lockCase(runTime.globalPath());
     demIO::selectCompleteStartTime(runTime);
-    #include "createScene.H"
 
+    // Every input read and checked, then the output opened
+    poroDem::simulation sim(runTime);
     try
     {
-        if (stages.empty())
+        // Stage by stage (a continued run from the one it was in), or the
+        // free run of the scene to endTime
+        while (sim.nextStage())
         {
-            // Free run of the scene to endTime
-            while (runTime.run())
+            while (!sim.stageDone() && sim.running())
             {
-                ++runTime;
-                world.step();
-                output.progress();
-                if (runTime.writeTime())
-                {
-                    output.writeLog();
-                    output.writeFields();
-                }
+                sim.step();
             }
-        }
-        // A continued run starts at the stage it was in.
-        for (std::size_t k = std::size_t(progress.stage); k < stages.size(); ++k)
-        {
-            #include "runStage.H"
-        }
-        if (stoppedAtEndTime)
-        {
-            output.writeLog();
-            output.writeFields();
-            WarningInFunction
-                << "endTime " << runTime.endTime().value() << " s reached before stage "
-                << progress.stage + 1 << " (" << stages[progress.stage]->type() << ") finished: "
-                << stages[progress.stage]->status().c_str() << nl
-                << "    The state at t = " << world.time() << " s is written to " << runTime.timeName()
-                << "/uniform; to continue, increase endTime in system/controlDict and run again"
-                << " with startFrom latestTime" << endl;
+            sim.endStage();
         }
     }
     catch (const dem::Error& e)
     {
         // Results written so far stay valid; say what went wrong.
         FatalErrorInFunction
-            << "DEM step " << label(world.stepCount()) << " at t = " << world.time()
+            << "DEM step " << label(sim.world().stepCount()) << " at t = " << sim.world().time()
             << " s: " << e.what() << exit(FatalError);
     }
+    sim.end();
 
-    if (stages.empty()) output.progress(true);
-    if (triaxial)
-    {
-        triaxial->writeSummary
-        (
-            label(world.particles.size()),
-            progress.voidRatioPacked,
-            progress.voidRatioInitial,
-            coupling->type(),
-            progress.wallClockConsolidation,
-            progress.wallClockShear
-        );
-        Info<< "Summary written to postProcessing/triaxial/summary" << nl;
-    }
     Info<< nl << "End" << nl << endl;
     return 0;
 }

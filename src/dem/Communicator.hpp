@@ -1,0 +1,42 @@
+// The points of a coupled step where a parallel run communicates, for a
+// caller that runs World's phases itself (poroDem::simulation::step()).
+// The DEM knows no parallel library: an MPI implementation (OpenFOAM's
+// Pstream, above the DEM) derives from Communicator; SerialCommunicator,
+// the default, does nothing, so a serial run is World::step() exactly.
+//
+//   migrate              before the neighbour update: particles that left
+//                        this rank's domain go to their new owner, the
+//                        ghost layer is rebuilt
+//   exchangeGhostPositions  after it: the owners' positions, velocities
+//                        (the contact law needs both) to the ghosts
+//   returnGhostForces    after all forces: forces and torques that the
+//                        contacts put on ghosts go back to their owners
+//   sumWallForces        the reduction point, before the wall controllers:
+//                        wall force, normal force and contact count summed
+//                        over the ranks, so that every rank's controller
+//                        sees the whole wall
+//   sum, max             global quantities (energies, unbalanced force,
+//                        a coupling's totals)
+#pragma once
+
+namespace dem
+{
+class World;
+
+class Communicator
+{
+public:
+    virtual ~Communicator() = default;
+    virtual void migrate(World&) {}
+    virtual void exchangeGhostPositions(World&) {}
+    virtual void returnGhostForces(World&) {}
+    virtual void sumWallForces(World&) {}
+    virtual double sum(double x) const { return x; }
+    virtual double max(double x) const { return x; }
+};
+
+// One process: every point is a no-op.
+class SerialCommunicator final : public Communicator
+{
+};
+}

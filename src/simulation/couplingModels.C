@@ -1,0 +1,81 @@
+#include "couplingModels.H"
+
+#include "demDictionaries.H"
+#include "demGuard.H"
+#include "triaxialIO.H"
+#include "meshCouplingIO.H"
+
+namespace Foam
+{
+namespace poroDem
+{
+
+namespace
+{
+std::unique_ptr<lab::PorePressureCoupling> newNone(const couplingInput&)
+{
+    return std::make_unique<lab::DrainedCoupling>();
+}
+
+std::unique_ptr<lab::PorePressureCoupling> newConstantVolume(const couplingInput&)
+{
+    return std::make_unique<lab::ConstantVolumeCoupling>();
+}
+
+std::unique_ptr<lab::PorePressureCoupling> newMeasurementSphere(const couplingInput& in)
+{
+    return demIO::newMeasurementSphereCoupling(in.dict, in.world, in.cell);
+}
+
+std::unique_ptr<lab::PorePressureCoupling> newMeshDarcy(const couplingInput& in)
+{
+    return newMeshDarcyCoupling(in.dict, in.runTime, in.mesh, in.world, in.cell);
+}
+}
+
+
+const std::vector<couplingModel>& couplingModels()
+{
+    //   name                needsFvMesh undrainedLoading create     connectOutput
+    static const std::vector<couplingModel> models
+    {
+        {"none",              false, false, newNone,              nullptr},
+        {"constantVolume",    false, false, newConstantVolume,    nullptr},
+        {"measurementSphere", false, false, newMeasurementSphere, nullptr},
+        {"meshDarcy",         true,  true,  newMeshDarcy,         connectMeshDarcyOutput},
+    };
+    return models;
+}
+
+
+wordList couplingModelNames()
+{
+    wordList names;
+    for (const couplingModel& m : couplingModels()) names.append(m.name);
+    return names;
+}
+
+
+wordList undrainedLoadingCouplings()
+{
+    wordList names;
+    for (const couplingModel& m : couplingModels())
+    {
+        if (m.undrainedLoading) names.append(m.name);
+    }
+    return names;
+}
+
+
+const couplingModel& selectCouplingModel(const dictionary* dict)
+{
+    const word name = dict ? demIO::readModelName(*dict, "couplingModel", couplingModelNames()) : word("none");
+    for (const couplingModel& m : couplingModels())
+    {
+        if (m.name == name) return m;
+    }
+    return couplingModels().front();  // not reached: readModelName refuses others
+}
+
+} // End namespace poroDem
+} // End namespace Foam
