@@ -4,6 +4,7 @@
 #include <cmath>
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
+#include "demDictionaries.H"
 
 namespace Foam
 {
@@ -22,18 +23,7 @@ const wordList transportEntries
 
 const dictionary& checkedTransportProperties(const dictionary& dict)
 {
-    for (const entry& e : dict)
-    {
-        // '_' keywords are the user's variables for $macro expansion
-        if (e.keyword().size() && e.keyword()[0] == '_') continue;
-        if (!transportEntries.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in dictionary "
-                << dict.name() << nl << "Valid entries are " << transportEntries
-                << exit(FatalIOError);
-        }
-    }
+    demIO::checkEntries(dict, transportEntries);
     return dict;
 }
 
