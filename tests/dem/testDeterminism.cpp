@@ -6,8 +6,10 @@
 // Tolerance: zero. Same input, same binary, one thread: any difference is a
 // bug (uninitialised memory, order taken from pointers or hash tables, a
 // measurement that writes state).
+#include "dem/Communicator.hpp"
 #include "dem/World.hpp"
 
+#include "dem/Error.hpp"
 #include "testHelpers.hpp"
 
 #include <gtest/gtest.h>
@@ -99,5 +101,43 @@ TEST(Determinism, TwoRunsAreBitIdentical)
     EXPECT_TRUE(bitwiseEqual(a->neighbours().partner, b->neighbours().partner));
     EXPECT_EQ(contacts, touching);
     EXPECT_TRUE(std::isfinite(energySum));
+}
+
+// The public phases of World::step(), called one by one with the serial
+// communication points between them (as poroDem::simulation::step() does),
+// give the same run bit for bit: step() is those phases in that order.
+TEST(Determinism, PhasesWithSerialCommunicatorAreStep)
+{
+    auto a = makeColumn();
+    auto b = makeColumn();
+    std::unique_ptr<dem::Communicator> comm = std::make_unique<dem::SerialCommunicator>();
+    a->run(2000);
+    for (int k = 0; k < 2000; ++k)
+    {
+        comm->migrate(*b);
+        b->updateNeighbours();
+        comm->exchangeGhostPositions(*b);
+        b->resetForces();
+        b->contactForces();
+        b->externalForces();
+        comm->returnGhostForces(*b);
+        comm->sumWallForces(*b);
+        b->controlWalls();
+        b->integrate();
+        b->advanceTime();
+    }
+    EXPECT_EQ(a->stepCount(), b->stepCount());
+    EXPECT_EQ(a->time(), b->time());
+    EXPECT_TRUE(bitwiseEqual(a->particles.id, b->particles.id));
+    EXPECT_TRUE(bitwiseEqual(a->particles.x, b->particles.x));
+    EXPECT_TRUE(bitwiseEqual(a->particles.v, b->particles.v));
+    EXPECT_TRUE(bitwiseEqual(a->particles.omega, b->particles.omega));
+    EXPECT_TRUE(bitwiseEqual(a->particles.force, b->particles.force));
+    for (std::size_t w = 0; w < a->walls.size(); ++w) EXPECT_EQ(a->walls[w]->normalForce, b->walls[w]->normalForce);
+    EXPECT_EQ(comm->sum(2.5), 2.5);
+    EXPECT_EQ(comm->max(-1.0), -1.0);
+    // Without a time step the first phase refuses, as step() does.
+    dem::World empty;
+    EXPECT_THROW(empty.updateNeighbours(), dem::Error);
 }
 }
