@@ -20,6 +20,7 @@ Description
 
 SourceFiles
     triaxialIO.C
+    stageModels.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -82,7 +83,7 @@ struct stageModel
     std::unique_ptr<lab::Stage> (*create)(const stageInput&);
 };
 
-//- The one table of stage types (a new stage: one row there)
+//- The one table of stage types (stageModels.C; a new stage: one row there)
 const std::vector<stageModel>& stageModels();
 
 //- The stages of constant/loadingProperties, in order (an unknown type

@@ -1,0 +1,170 @@
+#include "triaxialIO.H"
+#include "demDictionaries.H"
+#include "demGuard.H"
+
+// The stages of constant/loadingProperties: the table of stage types and
+// their readers (entries, derived limits).
+
+namespace Foam
+{
+namespace demIO
+{
+
+namespace
+{
+// A target stress whose mean contact force, about sigma d^2, overlaps the
+// balls by more than 10 % of their diameter (sigma d^2/k_n > 0.1 d) is
+// outside the range of a linear contact law: refused, naming the entry.
+void checkStressOverlap(const dictionary& s, const char* key, scalar sigma, const dem::World& world)
+{
+    const dem::ContactModel& m = world.particleContact;
+    if (world.particles.empty() || m.normal != dem::NormalType::linear || !(m.kn > 0)) return;
+    scalar rSum = 0;
+    for (const double r : world.particles.radius) rSum += r;
+    const scalar d = 2*rSum/world.particles.size();
+    const scalar overlap = sigma*d*d/m.kn;
+    if (overlap > 0.1*d)
+    {
+        FatalIOErrorInFunction(s)
+            << key << " " << sigma << " Pa in " << s.name() << ": the mean contact overlap, about"
+            << " sigma d^2/k_n = " << overlap << " m, is " << 100*overlap/d << " % of the mean ball diameter d "
+            << d << " m (contact stiffness k_n " << m.kn << " N/m), above 10 %" << nl
+            << "    The largest stress this contact law represents is about " << 0.1*m.kn/d << " Pa"
+            << exit(FatalIOError);
+    }
+}
+
+// A wall rate that moves the wall more than maxStepMotion x the smallest
+// radius in one DEM step is refused, naming the entry (the wall would jump
+// into the balls: contact forces from the jump, not from the loading).
+void checkWallRate(const dictionary& s, const char* key, scalar rate, const char* what, const dem::World& world)
+{
+    const scalar dt = world.timeStep(), rMin = minRadius(world);
+    if (!(rMin > 0) || !(dt > 0)) return;
+    if (!(mag(rate)*dt <= maxStepMotion*rMin))
+    {
+        FatalIOErrorInFunction(s)
+            << key << " " << rate << " m/s in " << s.name() << " moves " << what << " " << mag(rate)*dt
+            << " m per DEM step (deltaT " << dt << " s), more than " << 100*maxStepMotion
+            << " % of the smallest ball radius " << rMin << " m" << nl
+            << "    The limit is " << key << " <= " << maxStepMotion*rMin/dt << " m/s at this deltaT"
+            << exit(FatalIOError);
+    }
+}
+}
+
+
+namespace
+{
+// The consolidation stages (isotropicConsolidation, oedometricLoading)
+std::unique_ptr<lab::Stage> newConsolidationStage(const stageInput& in)
+{
+    const dictionary& s = in.dict;
+    checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
+        "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling", "rollingLimit"});
+    lab::ConsolidationSpec c;
+    c.stress = s.get<scalar>("stress");
+    c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
+    c.unbalancedForceRatio = s.getOrDefault<scalar>("unbalancedForceRatio", c.unbalancedForceRatio);
+    c.maxTime = s.getOrDefault<scalar>("maxTime", c.maxTime);
+    c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
+    c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
+    // drained no: undrained isotropic loading, the coupling's fluid on
+    c.drained = s.getOrDefault<bool>("drained", c.drained);
+    // oedometricLoading: bottom plate and cylinder fixed, the top plate servo-controlled
+    c.oedometric = s.get<word>("type") == "oedometricLoading";
+    c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
+    c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
+    if (!c.drained && !dynamic_cast<lab::UndrainedLoading*>(&in.coupling))
+    {
+        std::string which;
+        forAll(in.undrainedCouplings, i)
+        {
+            which += (i ? " or " : " ") + std::string(in.undrainedCouplings[i]);
+        }
+        FatalIOErrorInFunction(s)
+            << s.get<word>("type") << " with drained no (undrained isotropic loading) needs a coupling"
+            << " that loads the walls with the pore pressure (couplingModel" << which.c_str()
+            << "), not " << in.coupling.type() << exit(FatalIOError);
+    }
+    auto stage = guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(in.cell, c, &in.coupling); });
+    checkStressOverlap(s, "stress", c.stress, in.cell.world());
+    checkWallRate(s, "maxWallRate", c.maxWallRate, "a servo-controlled wall up to", in.cell.world());
+    return stage;
+}
+
+std::unique_ptr<lab::Stage> newShearStage(const stageInput& in)
+{
+    const dictionary& s = in.dict;
+    checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling", "rollingLimit"});
+    lab::ShearSpec c;
+    c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
+    c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
+    c.confiningStress = s.get<scalar>("confiningStress");
+    auto stage = guarded(s, [&] { return std::make_unique<lab::ShearStage>(in.cell, c, in.coupling); });
+    checkStressOverlap(s, "confiningStress", c.confiningStress, in.cell.world());
+    checkWallRate(s, "axialRate", c.axialRate, "the top plate", in.cell.world());
+    return stage;
+}
+}
+
+
+const std::vector<stageModel>& stageModels()
+{
+    // The one table of stage types: a new stage is one row here
+    static const std::vector<stageModel> models
+    {
+        {"isotropicConsolidation", newConsolidationStage},
+        {"oedometricLoading", newConsolidationStage},
+        {"triaxialShear", newShearStage},
+    };
+    return models;
+}
+
+
+std::vector<std::unique_ptr<lab::Stage>> readStages
+(
+    const dictionary& loading,
+    lab::TriaxialCell& cell,
+    lab::PorePressureCoupling& coupling,
+    const wordList& undrainedCouplings
+)
+{
+    wordList names;
+    for (const stageModel& m : stageModels()) names.append(m.name);
+    std::vector<std::unique_ptr<lab::Stage>> stages;
+    const dictionary& dict = loading.subDict("stages");
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Stage '" << e.keyword() << "' must be a sub-dictionary"
+                << exit(FatalIOError);
+        }
+        const dictionary& s = e.dict();
+        const word type = readModelName(s, "type", names);
+        for (const stageModel& m : stageModels())
+        {
+            if (m.name == type) stages.push_back(m.create({s, cell, coupling, undrainedCouplings}));
+        }
+        // Optional for any stage: the rolling model and its limit while it runs (lab::StageRolling)
+        if (s.found("rolling"))
+        {
+            stages.back()->rolling =
+                dem::rollingTypeFromName(readModelName(s, "rolling", toWordList(dem::rollingTypeNames())));
+        }
+        if (s.found("rollingLimit"))
+        {
+            stages.back()->rollingLimit = s.get<scalar>("rollingLimit");
+        }
+    }
+    if (stages.empty())
+    {
+        FatalIOErrorInFunction(dict) << "No stages given" << exit(FatalIOError);
+    }
+    return stages;
+}
+
+} // End namespace demIO
+} // End namespace Foam
