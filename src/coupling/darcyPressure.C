@@ -4,7 +4,6 @@
 #include <cmath>
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
-#include "demDictionaries.H"
 
 namespace Foam
 {
@@ -23,7 +22,18 @@ const wordList transportEntries
 
 const dictionary& checkedTransportProperties(const dictionary& dict)
 {
-    demIO::checkEntries(dict, transportEntries);
+    for (const entry& e : dict)
+    {
+        // '_' keywords are the user's variables for $macro expansion
+        if (e.keyword().size() && e.keyword()[0] == '_') continue;
+        if (!transportEntries.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in dictionary "
+                << dict.name() << nl << "Valid entries are " << transportEntries
+                << exit(FatalIOError);
+        }
+    }
     return dict;
 }
 

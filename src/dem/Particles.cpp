@@ -1,5 +1,5 @@
 #include "dem/Particles.hpp"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 #include "dem/Error.hpp"
 
 #include <algorithm>

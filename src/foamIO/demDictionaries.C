@@ -1,6 +1,6 @@
 #include "demDictionaries.H"
 #include "IOstreams.H"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 #include "IFstream.H"
 #include "OSspecific.H"
 

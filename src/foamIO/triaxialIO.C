@@ -5,7 +5,7 @@
 #include "IFstream.H"
 
 #include "dem/Error.hpp"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 #include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
 

@@ -1,7 +1,7 @@
 #include "laboratory/Coupling.hpp"
 #include "laboratory/Servo.hpp"
 #include "dem/Error.hpp"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 
 namespace lab
 {

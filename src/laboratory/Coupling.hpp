@@ -56,14 +56,11 @@ public:
     // constant-volume models).
     void addForces(dem::World&) override {}
 
-    // The limits the coupling puts on the DEM step on the current
-    // configuration (infinite: none). The solver (poroDem::simulation), not
-    // the coupling, sets the time step from them.
-    struct StabilityLimits
-    {
-        double timeStep = std::numeric_limits<double>::infinity();  // largest stable DEM step [s]
-    };
-    virtual StabilityLimits stabilityLimits(const dem::World&) const { return {}; }
+    // The largest stable DEM step [s] that the coupling allows on the
+    // current configuration (its stability limit; infinite: none). The
+    // solver (poroDem::simulation::limitTimeStep), not the coupling, sets
+    // the time step from it.
+    virtual double maxTimeStep(const dem::World&) const { return std::numeric_limits<double>::infinity(); }
 
     // True if the walls receive the pore-pressure force (couplings that add
     // fluid forces to the walls): wall stresses are then total stresses and

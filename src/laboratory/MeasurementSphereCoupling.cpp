@@ -1,5 +1,5 @@
 #include "laboratory/MeasurementSphereCoupling.hpp"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>

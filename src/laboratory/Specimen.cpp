@@ -32,7 +32,7 @@
 // moments start from zero).
 // Gravity is whatever the caller set (the paper has none).
 #include "laboratory/Specimen.hpp"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 #include "laboratory/Measurements.hpp"
 #include "dem/Error.hpp"
 

@@ -1,6 +1,6 @@
 #include "laboratory/Stages.hpp"
 #include "dem/Error.hpp"
-#include "dem/Geometry.hpp"
+#include "dem/SphereGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -54,7 +54,7 @@ void simulation::step()
 void simulation::limitTimeStep()
 {
     const scalar dt = world_.timeStep();
-    const scalar limit = coupling_->stabilityLimits(world_).timeStep;
+    const scalar limit = coupling_->maxTimeStep(world_);
     if (!(limit < dt)) return;
     Info<< "Pore-pressure coupling " << coupling_->type() << ": its stability limit sets the DEM step: deltaT "
         << dt << " s -> " << limit << " s" << nl;

@@ -31,7 +31,7 @@ Description
         stage post-step -> output
 
     The solver, not the coupling, sets the DEM step from the coupling's
-    stability limits (limitTimeStep(), at the start of every stage and of a
+    stability limit (PorePressureCoupling::maxTimeStep, limitTimeStep(), at the start of every stage and of a
     free run).
 
 SourceFiles
