@@ -260,7 +260,6 @@ void meshDarcyCoupling::fluidStep(dem::World& world)
 
 void meshDarcyCoupling::addForces(dem::World& world)
 {
-    update(world);  // TODO(merge): called by the simulation's step()
     if (!active_) return;
     loads_.addTo(world);
 }

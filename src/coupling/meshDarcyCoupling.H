@@ -153,7 +153,8 @@ namespace poroDem
 
 class meshDarcyCoupling
 :
-    public lab::PorePressureCoupling
+    public lab::PorePressureCoupling,
+    public lab::UndrainedLoading
 {
     Time& runTime_;
     fvMesh& mesh_;
@@ -217,7 +218,6 @@ public:
         double confiningStress,
         const lab::RestartState& state
     ) override;
-    bool couplesIsotropicLoading() const override { return true; }
     void startUndrainedLoading(lab::TriaxialCell& cell) override;
     void resumeUndrainedLoading(lab::TriaxialCell& cell) override;
     std::shared_ptr<dem::WallController> radialController
@@ -232,7 +232,7 @@ public:
     //  (positions at world.time(), before this step's integration): a
     //  static scene switches the fluid on at its first step; a fluid step
     //  once couplingInterval DEM steps have passed
-    void update(dem::World& world);
+    void update(dem::World& world) override;
 
     //- The held loads of the last fluid step on the particles and walls
     void addForces(dem::World& world) override;

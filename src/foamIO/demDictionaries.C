@@ -1,6 +1,6 @@
 #include "demDictionaries.H"
 #include "IOstreams.H"
-#include "mathematicalConstants.H"
+#include "dem/SphereGeometry.hpp"
 #include "IFstream.H"
 #include "OSspecific.H"
 
@@ -316,9 +316,9 @@ void checkSpecimenVoidRatio(const dictionary& c, const lab::TriaxialCell& cell, 
         : guarded(c, [&] { return lab::ballNumber(g, spec.ballDiameter, spec.packedVoidRatio); });
     if (N == 0) return;  // the generator says so
     const scalar e = guarded(c, [&] { return lab::voidRatioOf(g, spec.ballDiameter, N); });
-    const scalar Vb = constant::mathematical::pi*pow3(spec.ballDiameter)/6;
-    const scalar V = constant::mathematical::pi*sqr(cell.radius())*cell.height();
-    const scalar eMin = 3*std::sqrt(2.0)/constant::mathematical::pi - 1;
+    const scalar Vb = dem::pi*pow3(spec.ballDiameter)/6;
+    const scalar V = dem::pi*sqr(cell.radius())*cell.height();
+    const scalar eMin = 3*std::sqrt(2.0)/dem::pi - 1;
     if (e < eMin)
     {
         FatalIOErrorInFunction(c)

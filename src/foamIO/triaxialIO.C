@@ -3,9 +3,9 @@
 #include "IOdictionary.H"
 #include "OSspecific.H"
 #include "IFstream.H"
-#include "mathematicalConstants.H"
 
 #include "dem/Error.hpp"
+#include "dem/SphereGeometry.hpp"
 #include "laboratory/MeasurementSphereCoupling.hpp"
 #include "demGuard.H"
 #include "waterProperties.H"
@@ -193,26 +193,17 @@ porePressure::MeasurementSphereParameters readMeasurementSphereCoeffs(const dict
 }
 
 
-std::unique_ptr<lab::PorePressureCoupling> readCoupling
+std::unique_ptr<lab::PorePressureCoupling> newMeasurementSphereCoupling
 (
+    const dictionary& dict,
     const Time& runTime,
     const dem::World& world,
     const lab::TriaxialCell* cell
 )
 {
-    const autoPtr<IOdictionary> dictPtr = optionalDictionary(runTime, "couplingProperties");
-    if (!dictPtr)
-    {
-        Info<< "No constant/couplingProperties: couplingModel none (dry/drained)" << nl;
-        return lab::makeCoupling("none");
-    }
-    const IOdictionary& dict = *dictPtr;
-    const word name = readModelName(dict, "couplingModel", toWordList(lab::couplingModelNames()));
-    Info<< "Pore-pressure coupling: " << name << nl;
-    lab::CouplingParameters parameters;
-    if (name == "measurementSphere") parameters.measurementSphere = readMeasurementSphereCoeffs(dict, runTime);
+    const porePressure::MeasurementSphereParameters parameters = readMeasurementSphereCoeffs(dict, runTime);
     std::unique_ptr<lab::PorePressureCoupling> coupling =
-        guarded(dict, [&] { return lab::makeCoupling(name, parameters); });
+        guarded(dict, [&] { return std::make_unique<lab::MeasurementSphereCoupling>(parameters); });
 
     if (const auto* ms = dynamic_cast<const lab::MeasurementSphereCoupling*>(coupling.get()))
     {
@@ -254,121 +245,6 @@ std::unique_ptr<lab::PorePressureCoupling> readCoupling
         }
     }
     return coupling;
-}
-
-
-namespace
-{
-// A target stress whose mean contact force, about sigma d^2, overlaps the
-// balls by more than 10 % of their diameter (sigma d^2/k_n > 0.1 d) is
-// outside the range of a linear contact law: refused, naming the entry.
-void checkStressOverlap(const dictionary& s, const char* key, scalar sigma, const dem::World& world)
-{
-    const dem::ContactModel& m = world.particleContact;
-    if (world.particles.empty() || m.normal != dem::NormalType::linear || !(m.kn > 0)) return;
-    scalar rSum = 0;
-    for (const double r : world.particles.radius) rSum += r;
-    const scalar d = 2*rSum/world.particles.size();
-    const scalar overlap = sigma*d*d/m.kn;
-    if (overlap > 0.1*d)
-    {
-        FatalIOErrorInFunction(s)
-            << key << " " << sigma << " Pa in " << s.name() << ": the mean contact overlap, about"
-            << " sigma d^2/k_n = " << overlap << " m, is " << 100*overlap/d << " % of the mean ball diameter d "
-            << d << " m (contact stiffness k_n " << m.kn << " N/m), above 10 %" << nl
-            << "    The largest stress this contact law represents is about " << 0.1*m.kn/d << " Pa"
-            << exit(FatalIOError);
-    }
-}
-
-// A wall rate that moves the wall more than maxStepMotion x the smallest
-// radius in one DEM step is refused, naming the entry (the wall would jump
-// into the balls: contact forces from the jump, not from the loading).
-void checkWallRate(const dictionary& s, const char* key, scalar rate, const char* what, const dem::World& world)
-{
-    const scalar dt = world.timeStep(), rMin = minRadius(world);
-    if (!(rMin > 0) || !(dt > 0)) return;
-    if (!(mag(rate)*dt <= maxStepMotion*rMin))
-    {
-        FatalIOErrorInFunction(s)
-            << key << " " << rate << " m/s in " << s.name() << " moves " << what << " " << mag(rate)*dt
-            << " m per DEM step (deltaT " << dt << " s), more than " << 100*maxStepMotion
-            << " % of the smallest ball radius " << rMin << " m" << nl
-            << "    The limit is " << key << " <= " << maxStepMotion*rMin/dt << " m/s at this deltaT"
-            << exit(FatalIOError);
-    }
-}
-}
-
-
-std::vector<std::unique_ptr<lab::Stage>> readStages
-(
-    const dictionary& loading,
-    lab::TriaxialCell& cell,
-    lab::PorePressureCoupling& coupling
-)
-{
-    const dem::World& world = cell.world();
-    std::vector<std::unique_ptr<lab::Stage>> stages;
-    const dictionary& dict = loading.subDict("stages");
-    for (const entry& e : dict)
-    {
-        if (!e.isDict())
-        {
-            FatalIOErrorInFunction(dict)
-                << "Stage '" << e.keyword() << "' must be a sub-dictionary"
-                << exit(FatalIOError);
-        }
-        const dictionary& s = e.dict();
-        const word type = readModelName(s, "type", {"isotropicConsolidation", "oedometricLoading", "triaxialShear"});
-        if (type == "isotropicConsolidation" || type == "oedometricLoading")
-        {
-            checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-                "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling", "rollingLimit"});
-            lab::ConsolidationSpec c;
-            c.stress = s.get<scalar>("stress");
-            c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
-            c.unbalancedForceRatio = s.getOrDefault<scalar>("unbalancedForceRatio", c.unbalancedForceRatio);
-            c.maxTime = s.getOrDefault<scalar>("maxTime", c.maxTime);
-            c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
-            c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
-            // drained no: undrained isotropic loading, the coupling's fluid on (meshDarcy)
-            c.drained = s.getOrDefault<bool>("drained", c.drained);
-            // oedometricLoading: bottom plate and cylinder fixed, the top plate servo-controlled
-            c.oedometric = type == "oedometricLoading";
-            c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
-            c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
-            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(cell, c, &coupling); }));
-            checkStressOverlap(s, "stress", c.stress, world);
-            checkWallRate(s, "maxWallRate", c.maxWallRate, "a servo-controlled wall up to", world);
-        }
-        else
-        {
-            checkEntries(s, {"type", "axialRate", "axialStrain", "confiningStress", "rolling", "rollingLimit"});
-            lab::ShearSpec c;
-            c.axialRate = s.getOrDefault<scalar>("axialRate", c.axialRate);
-            c.maxAxialStrain = s.getOrDefault<scalar>("axialStrain", c.maxAxialStrain);
-            c.confiningStress = s.get<scalar>("confiningStress");
-            stages.push_back(guarded(s, [&] { return std::make_unique<lab::ShearStage>(cell, c, coupling); }));
-            checkStressOverlap(s, "confiningStress", c.confiningStress, world);
-            checkWallRate(s, "axialRate", c.axialRate, "the top plate", world);
-        }
-        // Optional for any stage: the rolling model and its limit while it runs (lab::StageRolling)
-        if (s.found("rolling"))
-        {
-            stages.back()->rolling =
-                dem::rollingTypeFromName(readModelName(s, "rolling", toWordList(dem::rollingTypeNames())));
-        }
-        if (s.found("rollingLimit"))
-        {
-            stages.back()->rollingLimit = s.get<scalar>("rollingLimit");
-        }
-    }
-    if (stages.empty())
-    {
-        FatalIOErrorInFunction(dict) << "No stages given" << exit(FatalIOError);
-    }
-    return stages;
 }
 
 
@@ -598,7 +474,7 @@ void triaxialOutput::writeSummary
             uPeak = max(uPeak, s.porePressure);
         }
         const lab::TriaxialState& last = history_.back();
-        os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/constant::mathematical::pi);
+        os.writeEntry("peakFrictionAngle", asin(min(peakSin, scalar(1)))*180/dem::pi);
         // Steady state: the mean over the last 10 % of the strain range
         // (lab::finalMean, what the behaviour class uses); the last state's
         // values beside it.
