@@ -93,6 +93,9 @@ foreach(class unreadable waterSpring motion ranges)
     set_tests_properties(app.poroDemFoam.badInputPhysics.${class} PROPERTIES TIMEOUT 120)
 endforeach()
 
+# doc/input.md lists every dictionary entry the code reads
+add_test(NAME doc.inputReference COMMAND /usr/bin/python3 "$ENV{PORODEM_DIR}/bin/tools/inputEntries.py" "$ENV{PORODEM_DIR}")
+
 # The triaxial plotting utility (synthetic data, PNGs checked).
 add_test(NAME tools.plotTriaxial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/testPlotTriaxial)
 
