@@ -1,4 +1,5 @@
 #include "fluidLoads.H"
+#include "demVectors.H"
 
 #include "surfaceFields.H"
 #include "mathematicalConstants.H"
@@ -12,8 +13,6 @@ namespace poroDem
 
 namespace
 {
-inline dem::Vec3 toVec3(const vector& v) { return dem::Vec3(v.x(), v.y(), v.z()); }
-
 label patchOf(const fvMesh& mesh, const word& name)
 {
     const label i = mesh.boundaryMesh().findPatchID(name);
@@ -110,7 +109,7 @@ void fluidLoads::compute
     {
         const label patchi = patches_[w];
         const dem::Wall* wall = world.walls[walls_[w]].get();
-        loads_[w].force = toVec3(particleMeshMap::patchForce(p, patchi));
+        loads_[w].force = demIO::toVec3(particleMeshMap::patchForce(p, patchi));
         // Compressive normal component: along the wall's normal into the specimen
         const vectorField& Sf = mesh_.Sf().boundaryField()[patchi];
         const vectorField& Cf = mesh_.Cf().boundaryField()[patchi];
@@ -118,8 +117,8 @@ void fluidLoads::compute
         double normal = 0;
         forAll(Sf, f)
         {
-            const dem::Vec3 nIn = wall->closestPoint(toVec3(Cf[f])).normal;
-            normal -= pf[f]*toVec3(Sf[f]).dot(nIn);
+            const dem::Vec3 nIn = wall->closestPoint(demIO::toVec3(Cf[f])).normal;
+            normal -= pf[f]*demIO::toVec3(Sf[f]).dot(nIn);
         }
         if (!cell_)
         {

@@ -38,10 +38,8 @@ double fluidStiffness::timeStepLimit() const
 
 double contactDampingRatio(const dem::World& world)
 {
-    const dem::ContactModel& m = world.particleContact;
-    if (world.particles.empty() || m.normal == dem::NormalType::none || !(m.kn > 0)) return 0;
-    const double mEff = 0.5*world.particles.minMass();
-    return dem::dashpot(m.normalDashpot, mEff)/(2.0*std::sqrt(mEff*m.kn));
+    // World's own formula (the DEM step's), not a copy of it
+    return world.particleDampingRatio();
 }
 
 

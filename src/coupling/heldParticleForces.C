@@ -1,6 +1,5 @@
 #include "heldParticleForces.H"
 
-#include <unordered_map>
 #include <utility>
 
 namespace Foam
@@ -15,32 +14,21 @@ void heldParticleForces::hold
 )
 {
     forces_.swap(forces);
-    ids_ = ids;
+    order_.reset(ids);
 }
 
 
 void heldParticleForces::restore(std::vector<dem::ParticleId> ids, std::vector<dem::Vec3> forces)
 {
-    ids_ = std::move(ids);
+    order_.reset(ids);
     forces_ = std::move(forces);
 }
 
 
 void heldParticleForces::addTo(dem::Particles& P)
 {
-    if (P.id != ids_)
-    {
-        std::unordered_map<dem::ParticleId, std::size_t> index;
-        for (std::size_t k = 0; k < ids_.size(); ++k) index[ids_[k]] = k;
-        std::vector<dem::Vec3> F(P.size(), dem::Vec3::Zero());
-        for (std::size_t i = 0; i < P.size(); ++i)
-        {
-            const auto it = index.find(P.id[i]);
-            if (it != index.end()) F[i] = forces_[it->second];
-        }
-        forces_.swap(F);
-        ids_ = P.id;
-    }
+    // (the particles may have been reordered since the forces were held)
+    if (order_.sync(P.id)) order_.remap(forces_, dem::Vec3(dem::Vec3::Zero()));
     for (std::size_t i = 0; i < P.size(); ++i) P.force[i] += forces_[i];
 }
 

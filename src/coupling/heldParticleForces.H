@@ -7,10 +7,8 @@ Description
     the next one and matched to the particles by id (they may be reordered
     in between). No OpenFOAM type: tests/coupling/testHeldParticleForces.
 
-    Note: this is meshDarcy's own copy of "per-particle values held between
-    coupling updates, keyed by id" (issue 16 asks for one shared class,
-    src/porePressure); it is isolated here so that the shared one can replace
-    it in one place.
+    The matching by id is the shared dem::IdOrder (dem/HeldById.hpp), as
+    for the measurement spheres and the particle-mesh map.
 
 SourceFiles
     heldParticleForces.C
@@ -20,6 +18,7 @@ SourceFiles
 #ifndef poroDem_heldParticleForces_H
 #define poroDem_heldParticleForces_H
 
+#include "dem/HeldById.hpp"
 #include "dem/Particles.hpp"
 
 #include <vector>
@@ -32,7 +31,7 @@ namespace poroDem
 class heldParticleForces
 {
     std::vector<dem::Vec3> forces_;
-    std::vector<dem::ParticleId> ids_;
+    dem::IdOrder order_;
 
 public:
 
@@ -49,7 +48,7 @@ public:
     void addTo(dem::Particles& particles);
 
     const std::vector<dem::Vec3>& forces() const { return forces_; }
-    const std::vector<dem::ParticleId>& ids() const { return ids_; }
+    const std::vector<dem::ParticleId>& ids() const { return order_.ids(); }
 };
 
 } // End namespace poroDem

@@ -1,4 +1,5 @@
 #include "meshDarcyCoupling.H"
+#include "demVectors.H"
 
 #include "pointIOField.H"
 #include "mathematicalConstants.H"
@@ -44,8 +45,6 @@ dictionary checkedCoeffs(const dictionary& coeffs)
     for (const word& k : ownEntries) d.remove(k);
     return d;
 }
-
-inline vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
 }
 
 
@@ -421,10 +420,10 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     vectorField& U = Us.primitiveFieldRef();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        const label celli = mesh_.findCell(toVector(particles.x[i]));
+        const label celli = mesh_.findCell(demIO::toVector(particles.x[i]));
         if (celli < 0) continue;
         const scalar v = 4.0/3.0*constant::mathematical::pi*std::pow(particles.radius[i], 3);
-        U[celli] += v*toVector(particles.v[i]);
+        U[celli] += v*demIO::toVector(particles.v[i]);
         Vp[celli] += v;
     }
     forAll(U, celli)

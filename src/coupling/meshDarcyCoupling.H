@@ -81,7 +81,7 @@ Description
                                             // without rolling restraint: fewer do not hold a ball)
         skeletonMinShare        0.3;        // optional: a cell whose skeleton holds less of its
                                             // solid keeps all balls' change
-        mapping                 subParticle;// particleMeshMap entries (cellCentre | subParticle | kernel)
+        mapping                 kernel;     // particleMeshMap entries (cellCentre | subParticle | kernel; default kernel)
         kernelCoeffs            { support 2; }  // optional, mapping kernel
         particleForce           darcy;
     }

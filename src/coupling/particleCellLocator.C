@@ -1,4 +1,5 @@
 #include "particleCellLocator.H"
+#include "demVectors.H"
 
 #include <algorithm>
 #include <cmath>
@@ -93,7 +94,7 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
     const std::size_t i
 ) const
 {
-    const point pt = toFoamVector(particles.x[i]);
+    const point pt = demIO::toVector(particles.x[i]);
     label seed = centreCell_[i];
     if (seed < 0 || seed >= mesh_.nCells())
     {

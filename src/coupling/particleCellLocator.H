@@ -37,12 +37,6 @@ namespace Foam
 namespace poroDem
 {
 
-//- dem::Vec3 as an OpenFOAM vector
-inline vector toFoamVector(const dem::Vec3& x)
-{
-    return vector(x[0], x[1], x[2]);
-}
-
 class particleCellLocator
 {
 public:

@@ -1,4 +1,5 @@
 #include "particleFluidForce.H"
+#include "demVectors.H"
 
 #include "fvcGrad.H"
 #include "fvcSnGrad.H"
@@ -49,7 +50,7 @@ void Foam::poroDem::particleFluidForce::particlePressure
     const interpolationCellPoint<scalar> interp(p);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        pp[i] = interp.interpolate(toFoamVector(particles.x[i]), locator_.centreCell(i));
+        pp[i] = interp.interpolate(demIO::toVector(particles.x[i]), locator_.centreCell(i));
     }
 }
 
@@ -87,8 +88,8 @@ void Foam::poroDem::particleFluidForce::fluidForces
     {
         const label celli = locator_.centreCell(i);
         const vector g =
-            tsn.valid() ? faceGradient(tsn(), toFoamVector(particles.x[i]), celli)
-          : interp.valid() ? interp->interpolate(toFoamVector(particles.x[i]), celli)
+            tsn.valid() ? faceGradient(tsn(), demIO::toVector(particles.x[i]), celli)
+          : interp.valid() ? interp->interpolate(demIO::toVector(particles.x[i]), celli)
           : gradP[celli];
 
         scalar factor = 1;

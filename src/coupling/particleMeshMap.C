@@ -1,4 +1,5 @@
 #include "particleMeshMap.H"
+#include "demDictionaries.H"
 
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -38,23 +39,6 @@ Foam::poroDem::particleMeshMap::depositMethodNames
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-namespace
-{
-void checkCoeffs(const Foam::dictionary& coeffs, const Foam::wordList& valid)
-{
-    for (const Foam::word& key : coeffs.toc())
-    {
-        if (!valid.found(key))
-        {
-            FatalIOErrorInFunction(coeffs)
-                << "Unknown entry '" << key << "' in " << coeffs.name()
-                << "; valid entries: " << valid << Foam::exit(Foam::FatalIOError);
-        }
-    }
-}
-}
-
-
 Foam::poroDem::particleMeshMap::settings
 Foam::poroDem::particleMeshMap::read(const dictionary& dict)
 {
@@ -71,7 +55,7 @@ Foam::poroDem::particleMeshMap::read(const dictionary& dict)
     if (s.volume.method == mappingMethod::subParticle)
     {
         const dictionary coeffs(dict.subOrEmptyDict("subParticleCoeffs"));
-        checkCoeffs(coeffs, wordList({"shells", "pointsPerShell", "deposit"}));
+        demIO::checkEntries(coeffs, wordList({"shells", "pointsPerShell", "deposit"}));
         s.volume.deposit = depositMethodNames.getOrDefault("deposit", coeffs, depositMethod::cell);
         const label nShells = coeffs.getOrDefault<label>("shells", 4);
         const label nPerShell = coeffs.getOrDefault<label>("pointsPerShell", 16);
@@ -88,7 +72,7 @@ Foam::poroDem::particleMeshMap::read(const dictionary& dict)
     if (s.volume.method == mappingMethod::kernel)
     {
         const dictionary coeffs(dict.subOrEmptyDict("kernelCoeffs"));
-        checkCoeffs(coeffs, wordList({"support"}));
+        demIO::checkEntries(coeffs, wordList({"support"}));
         s.volume.kernelSupport = coeffs.getOrDefault<scalar>("support", 2);
         if (!(s.volume.kernelSupport >= 1 && s.volume.kernelSupport <= 100))
         {
@@ -102,7 +86,7 @@ Foam::poroDem::particleMeshMap::read(const dictionary& dict)
     if (s.force == forceModel::darcy)
     {
         const dictionary coeffs(dict.subOrEmptyDict("darcyCoeffs"));
-        checkCoeffs(coeffs, wordList({"maxPorosity"}));
+        demIO::checkEntries(coeffs, wordList({"maxPorosity"}));
         s.maxPorosity = coeffs.getOrDefault<scalar>("maxPorosity", 0.9);
         if (!(s.maxPorosity >= 0 && s.maxPorosity < 1))
         {

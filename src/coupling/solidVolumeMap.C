@@ -1,4 +1,5 @@
 #include "solidVolumeMap.H"
+#include "demVectors.H"
 
 #include "mathematicalConstants.H"
 
@@ -280,7 +281,7 @@ void Foam::poroDem::solidVolumeMap::solidVolume
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (include && !(*include)[i]) continue;
-        const point centre = toFoamVector(particles.x[i]);
+        const point centre = demIO::toVector(particles.x[i]);
         const label celli = locator_.locateCentre(particles, i);
         const scalar r = particles.radius[i];
         const scalar Vp = dem::sphereVolume(r);

@@ -69,6 +69,13 @@ public:
         }
     }
 
+    // Values are stored anew in the order of ids (nothing to carry over)
+    void reset(const std::vector<ParticleId>& ids)
+    {
+        ids_ = ids;
+        from_.clear();
+    }
+
     const std::vector<ParticleId>& ids() const { return ids_; }
     std::size_t size() const { return ids_.size(); }
     // Index before the last sync() of current index i (none: new particle)
