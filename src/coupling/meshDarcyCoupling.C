@@ -191,8 +191,8 @@ void meshDarcyCoupling::resume(dem::World& world, const char* what)
     table_.open(loadWallNames(world), true, lastUpdate_);
     Info<< "meshDarcy: " << what << " continues from " << (startDir_/meshDarcyState::fileName_)
         << ": last fluid step at t = " << lastUpdate_ << " s (" << fluidSteps_ << " fluid steps), "
-        << "couplingInterval " << couplingInterval_ << ", DEM step " << world.timeStep()
-        << " s, void volume " << storage_.voidVolume() << " m3" << nl;
+        << "couplingInterval " << couplingInterval_ << ", DEM step "
+        << std::min(world.timeStep(), pendingTimeStep_) << " s, void volume " << storage_.voidVolume() << " m3" << nl;
 }
 
 
@@ -205,8 +205,9 @@ void meshDarcyCoupling::readState(dem::World& world)
     lastUpdate_ = s.lastUpdate;
     fluidSteps_ = s.fluidSteps;
     couplingInterval_ = s.couplingInterval;
-    // The stability limits of the original start lowered it
-    if (s.timeStep != world.timeStep()) setTimeStep(world, s.timeStep);
+    // The stability limits of the original start lowered it: the solver
+    // sets it again (maxTimeStep)
+    if (s.timeStep != world.timeStep()) pendingTimeStep_ = s.timeStep;
 
     // The mesh and porosity of the last fluid step
     motion_->moveTo(s.geometry);
@@ -278,17 +279,8 @@ couplingLimits meshDarcyCoupling::stabilityLimits(const dem::World& world) const
 }
 
 
-// ---------------------------------------------------------------------------
-// The solver's job, done here until the simulation object takes it over
-// (TODO(merge): it applies stabilityLimits() itself; these two then go).
-// ---------------------------------------------------------------------------
-
-void meshDarcyCoupling::setTimeStep(dem::World& world, const scalar dt)
-{
-    world.setTimeStep(dt, true);
-    runTime_.setDeltaT(dt, false);
-}
-
+// The limits at a coupled start: the coupling lowers its own interval; the
+// DEM step they allow goes to the solver (maxTimeStep).
 
 void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
 {
@@ -318,10 +310,11 @@ void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
             Info<< "meshDarcy: the stiff fluid limits the DEM step: deltaT " << dt
                 << " s -> " << dtMax << " s (system/controlDict deltaT; keep it with"
                 << " forceCouplingInterval yes in constant/couplingProperties)" << nl;
-            setTimeStep(world, dtMax);
+            // The solver sets it (maxTimeStep, simulation::limitTimeStep)
+            pendingTimeStep_ = dtMax;
         }
     }
-    const scalar dtNow = world.timeStep();
+    const scalar dtNow = std::min(world.timeStep(), pendingTimeStep_);
     if (couplingInterval_*dtNow > T)
     {
         const label M = label(limits.stableInterval(dtNow));
@@ -341,7 +334,7 @@ void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
             couplingInterval_ = M;
         }
     }
-    Info<< "meshDarcy: fluid step " << couplingInterval_*world.timeStep() << " s = "
+    Info<< "meshDarcy: fluid step " << couplingInterval_*dtNow << " s = "
         << couplingInterval_ << " DEM steps" << nl;
 }
 

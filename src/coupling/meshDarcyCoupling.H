@@ -114,9 +114,9 @@ Structure (issue 16): this class is the orchestrator; its jobs are
         meshDarcyState       the restart state <time>/uniform/meshDarcyState
         meshDarcyTable       the time series postProcessing/meshDarcy/0/meshDarcy.dat
         waterStiffenedServo  the cylinder's servo with the water in its gain
-    update() runs a fluid step when one is due; stabilityLimits() returns
-    the limits that the solver is to apply (applied here for now, in
-    applyLimits/setTimeStep).
+    update() runs a fluid step when one is due (called by the simulation's
+    step()); stabilityLimits() returns the limits, and maxTimeStep() the DEM
+    step they allow, which the solver sets (simulation::limitTimeStep).
 
 SourceFiles
     meshDarcyCoupling.C
@@ -127,6 +127,7 @@ SourceFiles
 #define poroDem_meshDarcyCoupling_H
 
 #include "fvMesh.H"
+#include <limits>
 #include "volFields.H"
 #include "dictionary.H"
 
@@ -192,10 +193,13 @@ class meshDarcyCoupling
     void writeRow(const dem::World& world);
     std::vector<std::string> loadWallNames(const dem::World& world) const;
 
-    //- The solver's job, done here until the simulation object takes it
-    //  over: apply the stability limits (startShearing) and set the DEM step
+    //- The stability limits of a coupled start: print them, lower the
+    //  couplingInterval (the coupling's own), and leave the DEM step they
+    //  allow in pendingTimeStep_ for the solver (maxTimeStep)
     void applyLimits(dem::World& world, const fluidStiffness& s);
-    void setTimeStep(dem::World& world, scalar dt);
+
+    //- The DEM step the fluid allows (or a restart's): the solver sets it
+    double pendingTimeStep_ = std::numeric_limits<double>::infinity();
 
 public:
 
@@ -233,6 +237,10 @@ public:
     //  static scene switches the fluid on at its first step; a fluid step
     //  once couplingInterval DEM steps have passed
     void update(dem::World& world) override;
+
+    //- The DEM step the fluid's stability allows (infinite: no limit); the
+    //  solver lowers the DEM step and deltaT to it (simulation::limitTimeStep)
+    double maxTimeStep(const dem::World&) const override { return pendingTimeStep_; }
 
     //- The held loads of the last fluid step on the particles and walls
     void addForces(dem::World& world) override;

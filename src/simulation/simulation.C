@@ -32,6 +32,7 @@ void simulation::step()
         // 5. the coupling: its own update when it is due (a fluid step on the
         //    positions of this step), then its forces; other contributors
         coupling_->update(world_);
+        limitTimeStep();                            //    the coupling's limit, if it changed
         coupling_->addForces(world_);
         world_.externalForces();
         // 6. ghost forces back to their owners (serial: no-op)
