@@ -93,6 +93,12 @@ foreach(class unreadable waterSpring motion ranges)
     set_tests_properties(app.poroDemFoam.badInputPhysics.${class} PROPERTIES TIMEOUT 120)
 endforeach()
 
+# The coupled-step benchmark runs and prints its figures (a very short shear;
+# the figures themselves are for benchmarks/coupledStep/Allrun, not asserted)
+add_test(NAME benchmarks.coupledStep.short COMMAND "$ENV{PORODEM_DIR}/benchmarks/coupledStep/Allrun" 0.0005)
+set_tests_properties(benchmarks.coupledStep.short PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "fluidUpdate.solve.perCall: [0-9].*updateInDemSteps: [0-9].*fasterThanYade: [0-9]")
+
 # doc/input.md lists every dictionary entry the code reads
 add_test(NAME doc.inputReference COMMAND /usr/bin/python3 "$ENV{PORODEM_DIR}/bin/tools/inputEntries.py" "$ENV{PORODEM_DIR}")
 

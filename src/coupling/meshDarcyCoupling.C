@@ -247,13 +247,25 @@ void meshDarcyCoupling::update(dem::World& world)
 void meshDarcyCoupling::fluidStep(dem::World& world)
 {
     const scalar dtf = world.time() - lastUpdate_;
-    motion_->follow(world);
-    storage_.step(world, dtf, fluid_.p(), fluid_.fluidBulkModulus(), fluid_.epsilonDot());
-    storage_.setPorosity(fluid_.porosity());
-    fluid_.solve(dtf);
+    {
+        const auto t = timers_.time(tMotion_);
+        motion_->follow(world);
+    }
+    {
+        const auto t = timers_.time(tMapping_);
+        storage_.step(world, dtf, fluid_.p(), fluid_.fluidBulkModulus(), fluid_.epsilonDot());
+        storage_.setPorosity(fluid_.porosity());
+    }
+    {
+        const auto t = timers_.time(tSolve_);
+        fluid_.solve(dtf);
+    }
     lastUpdate_ = world.time();
     ++fluidSteps_;
-    loads_.compute(world, map_, fluid_.p(), fluid_.porosity());
+    {
+        const auto t = timers_.time(tForces_);
+        loads_.compute(world, map_, fluid_.p(), fluid_.porosity());
+    }
     if (table_.opened()) writeRow(world);
 }
 

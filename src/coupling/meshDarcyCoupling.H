@@ -201,6 +201,13 @@ class meshDarcyCoupling
     //- The DEM step the fluid allows (or a restart's): the solver sets it
     double pendingTimeStep_ = std::numeric_limits<double>::infinity();
 
+    //- Timers of the fluid step's parts (off unless the solver enables them)
+    dem::PhaseTimers timers_;
+    const std::size_t tMotion_ = timers_.add("fluidUpdate.meshMotion");
+    const std::size_t tMapping_ = timers_.add("fluidUpdate.mapping");
+    const std::size_t tSolve_ = timers_.add("fluidUpdate.solve");
+    const std::size_t tForces_ = timers_.add("fluidUpdate.forces");
+
 public:
 
     meshDarcyCoupling
@@ -241,6 +248,9 @@ public:
     //- The DEM step the fluid's stability allows (infinite: no limit); the
     //  solver lowers the DEM step and deltaT to it (simulation::limitTimeStep)
     double maxTimeStep(const dem::World&) const override { return pendingTimeStep_; }
+
+    //- The parts of a fluid step (mesh motion, mapping, solve, forces)
+    dem::PhaseTimers* timers() override { return &timers_; }
 
     //- The held loads of the last fluid step on the particles and walls
     void addForces(dem::World& world) override;

@@ -307,7 +307,8 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
 {
     demScene scene;
     checkEntries(demProperties, {"FoamFile", "gravity", "neighbourSearch", "particles",
-        "contact", "wallContact", "walls", "forceTimeStep", "checkInitialOverlap", "progressInterval"});
+        "contact", "wallContact", "walls", "forceTimeStep", "checkInitialOverlap", "progressInterval",
+        "timing"});
 
     world.gravity = toVec3(demProperties.getOrDefault<vector>("gravity", Zero));
 

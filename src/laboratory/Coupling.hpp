@@ -14,6 +14,7 @@
 // layers above this one (they plug in through this interface).
 #pragma once
 
+#include "dem/PhaseTimers.hpp"
 #include "laboratory/RestartState.hpp"
 #include "laboratory/Servo.hpp"
 #include "laboratory/TriaxialCell.hpp"
@@ -61,6 +62,11 @@ public:
     // solver (poroDem::simulation::limitTimeStep), not the coupling, sets
     // the time step from it.
     virtual double maxTimeStep(const dem::World&) const { return std::numeric_limits<double>::infinity(); }
+
+    // The timers of the coupling's own update, if it has any (meshDarcy:
+    // mesh motion, mapping, solve, forces); the solver switches them on with
+    // its own (demProperties `timing yes`) and reports them.
+    virtual dem::PhaseTimers* timers() { return nullptr; }
 
     // True if the walls receive the pore-pressure force (couplings that add
     // fluid forces to the walls): wall stresses are then total stresses and

@@ -1,4 +1,5 @@
 #include "simulation.H"
+#include "stepTiming.H"
 
 #include "fvMesh.H"
 #include "demGuard.H"
@@ -22,32 +23,29 @@ void simulation::step()
         // 1. stage pre-step: load ramps, servo targets
         if (stage_) stage_->beginStep();
         // 2. neighbour update (MPI: particles migrate to their owner, ghosts rebuilt)
-        communicator_->migrate(world_);
-        world_.updateNeighbours();
+        { const auto t = timers_.time(tNeighbours_); communicator_->migrate(world_); world_.updateNeighbours(); }
         // 3. ghost positions (serial: no-op)
         communicator_->exchangeGhostPositions(world_);
         // 4. DEM forces: body force, particle and wall contacts
-        world_.resetForces();
-        world_.contactForces();
+        { const auto t = timers_.time(tContacts_); world_.resetForces(); world_.contactForces(); }
         // 5. the coupling: its own update when it is due (a fluid step on the
         //    positions of this step), then its forces; other contributors
-        coupling_->update(world_);
+        { const auto t = timers_.time(tCouplingUpdate_); coupling_->update(world_); }
         limitTimeStep();                            //    the coupling's limit, if it changed
-        coupling_->addForces(world_);
-        world_.externalForces();
+        { const auto t = timers_.time(tCouplingForces_); coupling_->addForces(world_); world_.externalForces(); }
         // 6. ghost forces back to their owners (serial: no-op)
         communicator_->returnGhostForces(world_);
         // 7. reduction point: wall forces, contacts, global quantities (serial: no-op)
         communicator_->sumWallForces(world_);
         // 8. wall controllers and servos
-        world_.controlWalls();
+        { const auto t = timers_.time(tWalls_); world_.controlWalls(); }
         // 9. integration of particles and walls, time
-        world_.integrate();
-        world_.advanceTime();
+        { const auto t = timers_.time(tIntegration_); world_.integrate(); world_.advanceTime(); }
         // 10. stage post-step: its checks, finished?
         done = stage_ && stage_->endStep();
     }
     // 11. output: progress line, fields and restart state at write times
+    const auto t = timers_.time(tOutput_);
     writeOutput(done);
 }
 
@@ -222,6 +220,7 @@ void simulation::endStage()
 void simulation::end()
 {
     if (stages_.empty()) output_->progress(true);
+    if (timers_.enabled()) writeStepTiming(runTime_, timers_, coupling_->timers());
     if (triaxial_)
     {
         triaxial_->writeSummary
@@ -406,6 +405,9 @@ void simulation::readStageProgress()
 void simulation::openOutput(const pointField& meshPointsAsRead)
 {
     progressInterval_ = demIO::readCountOrDefault(demProperties_, "progressInterval", 1000, 1);
+    // timing yes: the parts of every step timed (benchmarks/coupledStep, the studies)
+    timers_.enable(demProperties_.getOrDefault<bool>("timing", false));
+    if (dem::PhaseTimers* c = coupling_->timers()) c->enable(timers_.enabled());
     output_.reset(new demIO::demOutput(runTime_, world_, mesh_.get(), progressInterval_));
     // (a restart's files at the start time are those just read)
     if (!scene_.restarted)

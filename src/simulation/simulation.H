@@ -54,6 +54,7 @@ SourceFiles
 #include "couplingModels.H"
 
 #include "dem/Communicator.hpp"
+#include "dem/PhaseTimers.hpp"
 #include "dem/World.hpp"
 #include "laboratory/Coupling.hpp"
 #include "laboratory/StageRolling.hpp"
@@ -89,6 +90,16 @@ class simulation
     std::unique_ptr<demIO::demOutput> output_;
     autoPtr<demIO::triaxialOutput> triaxial_;
     label progressInterval_ = 1000;
+
+    //- The parts of a step (demProperties `timing yes`; off: one branch each)
+    dem::PhaseTimers timers_;
+    const std::size_t tNeighbours_ = timers_.add("step.neighbours");
+    const std::size_t tContacts_ = timers_.add("step.contacts");
+    const std::size_t tCouplingUpdate_ = timers_.add("step.couplingUpdate");
+    const std::size_t tCouplingForces_ = timers_.add("step.couplingForces");
+    const std::size_t tWalls_ = timers_.add("step.walls");
+    const std::size_t tIntegration_ = timers_.add("step.integration");
+    const std::size_t tOutput_ = timers_.add("step.output");
 
     //- The run: the stage being run (null: the free run), its clock and steps
     lab::Stage* stage_ = nullptr;
