@@ -194,8 +194,15 @@ void NeighbourList::buildPairs(const Particles& p, const std::vector<std::size_t
                         const Index j = cellParticles[k];
                         if (p.id[j] <= idi) continue;
                         const double cut = ri + p.radius[j];
-                        if ((p.x[j] - xi).squaredNorm() < cut*cut)
+                        const double d2 = (p.x[j] - xi).squaredNorm();
+                        if (d2 < cut*cut)
                         {
+                            // Coincident centres have no contact normal (1/0 in the
+                            // contact loop): found here, where pairs are made, not
+                            // checked in the contact loop every step
+                            if (d2 == 0.0)
+                                fail("particles ", idi, " and ", p.id[j], " are at the same position (",
+                                     xi.transpose(), "): their contact has no normal");
                             partner.push_back(j);
                             history.emplace_back();
                         }

@@ -209,9 +209,6 @@ void World::particleContacts()
             const Lanes2 ri(p.radius[iA], p.radius[iB]), rj(p.radius[jA], p.radius[jB]);
             const Lanes2 mi(p.mass[iA], p.mass[iB]), mj(p.mass[jA], p.mass[jB]);
             const Lanes2 dist2 = lanes::dot(d, d), rsum = ri + rj;
-            // Coincident centres have no contact normal (and 1/0 traps).
-            if (lanes::any(dist2 == 0.0))
-                failCoincident(p, dist2[0] == 0.0 ? iA : iB, dist2[0] == 0.0 ? jA : jB, time_);
             const Lanes2 dist = lanes::sqrt(dist2);
             BasicContactState<Lanes2, Vec3x2> c;
             // 1/dist as dist*(1/dist2): the division runs beside the square
