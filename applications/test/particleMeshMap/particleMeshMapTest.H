@@ -9,6 +9,7 @@
 #include "solidVolumeKernel.H"
 #include "solidVolumeMap.H"
 #include "particleFluidForce.H"
+#include "dem/SphereGeometry.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -64,7 +65,7 @@ inline Foam::dictionary mapDict
 
 inline Foam::scalar sphereVolume(Foam::scalar r)
 {
-    return 4.0/3.0*Foam::constant::mathematical::pi*r*r*r;
+    return dem::sphereVolume(r);   // the code's own (dem/SphereGeometry.hpp)
 }
 
 inline Foam::scalar totalVolume(const dem::Particles& particles)
