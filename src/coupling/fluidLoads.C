@@ -122,8 +122,17 @@ void fluidLoads::compute
         }
         if (!cell_)
         {
-            // Scene: the patch is the wall's face of the box
-            loads_[w].normal = normal;
+            // Scene: the patch is the wall's face of the box, normal to an
+            // axis d; a lagging mesh's face has area (cell's)/(V ratio s_d)
+            scalar areaRatio = 1;
+            if (!frame_.identity)
+            {
+                const vector n(demIO::toVector(static_cast<const dem::PlaneWall&>(*wall).normal()));
+                const direction d = mag(n.x()) > 0.5 ? 0 : mag(n.y()) > 0.5 ? 1 : 2;
+                areaRatio = frame_.volumeRatio()*frame_.scale[d];
+                loads_[w].force *= areaRatio;
+            }
+            loads_[w].normal = normal*areaRatio;
             continue;
         }
         // The patch is a polygon (plates) or prism (cylinder) of the

@@ -30,6 +30,7 @@ SourceFiles
 
 #include "heldParticleForces.H"
 #include "particleMeshMap.H"
+#include "meshStretch.H"
 
 #include "dem/World.hpp"
 #include "laboratory/TriaxialCell.hpp"
@@ -58,6 +59,8 @@ private:
     std::vector<wallLoad> loads_;
     heldParticleForces particleForces_;
     std::vector<dem::Vec3> scratch_;
+    //- The mesh's frame: a scene's patches lag the walls' areas
+    meshFrame frame_;
 
     //- Scene: match patches to plane walls by name
     void matchSceneWalls(const dem::World& world);
@@ -76,6 +79,9 @@ public:
         const volScalarField& p,
         const volScalarField& porosity
     );
+
+    //- The mesh lags the walls (meshStretch::frame)
+    void setFrame(const meshFrame& f) { frame_ = f; }
 
     //- The held loads added to the particles' and walls' forces
     void addTo(dem::World& world);

@@ -8,6 +8,7 @@
 #include "demDictionaries.H"
 #include "meshDarcyState.H"
 #include "waterStiffenedServo.H"
+#include "meshFramePositions.H"
 
 #include "dem/World.hpp"
 #include "laboratory/Servo.hpp"
@@ -24,7 +25,8 @@ namespace
 // Our own entries of meshDarcyCoeffs (and those of storageSource and
 // skeletonSolid); the rest belongs to particleMeshMap.
 const wordList ownEntries{"couplingInterval", "forceCouplingInterval", "minPorosity", "solidAdvection",
-                          "sourceParticles", "skeletonMinContacts", "skeletonMinShare"};
+                          "sourceParticles", "skeletonMinContacts", "skeletonMinShare",
+                          "meshStretchTolerance"};
 const wordList mapEntries{"mapping", "subParticleCoeffs", "kernelCoeffs", "particleForce", "darcyCoeffs",
                           "pressureInterpolation"};
 
@@ -45,6 +47,21 @@ dictionary checkedCoeffs(const dictionary& coeffs)
     for (const word& k : ownEntries) d.remove(k);
     return d;
 }
+
+// meshStretchTolerance: the relative change of the walls' stretch that moves
+// the mesh (meshStretch.H); 0 moves it at every change
+scalar stretchTolerance(const dictionary& coeffs)
+{
+    const scalar tol = coeffs.getOrDefault<scalar>("meshStretchTolerance", 1e-4);
+    if (!(tol >= 0 && tol <= 0.01))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "meshStretchTolerance " << tol << " in " << coeffs.name() << " must lie in [0, 0.01]"
+            << " (relative change of the stretch; 0 moves the mesh at every fluid step)"
+            << exit(FatalIOError);
+    }
+    return tol;
+}
 }
 
 
@@ -60,7 +77,7 @@ meshDarcyCoupling::meshDarcyCoupling
     runTime_(runTime),
     mesh_(mesh),
     cell_(cell),
-    motion_(meshStretch::New(mesh, world, cell)),
+    motion_(meshStretch::New(mesh, world, cell, stretchTolerance(coeffs))),
     mapDict_(checkedCoeffs(coeffs)),
     fluid_(mesh),
     map_(mesh, mapDict_),
@@ -85,7 +102,8 @@ meshDarcyCoupling::meshDarcyCoupling
         Info<< "), Kf " << fluid_.fluidBulkModulus() << " Pa, k "
             << fluid_.permeability() << " m/s, couplingInterval " << couplingInterval_
             << " DEM steps; active from the first step (p = 0 on the initial state)" << nl;
-        motion_->follow(world);
+        motion_->place(world);
+        useFrame();
         // A continued run reads the fluid state back at its first step
         resumeScene_ = demIO::continuesRun(runTime);
         return;
@@ -102,7 +120,8 @@ meshDarcyCoupling::meshDarcyCoupling
 
     // Start-up estimate on the generated specimen, the mesh on the walls
     // (decided again on the consolidated state at startShearing).
-    motion_->follow(world);
+    motion_->place(world);
+    useFrame();
     scalarField Vvoid;
     storage_.mapSolid(world.particles, Vvoid);
     storage_.setPorosity(fluid_.porosity(), Vvoid);
@@ -147,7 +166,8 @@ void meshDarcyCoupling::resumeUndrainedLoading(lab::TriaxialCell& cell)
 
 void meshDarcyCoupling::activate(dem::World& world, const char* what)
 {
-    motion_->follow(world);
+    motion_->place(world);
+    useFrame();
     storage_.start(world);
     storage_.setPorosity(fluid_.porosity());
 
@@ -158,7 +178,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     fluid_.epsilonDot().correctBoundaryConditions();
     loads_.compute(world, map_, fluid_.p(), fluid_.porosity());
 
-    const scalar Vmesh = gSum(mesh_.V().field());
+    const scalar Vmesh = gSum(storage_.V());
     const scalar Vvoid = storage_.voidVolume();
     if (cell_)
     {
@@ -211,7 +231,9 @@ void meshDarcyCoupling::readState(dem::World& world)
 
     // The mesh and porosity of the last fluid step
     motion_->moveTo(s.geometry);
-    s.checkVolumes(mesh_.V().field());
+    motion_->setWallGeometry(s.wallGeometry);
+    useFrame();
+    s.checkVolumes(storage_.V());
     storage_.restore(s.Vvoid, s.Vs);
     if (s.skeleton) storage_.skeleton().restore(s.VsSkeleton, s.rattlers);
     storage_.setPorosity(fluid_.porosity());
@@ -244,13 +266,24 @@ void meshDarcyCoupling::update(dem::World& world)
 }
 
 
+void meshDarcyCoupling::useFrame()
+{
+    storage_.setVolumeRatio(motion_->frame().volumeRatio());
+    map_.setGradientScale(motion_->frame().scale);
+    loads_.setFrame(motion_->frame());
+}
+
+
 void meshDarcyCoupling::fluidStep(dem::World& world)
 {
     const scalar dtf = world.time() - lastUpdate_;
     {
         const auto t = timers_.time(tMotion_);
         motion_->follow(world);
+        useFrame();
     }
+    // The balls where the (lagging) mesh sees them, until the loads are computed
+    meshFramePositions framed(world.particles, motion_->frame(), framedX_);
     {
         const auto t = timers_.time(tMapping_);
         storage_.step(world, dtf, fluid_.p(), fluid_.fluidBulkModulus(), fluid_.epsilonDot());
@@ -396,7 +429,7 @@ void meshDarcyCoupling::writeRow(const dem::World& world)
     const scalar voidVolume = storage_.voidVolume();
     std::vector<double> row
     {
-        world.time(), gSum(V*p)/gSum(V), gSum(Vvoid*p)/max(voidVolume, VSMALL), voidVolume, gSum(V)
+        world.time(), gSum(V*p)/gSum(V), gSum(Vvoid*p)/max(voidVolume, VSMALL), voidVolume, gSum(storage_.V())
     };
     for (const fluidLoads::wallLoad& l : loads_.loads()) row.push_back(l.normal);
     for (const std::size_t wi : loads_.walls()) row.push_back(world.walls[wi]->position());
@@ -423,9 +456,10 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     );
     scalarField Vp(mesh_.nCells(), 0);
     vectorField& U = Us.primitiveFieldRef();
+    const meshFrame& frame = motion_->frame();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        const label celli = mesh_.findCell(demIO::toVector(particles.x[i]));
+        const label celli = mesh_.findCell(frame.toMesh(demIO::toVector(particles.x[i])));
         if (celli < 0) continue;
         const scalar v = 4.0/3.0*constant::mathematical::pi*std::pow(particles.radius[i], 3);
         U[celli] += v*demIO::toVector(particles.v[i]);
@@ -438,12 +472,13 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     Us.correctBoundaryConditions();
     Us.write();
 
-    // The stretched mesh, so that paraFoam shows the fields where they are
+    // The mesh on the walls (not where it lags), so that paraFoam shows the
+    // fields where they are
     pointIOField x
     (
         IOobject("points", runTime_.timeName(), polyMesh::meshSubDir, mesh_,
                  IOobject::NO_READ, IOobject::NO_WRITE, false),
-        mesh_.points()
+        motion_->wallPoints()
     );
     x.write();
 
@@ -454,6 +489,7 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     s.couplingInterval = couplingInterval_;
     s.timeStep = runTime_.deltaTValue();
     s.geometry = motion_->geometry();
+    s.wallGeometry = motion_->wallGeometry();
     s.Vvoid = storage_.Vvoid();
     s.Vs = storage_.Vs();
     s.p = fluid_.p().primitiveField();
@@ -475,7 +511,17 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
 bool meshDarcyCoupling::particlePressure(const dem::Particles& particles, std::vector<double>& pp) const
 {
     if (!active_) return false;
-    map_.particlePressure(fluid_.p(), particles, pp);
+    if (motion_->frame().identity)
+    {
+        map_.particlePressure(fluid_.p(), particles, pp);
+        return true;
+    }
+    dem::Particles framed(particles);
+    std::vector<dem::Vec3> store;
+    {
+        meshFramePositions swap(framed, motion_->frame(), store);
+        map_.particlePressure(fluid_.p(), framed, pp);
+    }
     return true;
 }
 

@@ -182,6 +182,11 @@ class meshDarcyCoupling
     scalar lastUpdate_ = 0;     //!< world time of the last fluid step
     label fluidSteps_ = 0;
 
+    //- Work array: the particle positions in the mesh's frame
+    std::vector<dem::Vec3> framedX_;
+
+    //- The mesh's frame (meshStretch::frame) to the storage and the map
+    void useFrame();
     //- One fluid step over deltaT_f
     void fluidStep(dem::World& world);
     //- Switch the fluid on with p = 0 on the current state (`what` for the log)

@@ -45,6 +45,8 @@ void meshDarcyState::write(const fileName& dir) const
         << "\ncouplingInterval " << couplingInterval << "\ntimeStep " << timeStep
         << "\ngeometry";
     for (const scalar v : geometry) os << ' ' << v;
+    os  << "\nwallGeometry";
+    for (const scalar v : wallGeometry) os << ' ' << v;
     os  << '\n';
     auto field = [&os](const char* key, const scalarField& f)
     {
@@ -161,6 +163,12 @@ void meshDarcyState::read
     {
         v = number(cylinder ? "geometry (radius bottom top)" : "geometry (lower and upper bound per axis)");
     }
+    expect("wallGeometry");
+    wallGeometry.setSize(nGeometry);
+    for (scalar& v : wallGeometry)
+    {
+        v = number(cylinder ? "wallGeometry (radius bottom top)" : "wallGeometry (lower and upper bound per axis)");
+    }
     // The state is of the restart time: its last fluid step is not later.
     if (lastUpdate > time + 1e-9*max(mag(time), worldTimeStep))
     {
@@ -172,6 +180,21 @@ void meshDarcyState::read
     if (cylinder && !(geometry[2] > geometry[1]))
     {
         rangeError("geometry (top)", geometry[2], "must be above the bottom");
+    }
+    for (label d = 0; d < nGeometry; d += 2)
+    {
+        // The walls' stretch is within meshStretchTolerance (<= 1 %) of the mesh's
+        const scalar span = cylinder ? geometry[2] - geometry[1] : geometry[d + 1] - geometry[d];
+        const scalar spanW = cylinder ? wallGeometry[2] - wallGeometry[1] : wallGeometry[d + 1] - wallGeometry[d];
+        if (!(spanW > 0.98*span && spanW < 1.02*span))
+        {
+            rangeError("wallGeometry", spanW, "must span what geometry spans within 2 %");
+        }
+        if (cylinder) break;
+    }
+    if (cylinder && !(wallGeometry[0] > 0.98*geometry[0] && wallGeometry[0] < 1.02*geometry[0]))
+    {
+        rangeError("wallGeometry (radius)", wallGeometry[0], "must be the radius of geometry within 2 %");
     }
     field("Vvoid", Vvoid);
     field("Vs", Vs);

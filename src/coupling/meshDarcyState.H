@@ -44,6 +44,7 @@ struct meshDarcyState
     label couplingInterval = 1;
     scalar timeStep = 0;            //!< the DEM step
     scalarField geometry;           //!< meshStretch::geometry()
+    scalarField wallGeometry;       //!< meshStretch::wallGeometry()
     scalarField Vvoid, Vs, p, epsilonDot;
     std::vector<fluidLoads::wallLoad> wallLoads;
     std::vector<dem::ParticleId> forceIds;

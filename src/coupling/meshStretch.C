@@ -29,10 +29,11 @@ pointField blockMeshPoints(fvMesh& mesh)
 }
 
 
-meshStretch::meshStretch(fvMesh& mesh)
+meshStretch::meshStretch(fvMesh& mesh, const scalar tolerance)
 :
     mesh_(mesh),
-    points0_(blockMeshPoints(mesh))
+    points0_(blockMeshPoints(mesh)),
+    tolerance_(tolerance)
 {}
 
 
@@ -40,19 +41,77 @@ std::unique_ptr<meshStretch> meshStretch::New
 (
     fvMesh& mesh,
     const dem::World& world,
-    const lab::TriaxialCell* cell
+    const lab::TriaxialCell* cell,
+    const scalar tolerance
 )
 {
-    if (cell) return std::make_unique<cylinderStretch>(mesh, *cell);
-    return std::make_unique<boxStretch>(mesh, world);
+    if (cell) return std::make_unique<cylinderStretch>(mesh, *cell, tolerance);
+    return std::make_unique<boxStretch>(mesh, world, tolerance);
+}
+
+
+void meshStretch::updateFrame()
+{
+    frame_ = meshGeometry_ == wallGeometry_ ? meshFrame() : frameOf(meshGeometry_, wallGeometry_);
+}
+
+
+bool meshStretch::follow(const dem::World& world)
+{
+    wallGeometry_ = wallGeometryOf(world);
+    if (wallGeometry_ == meshGeometry_)
+    {
+        frame_ = meshFrame();
+        return false;
+    }
+    // A translation is exact in the frame; only the scale changes the metric
+    bool move = meshGeometry_.empty() || tolerance_ <= 0;
+    if (!move)
+    {
+        const meshFrame f(frameOf(meshGeometry_, wallGeometry_));
+        move = cmptMax(cmptMag(f.scale - vector::one)) > tolerance_;
+    }
+    if (move)
+    {
+        moveTo(wallGeometry_);
+        return true;
+    }
+    updateFrame();
+    return false;
+}
+
+
+void meshStretch::place(const dem::World& world)
+{
+    wallGeometry_ = wallGeometryOf(world);
+    moveTo(wallGeometry_);
+}
+
+
+void meshStretch::moveTo(const scalarField& g)
+{
+    if (g != meshGeometry_)
+    {
+        mesh_.movePoints(pointsOf(g));
+        meshGeometry_ = g;
+    }
+    if (wallGeometry_.empty()) wallGeometry_ = g;
+    updateFrame();
+}
+
+
+void meshStretch::setWallGeometry(const scalarField& g)
+{
+    wallGeometry_ = g;
+    updateFrame();
 }
 
 
 // * * * * * * * * * * * * * * * cylinderStretch * * * * * * * * * * * * * * //
 
-cylinderStretch::cylinderStretch(fvMesh& mesh, const lab::TriaxialCell& cell)
+cylinderStretch::cylinderStretch(fvMesh& mesh, const lab::TriaxialCell& cell, const scalar tolerance)
 :
-    meshStretch(mesh),
+    meshStretch(mesh, tolerance),
     cell_(cell),
     radius0_(0),
     z0_(GREAT),
@@ -83,11 +142,19 @@ cylinderStretch::cylinderStretch(fvMesh& mesh, const lab::TriaxialCell& cell)
 }
 
 
-void cylinderStretch::moveTo(const scalar R, const scalar zb, const scalar zt)
+scalarField cylinderStretch::wallGeometryOf(const dem::World&) const
 {
-    last_[0] = R;
-    last_[1] = zb;
-    last_[2] = zt;
+    scalarField g(3);
+    g[0] = cell_.radius();
+    g[1] = cell_.bottomZ();
+    g[2] = cell_.topZ();
+    return g;
+}
+
+
+pointField cylinderStretch::pointsOf(const scalarField& g) const
+{
+    const scalar R = g[0], zb = g[1], zt = g[2];
     pointField x(points0_);
     const scalar fr = R/radius0_;
     const scalar fz = (zt - zb)/(z1_ - z0_);
@@ -95,27 +162,19 @@ void cylinderStretch::moveTo(const scalar R, const scalar zb, const scalar zt)
     {
         x[i] = point(fr*points0_[i].x(), fr*points0_[i].y(), zb + fz*(points0_[i].z() - z0_));
     }
-    mesh_.movePoints(x);
+    return x;
 }
 
 
-void cylinderStretch::follow(const dem::World&)
+meshFrame cylinderStretch::frameOf(const scalarField& gm, const scalarField& gw) const
 {
-    moveTo(cell_.radius(), cell_.bottomZ(), cell_.topZ());
-}
-
-
-scalarField cylinderStretch::geometry() const
-{
-    scalarField g(3);
-    for (label i = 0; i < 3; ++i) g[i] = last_[i];
-    return g;
-}
-
-
-void cylinderStretch::moveTo(const scalarField& g)
-{
-    moveTo(g[0], g[1], g[2]);
+    meshFrame f;
+    const scalar sr = gm[0]/gw[0];
+    const scalar sz = (gm[2] - gm[1])/(gw[2] - gw[1]);
+    f.scale = vector(sr, sr, sz);
+    f.offset = vector(0, 0, gm[1] - sz*gw[1]);
+    f.identity = false;
+    return f;
 }
 
 
@@ -128,12 +187,11 @@ void cylinderStretch::describe(Ostream& os) const
 
 // * * * * * * * * * * * * * * * * boxStretch  * * * * * * * * * * * * * * * //
 
-boxStretch::boxStretch(fvMesh& mesh, const dem::World& world)
+boxStretch::boxStretch(fvMesh& mesh, const dem::World& world, const scalar tolerance)
 :
-    meshStretch(mesh),
+    meshStretch(mesh, tolerance),
     lo0_(point::uniform(GREAT)),
-    hi0_(point::uniform(-GREAT)),
-    last_(6, GREAT)
+    hi0_(point::uniform(-GREAT))
 {
     for (const point& x : points0_)
     {
@@ -159,7 +217,7 @@ boxStretch::boxStretch(fvMesh& mesh, const dem::World& world)
 }
 
 
-void boxStretch::follow(const dem::World& world)
+scalarField boxStretch::wallGeometryOf(const dem::World& world) const
 {
     // Each axis from the mesh bounds onto its bounding walls (if any)
     scalarField map(6);
@@ -174,14 +232,12 @@ void boxStretch::follow(const dem::World& world)
             map[2*d + side] = static_cast<const dem::PlaneWall&>(*world.walls[wi]).point()[d];
         }
     }
-    moveTo(map);
+    return map;
 }
 
 
-void boxStretch::moveTo(const scalarField& map)
+pointField boxStretch::pointsOf(const scalarField& map) const
 {
-    if (map == last_) return;   // the walls have not moved: the mesh stays
-    last_ = map;
     pointField x(points0_);
     forAll(x, i)
     {
@@ -191,7 +247,20 @@ void boxStretch::moveTo(const scalarField& map)
             x[i][d] = map[2*d] + f*(points0_[i][d] - lo0_[d]);
         }
     }
-    mesh_.movePoints(x);
+    return x;
+}
+
+
+meshFrame boxStretch::frameOf(const scalarField& gm, const scalarField& gw) const
+{
+    meshFrame f;
+    for (label d = 0; d < 3; ++d)
+    {
+        f.scale[d] = (gm[2*d + 1] - gm[2*d])/(gw[2*d + 1] - gw[2*d]);
+        f.offset[d] = gm[2*d] - f.scale[d]*gw[2*d];
+    }
+    f.identity = false;
+    return f;
 }
 
 

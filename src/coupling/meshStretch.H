@@ -14,9 +14,22 @@ Description
       whose name is a patch's (normal +e: lower, -e: upper), the mesh bounds
       onto the wall positions; the mesh only moves when those walls move.
 
-    The geometry of the last stretch (cylinder: R, bottom, top; box: lower
-    and upper bound per axis) is the restart state's `geometry`: moveTo()
-    puts the mesh back onto it bit for bit.
+    Moving the mesh (movePoints recomputes every face, cell, tet and
+    interpolation weight) costed more than the rest of a fluid update, for a
+    change of the stretch of ~1e-6 per update. So follow() moves it only when
+    the walls' stretch differs from the mesh's by more than `tolerance`
+    (meshDarcyCoeffs meshStretchTolerance, relative, default 1e-4); in
+    between the mesh is a stretched copy of the cell, and frame() maps the
+    cell onto it: x_mesh = offset + scale x (per component). The map is
+    exact for the affine stretch (cell centres, volumes, which ball is in
+    which cell); the mesh's metric (face areas over distances, the kernel's
+    distances) is off by at most the tolerance. tolerance 0 moves the mesh
+    at every change (the frame is the identity).
+
+    The restart state holds both geometries (cylinder: R, bottom, top; box:
+    lower and upper bound per axis): geometry() of the mesh and
+    wallGeometry() of the walls at the last follow(); moveTo() and
+    setWallGeometry() put them back bit for bit.
 
 SourceFiles
     meshStretch.C
@@ -39,6 +52,23 @@ namespace Foam
 namespace poroDem
 {
 
+//- The affine map from the cell (the walls' stretch) onto the mesh (its
+//  last stretch): x_mesh = offset + scale x, per component
+struct meshFrame
+{
+    vector scale = vector::one;
+    vector offset = Zero;
+    //- The mesh is on the walls: no map (bit for bit the cell's positions)
+    bool identity = true;
+
+    point toMesh(const point& x) const { return offset + point(cmptMultiply(scale, x)); }
+    //- A gradient on the mesh as a gradient in the cell
+    vector gradientToCell(const vector& g) const { return vector(cmptMultiply(scale, g)); }
+    //- Cell volume / mesh volume (the same for every cell)
+    scalar volumeRatio() const { return 1/(scale.x()*scale.y()*scale.z()); }
+};
+
+
 class meshStretch
 {
 protected:
@@ -46,13 +76,29 @@ protected:
     fvMesh& mesh_;
     //- The blockMesh points the stretch starts from
     const pointField points0_;
+    //- Relative change of the stretch that moves the mesh
+    scalar tolerance_;
+    //- Geometry of the mesh (its last movePoints) and of the walls (the
+    //  last follow); empty before the first
+    scalarField meshGeometry_, wallGeometry_;
+    meshFrame frame_;
+
+    //- The geometry of the walls now
+    virtual scalarField wallGeometryOf(const dem::World& world) const = 0;
+    //- The mesh points of a geometry
+    virtual pointField pointsOf(const scalarField& g) const = 0;
+    //- The map from a wall geometry onto a mesh geometry
+    virtual meshFrame frameOf(const scalarField& gMesh, const scalarField& gWalls) const = 0;
+
+    //- The frame of the two geometries (identity if they are equal)
+    void updateFrame();
 
 public:
 
     //- Reads constant/polyMesh/points and moves the mesh back onto them if
     //  it was read at a later (stretched) time, so that everything built on
     //  the mesh afterwards (map, probe) starts from the same geometry
-    explicit meshStretch(fvMesh& mesh);
+    meshStretch(fvMesh& mesh, scalar tolerance);
     virtual ~meshStretch() = default;
 
     //- cylinderStretch on the cell's walls, or (cell null) boxStretch on
@@ -61,20 +107,35 @@ public:
     (
         fvMesh& mesh,
         const dem::World& world,
-        const lab::TriaxialCell* cell
+        const lab::TriaxialCell* cell,
+        scalar tolerance
     );
 
     const pointField& points0() const { return points0_; }
+    scalar tolerance() const { return tolerance_; }
 
-    //- Stretch the mesh onto the walls now
-    virtual void follow(const dem::World& world) = 0;
+    //- The walls' geometry now; the mesh moves onto it if it differs by
+    //  more than the tolerance (true if it moved)
+    bool follow(const dem::World& world);
 
-    //- The geometry of the last stretch (restart state) and its size
-    virtual scalarField geometry() const = 0;
+    //- Move the mesh onto the walls now, whatever the tolerance
+    void place(const dem::World& world);
+
+    //- The map from the cell onto the mesh at the last follow()
+    const meshFrame& frame() const { return frame_; }
+
+    //- The mesh points on the walls' geometry (what paraFoam should show)
+    pointField wallPoints() const { return pointsOf(wallGeometry_); }
+
+    //- The geometry of the mesh and of the walls (restart state) and its size
+    const scalarField& geometry() const { return meshGeometry_; }
+    const scalarField& wallGeometry() const { return wallGeometry_; }
     virtual label geometrySize() const = 0;
 
-    //- Stretch onto a geometry as geometry() returns it (restart)
-    virtual void moveTo(const scalarField& g) = 0;
+    //- Move the mesh onto a geometry as geometry() returns it (restart)
+    void moveTo(const scalarField& g);
+    //- The walls' geometry at the last follow() (restart)
+    void setWallGeometry(const scalarField& g);
 
     //- One line about the blockMesh geometry for the log
     virtual void describe(Ostream& os) const = 0;
@@ -88,20 +149,16 @@ class cylinderStretch
     const lab::TriaxialCell& cell_;
     //- blockMesh radius of equal area, bottom and top; largest point radius
     scalar radius0_, z0_, z1_, rMax_;
-    //- radius, bottom, top of the last stretch
-    scalar last_[3] = {0, 0, 0};
+
+    scalarField wallGeometryOf(const dem::World&) const override;
+    pointField pointsOf(const scalarField& g) const override;
+    meshFrame frameOf(const scalarField& gMesh, const scalarField& gWalls) const override;
 
 public:
 
-    cylinderStretch(fvMesh& mesh, const lab::TriaxialCell& cell);
+    cylinderStretch(fvMesh& mesh, const lab::TriaxialCell& cell, scalar tolerance);
 
-    //- Stretch onto radius R, z from zb to zt
-    void moveTo(scalar R, scalar zb, scalar zt);
-
-    void follow(const dem::World&) override;
-    scalarField geometry() const override;
     label geometrySize() const override { return 3; }
-    void moveTo(const scalarField& g) override;
     void describe(Ostream& os) const override;
 
     scalar radius0() const { return radius0_; }
@@ -115,17 +172,16 @@ class boxStretch
     //- Mesh bounds and, per axis, the lower/upper bounding wall (-1: none)
     point lo0_, hi0_;
     label boundWall_[3][2];
-    scalarField last_;          //!< the last stretch (lo, hi per axis)
+
+    scalarField wallGeometryOf(const dem::World& world) const override;
+    pointField pointsOf(const scalarField& g) const override;
+    meshFrame frameOf(const scalarField& gMesh, const scalarField& gWalls) const override;
 
 public:
 
-    boxStretch(fvMesh& mesh, const dem::World& world);
+    boxStretch(fvMesh& mesh, const dem::World& world, scalar tolerance);
 
-    void follow(const dem::World& world) override;
-    scalarField geometry() const override { return last_; }
     label geometrySize() const override { return 6; }
-    //- Unchanged geometry: the mesh stays (no movePoints)
-    void moveTo(const scalarField& g) override;
     void describe(Ostream& os) const override;
 
     //- The index in world.walls of the wall bounding axis d on side 0

@@ -84,6 +84,7 @@ void Foam::poroDem::particleFluidForce::fluidForces
         tsn = fvc::snGrad(p);
     }
 
+    const bool scaled = gradientScale_ != vector::one;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const label celli = locator_.centreCell(i);
@@ -100,7 +101,8 @@ void Foam::poroDem::particleFluidForce::fluidForces
             factor = 1/(1 - n);
         }
 
-        const vector f = -dem::sphereVolume(particles.radius[i])*factor*g;
+        const vector f =
+            -dem::sphereVolume(particles.radius[i])*factor*(scaled ? vector(cmptMultiply(gradientScale_, g)) : g);
         F[i] = dem::Vec3(f.x(), f.y(), f.z());
     }
 }

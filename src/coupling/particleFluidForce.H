@@ -59,6 +59,9 @@ private:
     forceModel force_;
     interpolationMethod interpolation_;
     scalar maxPorosity_;
+    //- The mesh's gradients to the cell's (meshFrame::scale: the mesh lags
+    //  the walls' stretch); one: none
+    vector gradientScale_ = vector::one;
 
     //- grad(p) at x in cell celli from the face-normal gradients sn
     //  (faceGradient): (sum w S S/|S|)^-1 sum w S sn, w = 1/distance to the
@@ -88,6 +91,9 @@ public:
     forceModel model() const { return force_; }
     interpolationMethod interpolation() const { return interpolation_; }
     scalar maxPorosity() const { return maxPorosity_; }
+
+    //- The forces in the cell from the gradients on a lagging mesh
+    void setGradientScale(const vector& s) { gradientScale_ = s; }
 
     //- Pressure at each particle centre
     void particlePressure

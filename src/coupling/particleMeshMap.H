@@ -143,6 +143,10 @@ public:
 
     // Mesh -> particles and walls
 
+        //- The mesh lags the walls' stretch: its gradients times s are the
+        //  cell's (meshFrame::scale; one: no lag)
+        void setGradientScale(const vector& s) { force_.setGradientScale(s); }
+
         //- Pressure at each particle centre
         void particlePressure
         (

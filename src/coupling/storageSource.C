@@ -31,7 +31,8 @@ storageSource::storageSource(const fvMesh& mesh, particleMeshMap& map, const dic
     minPorosity_(coeffs.getOrDefault<scalar>("minPorosity", 0.01)),
     solidAdvection_(coeffs.getOrDefault<bool>("solidAdvection", false)),
     skeletonSource_(readSourceParticles(coeffs) == "skeleton"),
-    skeleton_(coeffs)
+    skeleton_(coeffs),
+    V_(mesh.V().field())
 {
     if (!(minPorosity_ > 0 && minPorosity_ < 1))
     {
@@ -48,6 +49,12 @@ storageSource::storageSource(const fvMesh& mesh, particleMeshMap& map, const dic
 }
 
 
+void storageSource::setVolumeRatio(const scalar ratio)
+{
+    V_ = mesh_.V().field()*ratio;
+}
+
+
 void storageSource::setVoid(const scalarField& Vvoid)
 {
     Vvoid_ = Vvoid;
@@ -58,7 +65,7 @@ void storageSource::setVoid(const scalarField& Vvoid)
 void storageSource::mapSolid(const dem::Particles& particles, scalarField& Vvoid)
 {
     map_.solidVolume(particles, Vs_);
-    Vvoid = mesh_.V().field() - Vs_;
+    Vvoid = V_ - Vs_;
 }
 
 
@@ -83,7 +90,7 @@ void storageSource::step
     const scalarField VsOld(Vs_);
     scalarField Vvoid;
     mapSolid(world.particles, Vvoid);
-    const scalarField& V = mesh_.V().field();
+    const scalarField& V = V_;
     scalarField dVvoid(Vvoid - Vvoid_);
     scalarField dVs(Vs_ - VsOld);
     if (skeletonSource_)
@@ -124,7 +131,7 @@ void storageSource::step
 
 void storageSource::setPorosity(volScalarField& n, const scalarField& Vvoid) const
 {
-    n.primitiveFieldRef() = max(min(Vvoid/mesh_.V().field(), scalar(1)), minPorosity_);
+    n.primitiveFieldRef() = max(min(Vvoid/V_, scalar(1)), minPorosity_);
     n.correctBoundaryConditions();
 }
 

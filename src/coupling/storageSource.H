@@ -56,6 +56,8 @@ class storageSource
     //- Always read (its entries are checked also with sourceParticles all)
     skeletonSolid skeleton_;
 
+    //- The cells' volumes in the cell: the mesh's times the frame's ratio
+    scalarField V_;
     scalarField Vs_;            //!< solid volume per cell [m3]
     scalarField Vvoid_;         //!< void volume per cell at the last fluid step [m3]
     scalar voidVolume_ = 0;     //!< gSum(Vvoid_)
@@ -84,6 +86,12 @@ public:
     //- Clamped porosity from Vvoid (default: the last fluid step's)
     void setPorosity(volScalarField& n, const scalarField& Vvoid) const;
     void setPorosity(volScalarField& n) const { setPorosity(n, Vvoid_); }
+
+    //- The mesh moved or lags the walls (meshFrame::volumeRatio): call
+    //  after every motion
+    void setVolumeRatio(scalar ratio);
+    //- Volume of each cell in the cell [m3]
+    const scalarField& V() const { return V_; }
 
     const scalarField& Vs() const { return Vs_; }
     const scalarField& Vvoid() const { return Vvoid_; }
