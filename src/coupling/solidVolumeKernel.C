@@ -24,6 +24,10 @@ inline Foam::scalar wendlandC2(Foam::scalar q2)
 // H = 14^(1/3) r = 2.41 r
 const Foam::scalar Foam::poroDem::solidVolumeKernel::particleSupport = std::cbrt(14.0);
 
+// A quarter of a radius: a ball in a 1 % shear moves ~0.2 r, so most keep
+// their candidates for the whole test; the lists are ~1.3x the cells weighed
+const Foam::scalar Foam::poroDem::solidVolumeKernel::skinFactor = 0.25;
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -45,6 +49,15 @@ Foam::poroDem::solidVolumeKernel::solidVolumeKernel
 
 void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
 {
+    if (rMax == updateRMax_ && updatePoints_.size() == mesh_.nPoints() && updatePoints_ == mesh_.points())
+    {
+        return;
+    }
+    updatePoints_ = mesh_.points();
+    updateRMax_ = rMax;
+    for (std::vector<label>& c : candidates_) c.clear();
+    std::fill(anchor_.begin(), anchor_.end(), point::uniform(GREAT));
+
     // H_c = support h_c, h_c = 2 R_c/sqrt(3): every point of a convex cell
     // lies within R_c < H_c of its centre, so the own cell always has a
     // positive weight (support >= 1 > sqrt(3)/2)
@@ -102,25 +115,21 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
 }
 
 
-void Foam::poroDem::solidVolumeKernel::weigh
+void Foam::poroDem::solidVolumeKernel::collect
 (
     const point& x,
-    const scalar r,
-    const label centreCell
+    const scalar Hp,
+    const scalar skin,
+    std::vector<label>& out
 ) const
 {
     const vectorField& C = mesh_.cellCentres();
-    const scalarField& V = mesh_.V().field();
-    const scalar Hp = particleSupport*r;
-    cells_.clear();
-    weights_.clear();
-
+    out.clear();
     label k[3];
     for (direction d = 0; d < 3; ++d)
     {
         k[d] = min(max(label((x[d] - binOrigin_[d])/binSize_), label(0)), nBins_[d] - 1);
     }
-    scalar sum = 0;
     for (label i2 = max(k[2] - 1, label(0)); i2 <= min(k[2] + 1, nBins_[2] - 1); ++i2)
     {
         for (label i1 = max(k[1] - 1, label(0)); i1 <= min(k[1] + 1, nBins_[1] - 1); ++i1)
@@ -131,17 +140,39 @@ void Foam::poroDem::solidVolumeKernel::weigh
                 for (label j = binStart_[b]; j < binStart_[b + 1]; ++j)
                 {
                     const label celli = binCells_[j];
-                    const scalar H = max(H_[celli], Hp);
-                    const scalar q2 = magSqr(x - C[celli])/(H*H);
-                    if (q2 < 1)
-                    {
-                        const scalar w = wendlandC2(q2)*V[celli];
-                        cells_.push_back(celli);
-                        weights_.push_back(w);
-                        sum += w;
-                    }
+                    const scalar H = max(H_[celli], Hp) + skin;
+                    if (magSqr(x - C[celli])/(H*H) < 1) out.push_back(celli);
                 }
             }
+        }
+    }
+}
+
+
+void Foam::poroDem::solidVolumeKernel::weighOver
+(
+    const point& x,
+    const scalar r,
+    const label centreCell,
+    const std::vector<label>& candidates
+) const
+{
+    const vectorField& C = mesh_.cellCentres();
+    const scalarField& V = mesh_.V().field();
+    const scalar Hp = particleSupport*r;
+    cells_.clear();
+    weights_.clear();
+    scalar sum = 0;
+    for (const label celli : candidates)
+    {
+        const scalar H = max(H_[celli], Hp);
+        const scalar q2 = magSqr(x - C[celli])/(H*H);
+        if (q2 < 1)
+        {
+            const scalar w = wendlandC2(q2)*V[celli];
+            cells_.push_back(celli);
+            weights_.push_back(w);
+            sum += w;
         }
     }
 
@@ -156,6 +187,47 @@ void Foam::poroDem::solidVolumeKernel::weigh
     {
         w /= sum;
     }
+}
+
+
+void Foam::poroDem::solidVolumeKernel::weigh
+(
+    const point& x,
+    const scalar r,
+    const label centreCell
+) const
+{
+    std::vector<label> all;
+    collect(x, particleSupport*r, 0, all);
+    weighOver(x, r, centreCell, all);
+}
+
+
+void Foam::poroDem::solidVolumeKernel::sync(const std::vector<dem::ParticleId>& ids)
+{
+    if (order_.sync(ids))
+    {
+        order_.remap(candidates_, std::vector<label>());
+        order_.remap(anchor_, point::uniform(GREAT));
+    }
+}
+
+
+void Foam::poroDem::solidVolumeKernel::weighParticle
+(
+    const std::size_t i,
+    const point& x,
+    const scalar r,
+    const label centreCell
+)
+{
+    const scalar skin = skinFactor*r;
+    if (magSqr(x - anchor_[i]) > skin*skin)
+    {
+        collect(x, particleSupport*r, skin, candidates_[i]);
+        anchor_[i] = x;
+    }
+    weighOver(x, r, centreCell, candidates_[i]);
 }
 
 

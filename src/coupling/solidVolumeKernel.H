@@ -31,6 +31,8 @@ SourceFiles
 
 #include "fvMesh.H"
 
+#include "dem/HeldById.hpp"
+
 #include <vector>
 
 namespace Foam
@@ -54,6 +56,24 @@ class solidVolumeKernel
     mutable std::vector<label> cells_;
     mutable std::vector<scalar> weights_;
 
+    //- The mesh points and rMax of the last update() (unchanged: no update)
+    pointField updatePoints_;
+    scalar updateRMax_ = -1;
+
+    // Per particle (by id): the cells within its support plus a skin
+    // around the position it had then (candidates_, anchor_), so that a
+    // ball that moved less than the skin weighs only those, in the order
+    // of the bin scan (the same sums as a full scan)
+    dem::IdOrder order_;
+    std::vector<std::vector<label>> candidates_;
+    std::vector<point> anchor_;
+
+    //- The cells in reach of x within H + skin, in bin-scan order (skin 0:
+    //  exactly those with q < 1)
+    void collect(const point& x, scalar Hp, scalar skin, std::vector<label>& out) const;
+    //- The weights over a candidate list
+    void weighOver(const point& x, scalar r, label centreCell, const std::vector<label>& candidates) const;
+
 public:
 
     //- support = kernelCoeffs.support (checked by the caller)
@@ -71,8 +91,19 @@ public:
     //- H_c of each cell at the last update()
     const scalarField& supportRadius() const { return H_; }
 
-    //- H_c of every cell and the bin grid for spheres up to rMax
+    //- H_c of every cell and the bin grid for spheres up to rMax, if the
+    //  mesh points or rMax changed (then the particles' candidates too)
     void update(scalar rMax);
+
+    //- The candidates follow the particles' ids (call before weighParticle)
+    void sync(const std::vector<dem::ParticleId>& ids);
+
+    //- weigh() of particle i, over its candidates (rebuilt when it moved
+    //  more than skinFactor r since they were found)
+    void weighParticle(std::size_t i, const point& x, scalar r, label centreCell);
+
+    //- The skin of the candidates as a fraction of the ball's radius
+    static const scalar skinFactor;
 
     //- The cells within reach of a sphere (centre x, radius r, its centre
     //  in centreCell) and their normalised weights: cells(), weights()

@@ -268,6 +268,7 @@ void Foam::poroDem::solidVolumeMap::solidVolume
             rMax = max(rMax, r);
         }
         kernel_.update(rMax);
+        kernel_.sync(particles.id);
     }
 
     const bool smooth =
@@ -293,7 +294,7 @@ void Foam::poroDem::solidVolumeMap::solidVolume
         }
         if (method_ == mappingMethod::kernel)
         {
-            kernel_.weigh(centre, r, celli);
+            kernel_.weighParticle(i, centre, r, celli);
             const std::vector<label>& cells = kernel_.cells();
             const std::vector<scalar>& weights = kernel_.weights();
             for (std::size_t j = 0; j < cells.size(); ++j)
