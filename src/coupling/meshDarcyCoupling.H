@@ -23,7 +23,9 @@ Description
       the water's stiffness Kf A/Vvoid besides the contacts'.
     - Every couplingInterval DEM steps (the fluid step deltaT_f): the mesh
       follows the walls (affine stretch of the blockMesh points: x, y by
-      R/R0, z from [z0, z1] onto [bottom, top], fvMesh::movePoints), the
+      R/R0, z from [z0, z1] onto [bottom, top], fvMesh::movePoints, when
+      the stretch has changed by more than meshStretchTolerance; the balls
+      are mapped onto the lagging mesh in between: meshStretch.H), the
       solid volume Vs is mapped, porosity n = 1 - Vs/V (clamped to
       [minPorosity, 1] for the storage term) and
           epsilonDot = (Vvoid_new - Vvoid_old)(1 + p_old/Kf)/(deltaT_f V_new),
@@ -71,6 +73,8 @@ Description
         couplingInterval        10;         // DEM steps per fluid step
         forceCouplingInterval   no;         // optional: keep it (and deltaT) even if unstable
         minPorosity             0.01;       // optional: clamp of n in the storage term
+        meshStretchTolerance    1e-4;       // optional: relative change of the walls' stretch
+                                            // that moves the mesh (0: every change)
         solidAdvection          no;         // optional: + water carried across the cell faces
                                             // by the solid's motion relative to the mesh
                                             // (needed for consolidation; doc/meshDarcy.md)
@@ -106,7 +110,9 @@ Description
 
 Structure (issue 16): this class is the orchestrator; its jobs are
     classes of their own in src/coupling:
-        meshStretch          mesh motion: cylinderStretch, boxStretch
+        meshStretch          mesh motion: cylinderStretch, boxStretch; the
+                             mesh lags the walls by meshStretchTolerance
+                             (meshFramePositions maps the balls onto it)
         storageSource        Vs, Vvoid, porosity, epsilonDot (skeletonSolid:
                              sourceParticles skeleton)
         fluidLoads           the loads on particles (heldParticleForces) and walls
