@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -11,12 +12,25 @@ Foam::poroDem::particleCellLocator::particleCellLocator(const fvMesh& mesh)
     mesh_(mesh),
     maxWalkSteps_(max(label(100), label(4*std::cbrt(scalar(mesh.nCells()))))),
     centreCell_(-1),
+    centreAt_(dem::Vec3::Constant(std::numeric_limits<double>::quiet_NaN())),
     lastCell_(-1),
     treeChecked_(false)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::poroDem::particleCellLocator::beginSearch() const
+{
+    treeChecked_ = false;
+    const pointField& points = mesh_.points();
+    if (centrePoints_.size() != points.size() || centrePoints_ != points)
+    {
+        centreAt_.reset();
+        centrePoints_ = points;
+    }
+}
+
 
 Foam::label Foam::poroDem::particleCellLocator::walk
 (
@@ -96,6 +110,12 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
 {
     const point pt = demIO::toVector(particles.x[i]);
     label seed = centreCell_[i];
+    if (seed >= 0 && seed < mesh_.nCells() && centreAt_[i] == particles.x[i])
+    {
+        ++stats_.centres;
+        lastCell_ = seed;
+        return seed;
+    }
     if (seed < 0 || seed >= mesh_.nCells())
     {
         seed = (lastCell_ >= 0 && lastCell_ < mesh_.nCells()) ? lastCell_ : 0;
@@ -116,6 +136,7 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
 
     ++stats_.centres;
     centreCell_[i] = celli;
+    centreAt_[i] = particles.x[i];
     lastCell_ = celli;
     return celli;
 }

@@ -61,6 +61,11 @@ private:
 
     // Location hints (every use is re-verified)
     mutable dem::HeldById<label> centreCell_;
+    //- The centre each hint was found for: the same position is in the same
+    //  cell without a walk (the map and the forces of one fluid step)
+    mutable dem::HeldById<dem::Vec3> centreAt_;
+    //- The mesh points those were found on (moved: walk again)
+    mutable pointField centrePoints_;
     mutable label lastCell_;
 
     // Octree fallback, rebuilt when the points differ from treePoints_
@@ -81,10 +86,14 @@ public:
 
     //- Start of a public call of the map: the octree is checked against
     //  the mesh points again at its next use
-    void beginSearch() const { treeChecked_ = false; }
+    void beginSearch() const;
 
     //- Bring the centre hints in line with the particles' ids
-    void sync(const dem::Particles& particles) const { centreCell_.sync(particles.id); }
+    void sync(const dem::Particles& particles) const
+    {
+        centreCell_.sync(particles.id);
+        centreAt_.sync(particles.id);
+    }
 
     //- Walk from seed to the cell whose face planes contain pt.
     //  -1: left the mesh through a boundary face, -2: did not converge
