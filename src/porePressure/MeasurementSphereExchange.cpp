@@ -17,25 +17,21 @@ double diffusionStabilityLimit(double waterDensity, double gravity, double spaci
 
 double MeasurementSpheres::stableTimeStep() const
 {
-    if (!p_.drained || pairs_.empty() || !(p_.conductivity > 0.0)) return std::numeric_limits<double>::infinity();
-    // Sum of the conductances per sphere, then one scaling per sphere (this
-    // runs every step: no division per pair)
-    std::vector<double>& rate = rate_;
-    rate.assign(P_.size(), 0.0);
-    for (const Pair& q : pairs_)
-    {
-        rate[q.a] += q.c;
-        rate[q.b] += q.c;
-    }
+    if (!p_.drained || nPairs_ == 0 || !(p_.conductivity > 0.0)) return std::numeric_limits<double>::infinity();
+    // The sum of the conductances per sphere (findElements, in the pairs'
+    // order), then one scaling per sphere (this runs every step: no division
+    // per pair)
+    const std::vector<double>& rate = conductanceSum_;
+    const double K = waterStiffness();
     double maxRate = 0.0;
-    for (std::size_t a = 0; a < rate.size(); ++a) maxRate = std::max(maxRate, waterStiffness()*rate[a]/sphereVolume(a));
+    for (std::size_t a = 0; a < rate.size(); ++a) maxRate = std::max(maxRate, K*rate[a]/V_[a]);
     return maxRate > 0.0 ? 1.0/maxRate : std::numeric_limits<double>::infinity();
 }
 
 void MeasurementSpheres::exchange(double dt)
 {
     netInflow_ = 0.0;
-    if (!p_.drained || pairs_.empty() || !(dt > 0.0)) return;
+    if (!p_.drained || nPairs_ == 0 || !(dt > 0.0)) return;
     const double limit = stableTimeStep();
     const double sub = std::ceil(dt/limit);
     const int steps = std::isfinite(sub) ? std::max(1, static_cast<int>(sub)) : 1;
@@ -47,16 +43,29 @@ void MeasurementSpheres::exchangeStep(double dt)
     // dP_ holds the volume that flows into each sphere (Jacobi: all dQ from
     // the same pressures), then turns into pressure through Ew / V (eq 9).
     dP_.assign(P_.size(), 0.0);
-    for (const Pair& q : pairs_)
+    // The pairs come sorted by a: the inflow of a stays in a register for
+    // its run (the same additions in the same order; the run's pairs change
+    // dP_ of b > a only)
+    const Pair* q = pairs_.data();
+    const Pair* const end = q + nPairs_;
+    while (q != end)
     {
-        const double dQ = q.c*(P_[q.b] - P_[q.a])*dt;  // from b into a (eq 8)
-        dP_[q.a] += dQ;
-        dP_[q.b] -= dQ;
+        const std::uint32_t a = q->a;
+        const double Pa = P_[a];
+        double inA = dP_[a];
+        for (; q != end && q->a == a; ++q)
+        {
+            const double dQ = q->c*(P_[q->b] - Pa)*dt;  // from b into a (eq 8)
+            inA += dQ;
+            dP_[q->b] -= dQ;
+        }
+        dP_[a] = inA;
     }
+    const double K = waterStiffness();
     for (std::size_t a = 0; a < P_.size(); ++a)
     {
         netInflow_ += dP_[a];
-        P_[a] += waterStiffness()*dP_[a]/sphereVolume(a);
+        P_[a] += K*dP_[a]/V_[a];
     }
 }
 }

@@ -20,11 +20,28 @@ void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std:
         applyEffectiveStressForces(particles, walls);
         return;
     }
-    for (const Pair& q : pairs_)
+    // Only the pairs with an element (elementPairs_): the others carry no
+    // force. They come sorted by a: the force on a stays in a register for
+    // its run (the same additions in the same order; the run's pairs push
+    // b > a only).
+    const Pair* pairs = pairs_.data();
+    const std::uint32_t* k = elementPairs_.data();
+    const std::uint32_t* const end = k + nElementPairs_;
+    dem::Vec3* force = particles.force.data();
+    const double* radius = particles.radius.data();
+    while (k != end)
     {
-        const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
-        if (q.bInA) particles.force[q.b] += (P_[q.a]*pi*particles.radius[q.b]*particles.radius[q.b])*e;
-        if (q.aInB) particles.force[q.a] -= (P_[q.b]*pi*particles.radius[q.a]*particles.radius[q.a])*e;
+        const std::uint32_t a = pairs[*k].a;
+        const double Pa = P_[a], ra = radius[a];
+        dem::Vec3 fa = force[a];
+        for (; k != end && pairs[*k].a == a; ++k)
+        {
+            const Pair& q = pairs[*k];
+            const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
+            if (q.bInA) force[q.b] += (Pa*pi*radius[q.b]*radius[q.b])*e;
+            if (q.aInB) fa -= (P_[q.b]*pi*ra*ra)*e;
+        }
+        force[a] = fa;
     }
     for (const Cut& c : cuts_)
     {
@@ -45,8 +62,10 @@ double MeasurementSpheres::cutDisc(const Cut& c) const
 void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
                                                     std::vector<std::unique_ptr<dem::Wall>>& walls) const
 {
-    for (const Pair& q : pairs_)
+    const Pair* pairs = pairs_.data();
+    for (std::size_t k = 0; k < nElementPairs_; ++k)
     {
+        const Pair& q = pairs[elementPairs_[k]];
         const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
         double net = 0.0;  // eq 6's net force on the pair, along e
         if (q.bInA) net += P_[q.a]*pi*particles.radius[q.b]*particles.radius[q.b];
@@ -84,7 +103,7 @@ double MeasurementSpheres::waterSpringFrequency(const dem::Particles& particles)
 {
     // Per sphere: sum pi r_B^2 L_AB and sum m_B L_AB^2 over the balls it pushes
     std::vector<double> num(R_.size(), 0.0), den(R_.size(), 0.0);
-    for (const Pair& q : pairs_)
+    for (const Pair& q : pairRange())
     {
         const double L = q.distance;
         if (q.bInA)

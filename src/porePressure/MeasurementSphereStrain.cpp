@@ -58,10 +58,11 @@ void MeasurementSpheres::balanceVolume()
         v += sphereVolume(a);
     }
     const double shift = target - vd/v;
+    const double dP = waterStiffness()*shift;
     for (std::size_t a = 0; a < dEpsV_.size(); ++a)
     {
         dEpsV_[a] += shift;
-        P_[a] += waterStiffness()*shift;
+        P_[a] += dP;
     }
 }
 
@@ -77,7 +78,7 @@ void MeasurementSpheres::solidFractionStrain(const dem::Particles& particles)
         Vs[a] = dem::sphereVolume(particles.radius[a]);
         Vin[a] = sphereVolume(a);
     }
-    for (const Pair& q : pairs_)
+    for (const Pair& q : pairRange())
     {
         if (q.bInA) Vs[q.a] += ballVolumeInSphere(R_[q.a], particles.radius[q.b], q.distance);
         if (q.aInB) Vs[q.b] += ballVolumeInSphere(R_[q.b], particles.radius[q.a], q.distance);
@@ -107,15 +108,27 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, cons
         rank_.assign(n, 3);
         elements_.assign(n, 0);
         solidFractionStrain(particles);
-        for (std::size_t a = 0; a < n; ++a) P_[a] += waterStiffness()*dEpsV_[a];
+        const double K = waterStiffness();
+        for (std::size_t a = 0; a < n; ++a) P_[a] += K*dEpsV_[a];
         return;
     }
-    acc_.assign(n, StrainRateAccumulator());
-    for (std::size_t a = 0; a < n; ++a) acc_[a].add(particles.x[a], velocity[a]);
-    for (const Pair& q : pairs_)
+    // Sphere a's elements relative to its own ball, the first one added
+    // (the accumulator's origin): ball b at d = x_b - x_a, and ball a in
+    // sphere b at -d (the same values as add(x, v) computes).
+    acc_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) acc_[a].start(particles.x[a], velocity[a]);
+    const Pair* pairs = pairs_.data();
+    const dem::Vec3* x = particles.x.data();
+    for (std::size_t k = 0; k < nElementPairs_; ++k)
     {
-        if (q.bInA) acc_[q.a].add(particles.x[q.b], velocity[q.b]);
-        if (q.aInB) acc_[q.b].add(particles.x[q.a], velocity[q.a]);
+        const Pair& q = pairs[elementPairs_[k]];
+        const dem::Vec3 d = x[q.b] - x[q.a];
+        if (q.bInA && q.aInB)
+            StrainRateAccumulator::addPair(acc_[q.a], acc_[q.b], d, velocity[q.b], velocity[q.a]);
+        else if (q.bInA)
+            acc_[q.a].addOffset(d, velocity[q.b]);
+        else
+            acc_[q.b].addOffset(-d, velocity[q.a]);  // -(x_b - x_a) = x_a - x_b exactly
     }
     using WE = MeasurementSphereParameters::WallElements;
     if (p_.wallElements == WE::wallVelocity)
@@ -124,13 +137,14 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, cons
     dEpsV_.resize(n);
     rank_.resize(n);
     elements_.resize(n);
+    const double K = waterStiffness();
     for (std::size_t a = 0; a < n; ++a)
     {
         const StrainRateFit f = acc_[a].fit(p_.rankTolerance);
         dEpsV_[a] = -f.volumetricRate()*dt;  // compression positive
         rank_[a] = f.rank;
         elements_[a] = f.elements;
-        P_[a] += waterStiffness()*dEpsV_[a];
+        P_[a] += K*dEpsV_[a];
     }
 }
 }

@@ -3,11 +3,13 @@
 // kept by particle id. Strain, forces and exchange are in their own files.
 #include "porePressure/MeasurementSpheres.hpp"
 
+#include "dem/Error.hpp"
 #include "dem/SphereGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
 namespace porePressure
 {
@@ -81,28 +83,29 @@ void MeasurementSpheres::updateInterval(dem::Particles& particles, std::vector<s
     xUpdate_.assign(particles.x.begin(), particles.x.end());
 
     // The pore forces of this update, kept for the steps up to the next one
-    std::vector<dem::Vec3> contactForce(n, dem::Vec3::Zero());
-    contactForce.swap(particles.force);
+    // (member scratch: no allocation per update)
+    contactForce_.assign(n, dem::Vec3::Zero());
+    contactForce_.swap(particles.force);
     heldWallForce_.resize(walls.size());
     heldWallNormalForce_.resize(walls.size());
-    std::vector<dem::Vec3> wallForce(walls.size());
-    std::vector<double> wallNormal(walls.size());
+    wallForceScratch_.resize(walls.size());
+    wallNormalScratch_.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w)
     {
-        wallForce[w] = walls[w]->force;
-        wallNormal[w] = walls[w]->normalForce;
+        wallForceScratch_[w] = walls[w]->force;
+        wallNormalScratch_[w] = walls[w]->normalForce;
         walls[w]->force.setZero();
         walls[w]->normalForce = 0.0;
     }
     applyForces(particles, walls);
     heldForce_.assign(particles.force.begin(), particles.force.end());
-    particles.force.swap(contactForce);
+    particles.force.swap(contactForce_);
     for (std::size_t w = 0; w < walls.size(); ++w)
     {
         heldWallForce_[w] = walls[w]->force;
         heldWallNormalForce_[w] = walls[w]->normalForce;
-        walls[w]->force = wallForce[w];
-        walls[w]->normalForce = wallNormal[w];
+        walls[w]->force = wallForceScratch_[w];
+        walls[w]->normalForce = wallNormalScratch_[w];
     }
     applyHeldForces(particles, walls);
 
@@ -125,7 +128,12 @@ void MeasurementSpheres::applyHeldForces(dem::Particles& particles, std::vector<
 void MeasurementSpheres::setSphereRadii(const dem::Particles& particles)
 {
     R_.resize(particles.size());
-    for (std::size_t i = 0; i < particles.size(); ++i) R_[i] = p_.radiusRatio*particles.radius[i];
+    V_.resize(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        R_[i] = p_.radiusRatio*particles.radius[i];
+        V_[i] = dem::sphereVolume(R_[i]);
+    }
 }
 
 bool MeasurementSpheres::syncIds(const dem::Particles& particles)
@@ -145,42 +153,138 @@ bool MeasurementSpheres::syncIds(const dem::Particles& particles)
     return true;
 }
 
+void MeasurementSpheres::setCandidateIndices()
+{
+    const std::vector<SpherePairCandidates::Pair>& cand = candidates_.pairs();
+    candidateA_.resize(cand.size());
+    candidateB_.resize(cand.size());
+    for (std::size_t k = 0; k < cand.size(); ++k)
+    {
+        candidateA_[k] = static_cast<std::uint32_t>(cand[k].first);
+        candidateB_[k] = static_cast<std::uint32_t>(cand[k].second);
+    }
+    // Room for every candidate: the per-update filter writes without allocating
+    pairs_.resize(cand.size());
+    elementPairs_.resize(cand.size());
+}
+
 void MeasurementSpheres::findElements(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls)
 {
     const bool reordered = syncIds(particles);
     const std::size_t n = particles.size();
+    if (n > std::numeric_limits<std::uint32_t>::max())
+        dem::fail("measurement spheres: more than 2^32 - 1 particles");
     setSphereRadii(particles);
 
-    if (reordered || candidates_.stale(particles)) candidates_.build(particles, R_);
-
-    pairs_.clear();
-    for (const auto& ab : candidates_.pairs())
+    if (reordered || candidates_.stale(particles))
     {
-        const std::size_t a = ab.first, b = ab.second;
+        candidates_.build(particles, R_);
+        setCandidateIndices();
+        buildCutCandidates(particles, walls);
+    }
+    else if (!cutCandidatesValid(walls))
+        buildCutCandidates(particles, walls);
+
+    // The pairs of the candidates now in reach, in the candidates' order;
+    // per sphere the sum of its conductances (stableTimeStep) in the same
+    // order as a loop over the pairs.
+    conductanceSum_.assign(n, 0.0);
+    const double rhoG = p_.waterDensity*p_.gravity;
+    const double kPi = p_.conductivity*pi;  // k pi r_ab^2 = ((k pi) r_ab) r_ab
+    const dem::Vec3* x = particles.x.data();
+    const double* r = particles.radius.data();
+    const double* R = R_.data();
+    const std::uint32_t* ca = candidateA_.data();
+    const std::uint32_t* cb = candidateB_.data();
+    const std::size_t nc = candidateA_.size();
+    Pair* out = pairs_.data();
+    std::uint32_t* elements = elementPairs_.data();
+    std::size_t m = 0, me = 0;
+    // The candidates come sorted by a: the conductance sum of a stays in a
+    // register for its run (the same additions in the same order; a pair of
+    // the run adds to b > a only)
+    constexpr std::uint32_t noSphere = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t runA = noSphere;
+    double sumA = 0.0;
+    for (std::size_t k = 0; k < nc; ++k)
+    {
+        const std::uint32_t a = ca[k], b = cb[k];
         // Most candidates are out of reach: reject them on the squared distance
         // (with a margin, so that the exact test below decides every pair in)
-        const double L2 = (particles.x[b] - particles.x[a]).squaredNorm();
-        const double reach = R_[a] + R_[b];
+        const double L2 = (x[b] - x[a]).squaredNorm();
+        const double reach = R[a] + R[b];
         if (!(L2 < 1.000001*reach*reach)) continue;
         const double L = std::sqrt(L2);
         if (!(L < reach) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
-        const double rab = 0.5*(particles.radius[a] + particles.radius[b]);
-        const double c = p_.conductivity*pi*rab*rab/(p_.waterDensity*p_.gravity*L);
-        const double reachA = p_.intersectingBalls ? R_[a] + particles.radius[b] : R_[a];
-        const double reachB = p_.intersectingBalls ? R_[b] + particles.radius[a] : R_[b];
-        pairs_.push_back({a, b, L, L < reachA, L < reachB, c});
+        const double rab = 0.5*(r[a] + r[b]);
+        const double c = kPi*rab*rab/(rhoG*L);
+        Pair& q = out[m];
+        q.a = a;
+        q.b = b;
+        q.distance = L;
+        q.c = c;
+        q.bInA = L < (p_.intersectingBalls ? R[a] + r[b] : R[a]);
+        q.aInB = L < (p_.intersectingBalls ? R[b] + r[a] : R[b]);
+        if (a != runA)
+        {
+            if (runA != noSphere) conductanceSum_[runA] = sumA;
+            runA = a;
+            sumA = conductanceSum_[runA];
+        }
+        sumA += c;
+        conductanceSum_[b] += c;
+        elements[me] = static_cast<std::uint32_t>(m);
+        me += (q.bInA || q.aInB) ? 1 : 0;
+        ++m;
     }
+    if (runA != noSphere) conductanceSum_[runA] = sumA;
+    nPairs_ = m;
+    nElementPairs_ = me;
 
+    // The walls that cut a sphere, in the order (wall, sphere) of a test of
+    // every sphere against every wall
     cuts_.clear();
+    for (const auto& wa : cutCandidates_)
+    {
+        const std::size_t w = wa.first, a = wa.second;
+        const dem::WallPoint wp = walls[w]->closestPoint(particles.x[a]);
+        if (std::abs(wp.distance) < R_[a])
+            cuts_.push_back({a, w, wp, particles.x[a] - wp.distance*wp.normal});
+    }
+}
+
+void MeasurementSpheres::buildCutCandidates(const dem::Particles& particles,
+                                            const std::vector<std::unique_ptr<dem::Wall>>& walls)
+{
+    const std::size_t n = particles.size();
+    const double skin = candidates_.skin();
+    cutCandidates_.clear();
+    cutWalls_.resize(walls.size());
+    cutWallPositions_.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w)
     {
+        const dem::Wall& wall = *walls[w];
+        cutWalls_[w] = &wall;
+        cutWallPositions_[w] = wall.position();
+        const bool bounded = typeid(wall) == typeid(dem::PlaneWall) || typeid(wall) == typeid(dem::CylinderWall);
         for (std::size_t a = 0; a < n; ++a)
         {
-            const dem::WallPoint wp = walls[w]->closestPoint(particles.x[a]);
-            if (std::abs(wp.distance) < R_[a])
-                cuts_.push_back({a, w, wp, particles.x[a] - wp.distance*wp.normal});
+            if (!bounded || std::abs(wall.closestPoint(particles.x[a]).distance) < R_[a] + skin)
+                cutCandidates_.emplace_back(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(a));
         }
     }
+}
+
+bool MeasurementSpheres::cutCandidatesValid(const std::vector<std::unique_ptr<dem::Wall>>& walls) const
+{
+    if (walls.size() != cutWalls_.size()) return false;
+    const double limit = 0.25*candidates_.skin();
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        if (walls[w].get() != cutWalls_[w]) return false;
+        if (!(std::abs(walls[w]->position() - cutWallPositions_[w]) <= limit)) return false;  // also NaN
+    }
+    return true;
 }
 
 void MeasurementSpheres::setUniformPressure(double P)
@@ -190,7 +294,7 @@ void MeasurementSpheres::setUniformPressure(double P)
 
 double MeasurementSpheres::sphereVolume(std::size_t i) const
 {
-    return dem::sphereVolume(R_[i]);
+    return V_[i];
 }
 
 double MeasurementSpheres::meanPressure() const

@@ -54,6 +54,7 @@
 
 #include "dem/HeldById.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -128,7 +129,7 @@ public:
     // Sum over spheres of the volume that flowed in during the last exchange
     // (zero to round-off: every dQ enters one sphere and leaves another).
     double lastNetInflow() const { return netInflow_; }
-    std::size_t pairCount() const { return pairs_.size(); }
+    std::size_t pairCount() const { return nPairs_; }
 
 private:
     // Keep P attached to particle ids across reordering and additions.
@@ -145,11 +146,32 @@ private:
 
     struct Pair
     {
-        std::size_t a, b;  // a < b
-        double distance;
-        bool bInA, aInB;   // centre of one inside the other's sphere
-        double c;          // k pi r_ab^2 / (rho_w g L) [m^3/(Pa s)]
+        std::uint32_t a, b;  // a < b
+        bool bInA, aInB;     // ball of one is an element of the other's sphere
+        double distance;     // L = |x_b - x_a|
+        double c;            // k pi r_ab^2 / (rho_w g L) [m^3/(Pa s)]
     };
+    // The pairs of this update: pairs_[0, nPairs_) (the vector keeps the
+    // candidates' size, so that findElements writes without allocating)
+    struct PairRange
+    {
+        const Pair* first;
+        const Pair* last;
+        const Pair* begin() const { return first; }
+        const Pair* end() const { return last; }
+    };
+    PairRange pairRange() const { return {pairs_.data(), pairs_.data() + nPairs_}; }
+    // The candidates of candidates_ as 32-bit indices (compact: the filter
+    // reads them every update)
+    void setCandidateIndices();
+    // The (wall, sphere) pairs that may cut (|distance| < R + skin at the
+    // build of candidates_; every sphere for a wall other than a plane or a
+    // cylinder), valid while the balls stay within candidates_' skin/2 and
+    // no wall moves more than skin/4: a plane or a cylinder moves only
+    // through its position, so a distance changes by at most the ball's
+    // displacement plus the wall's.
+    void buildCutCandidates(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls);
+    bool cutCandidatesValid(const std::vector<std::unique_ptr<dem::Wall>>& walls) const;
     struct Cut
     {
         std::size_t sphere, wall;
@@ -161,7 +183,7 @@ private:
 
     MeasurementSphereParameters p_;
     dem::IdOrder order_;                   // the ids of the per-sphere state below
-    std::vector<double> P_, R_, dEpsV_;
+    std::vector<double> P_, R_, V_, dEpsV_;  // V_: sphere volumes of R_
     double porosity_ = 1.0;
     std::vector<double> wallAreas_;
     mutable std::vector<double> discSum_, wallForce_;  // applyForces scratch, per wall
@@ -172,7 +194,15 @@ private:
     void solidFractionStrain(const dem::Particles& particles);
     std::vector<int> rank_, elements_;
     std::vector<Pair> pairs_;
+    std::size_t nPairs_ = 0;
+    std::vector<std::uint32_t> elementPairs_;  // pairs (in order) with bInA or aInB
+    std::size_t nElementPairs_ = 0;
+    std::vector<double> conductanceSum_;       // per sphere: sum of c over its pairs
+    std::vector<std::uint32_t> candidateA_, candidateB_;
     std::vector<Cut> cuts_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> cutCandidates_;  // (wall, sphere), sorted
+    std::vector<const dem::Wall*> cutWalls_;  // the walls at their build
+    std::vector<double> cutWallPositions_;
     std::vector<double> dP_;               // scratch of exchangeStep
     mutable std::vector<double> rate_;     // scratch of stableTimeStep
     std::vector<StrainRateAccumulator> acc_;  // scratch of addStrainPressure
@@ -183,9 +213,12 @@ private:
     std::vector<dem::Vec3> xUpdate_, heldForce_, meanVelocity_;
     std::vector<dem::Vec3> heldWallForce_;
     std::vector<double> heldWallNormalForce_;
+    std::vector<dem::Vec3> contactForce_, wallForceScratch_;  // updateInterval scratch
+    std::vector<double> wallNormalScratch_;
 
     // Candidate pairs (rebuilt only when some ball moved more than skin/2,
-    // or the particles / radii changed); pairs_ is filtered from it each step.
+    // or the particles / radii changed); pairs_ is filtered from it each step
+    // (candidateA_, candidateB_).
     SpherePairCandidates candidates_;
     double netInflow_ = 0.0;
 };

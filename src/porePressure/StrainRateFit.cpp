@@ -6,11 +6,6 @@
 
 namespace porePressure
 {
-void StrainRateAccumulator::clear()
-{
-    *this = StrainRateAccumulator();
-}
-
 StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
 {
     StrainRateFit f;
@@ -19,9 +14,15 @@ StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
 
     // Central sums (eq 2) from the raw ones: sum x~ x~^T = sum x x^T - n xm xm^T
     const double inv = 1.0/n_;
-    const dem::Vec3 xm = sx_*inv, vm = sv_*inv;
-    Eigen::Matrix3d M = sxx_ - n_*xm*xm.transpose();
-    const Eigen::Matrix3d C = svx_ - n_*vm*xm.transpose();
+    const dem::Vec3 sx(s_[0], s_[1], s_[2]), sv(s_[3], s_[4], s_[5]);
+    const dem::Vec3 xm = sx*inv, vm = sv*inv;
+    Eigen::Matrix3d S;
+    S << s_[6], s_[7], s_[8],
+         s_[7], s_[9], s_[10],
+         s_[8], s_[10], s_[11];
+    const Eigen::Map<const Eigen::Matrix3d> svx(s_ + 12);  // column-major
+    Eigen::Matrix3d M = S - n_*xm*xm.transpose();
+    const Eigen::Matrix3d C = svx - n_*vm*xm.transpose();
     M = 0.5*(M + M.transpose());  // exact symmetry for the eigen-solver
 
     // Well conditioned (the usual sphere): lambda_min/lambda_max >= det/tr^3
