@@ -4,21 +4,6 @@
 
 #include <cmath>
 
-namespace
-{
-//- Wendland's C2 kernel (1 - q)^4 (1 + 4q) of q^2 (0 for q >= 1)
-inline Foam::scalar wendlandC2(Foam::scalar q2)
-{
-    if (q2 >= 1)
-    {
-        return 0;
-    }
-    const Foam::scalar q = std::sqrt(q2);
-    const Foam::scalar a = 1 - q;
-    return a*a*a*a*(1 + 4*q);
-}
-}
-
 // An isolated sphere in cells much smaller than it has a peak solid fraction
 // <= 1: V_p psi(0)/(4 pi H^3 int_0^1 psi q^2 dq) = 14 r^3/H^3 = 1 at
 // H = 14^(1/3) r = 2.41 r
@@ -65,6 +50,7 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
     const vectorField& C = mesh_.cellCentres();
     const labelListList& cellPoints = mesh_.cellPoints();
     H_.setSize(mesh_.nCells());
+    invH2_.setSize(mesh_.nCells());
     scalar Hmax = particleSupport*rMax;
     forAll(C, celli)
     {
@@ -74,6 +60,7 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
             R2 = max(R2, magSqr(points[pointi] - C[celli]));
         }
         H_[celli] = support_*2/std::sqrt(3.0)*std::sqrt(R2);
+        invH2_[celli] = 1/sqr(H_[celli]);
         Hmax = max(Hmax, H_[celli]);
     }
 
@@ -149,6 +136,47 @@ void Foam::poroDem::solidVolumeKernel::collect
 }
 
 
+namespace
+{
+// Wendland's C2 kernel psi = (1 - q)^4 (1 + 4q) (0 for q >= 1): the
+// unnormalised weights psi(q) V_c of the candidates (0 beyond the
+// support), branch-free so that it vectorises (a clone per instruction set:
+// no FMA in any of them, so every clone gives the same bits); their sum
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+double kernelWeights
+(
+    const double x0, const double x1, const double x2, const double invHp2,
+    const int* cand, const std::size_t m,
+    const double* C, const double* invH2, const double* V,
+    double* w
+)
+{
+    for (std::size_t k = 0; k < m; ++k)
+    {
+        const int c = cand[k];
+        const double d0 = x0 - C[3*c], d1 = x1 - C[3*c + 1], d2 = x2 - C[3*c + 2];
+        const double h = invH2[c] < invHp2 ? invH2[c] : invHp2;
+        double q2 = (d0*d0 + d1*d1 + d2*d2)*h;
+        q2 = q2 < 1 ? q2 : 1;
+        const double q = std::sqrt(q2);
+        const double a = 1 - q;
+        w[k] = a*a*a*a*(1 + 4*q)*V[c];
+    }
+    // Four partial sums: the additions are not one chain of latencies
+    double s[4] = {0, 0, 0, 0};
+    std::size_t k = 0;
+    for (; k + 4 <= m; k += 4)
+    {
+        s[0] += w[k]; s[1] += w[k + 1]; s[2] += w[k + 2]; s[3] += w[k + 3];
+    }
+    for (; k < m; ++k) s[0] += w[k];
+    return (s[0] + s[1]) + (s[2] + s[3]);
+}
+}
+
+
 void Foam::poroDem::solidVolumeKernel::weighOver
 (
     const point& x,
@@ -157,24 +185,17 @@ void Foam::poroDem::solidVolumeKernel::weighOver
     const std::vector<label>& candidates
 ) const
 {
-    const vectorField& C = mesh_.cellCentres();
-    const scalarField& V = mesh_.V().field();
-    const scalar Hp = particleSupport*r;
-    cells_.clear();
-    weights_.clear();
-    scalar sum = 0;
-    for (const label celli : candidates)
-    {
-        const scalar H = max(H_[celli], Hp);
-        const scalar q2 = magSqr(x - C[celli])/(H*H);
-        if (q2 < 1)
-        {
-            const scalar w = wendlandC2(q2)*V[celli];
-            cells_.push_back(celli);
-            weights_.push_back(w);
-            sum += w;
-        }
-    }
+    // Every candidate keeps its entry (weight 0 beyond the support: adding
+    // it deposits nothing)
+    cells_.assign(candidates.begin(), candidates.end());
+    weights_.resize(candidates.size());
+    const scalar sum = kernelWeights
+    (
+        x.x(), x.y(), x.z(), 1/sqr(particleSupport*r),
+        candidates.data(), candidates.size(),
+        reinterpret_cast<const double*>(mesh_.cellCentres().cdata()), invH2_.cdata(),
+        mesh_.V().field().cdata(), weights_.data()
+    );
 
     if (!(sum > 0))
     {
@@ -183,9 +204,10 @@ void Foam::poroDem::solidVolumeKernel::weighOver
         weights_.assign(1, 1.0);
         return;
     }
+    const scalar inv = 1/sum;
     for (scalar& w : weights_)
     {
-        w /= sum;
+        w *= inv;
     }
 }
 

@@ -48,6 +48,9 @@ class solidVolumeKernel
     //  of the cell centres
     scalar support_;
     scalarField H_;
+    //- 1/H_c^2: the weights multiply (the support of a ball, max(H_c, H_p),
+    //  is min(1/H_c^2, 1/H_p^2) in these terms)
+    scalarField invH2_;
     point binOrigin_;
     scalar binSize_;
     label nBins_[3];
