@@ -13,6 +13,8 @@ Foam::poroDem::particleCellLocator::particleCellLocator(const fvMesh& mesh)
     maxWalkSteps_(max(label(100), label(4*std::cbrt(scalar(mesh.nCells()))))),
     centreCell_(-1),
     centreAt_(dem::Vec3::Constant(std::numeric_limits<double>::quiet_NaN())),
+    tets_(mesh),
+    bary_(barycentric(1, 0, 0, 0)),
     lastCell_(-1),
     treeChecked_(false)
 {}
@@ -27,6 +29,7 @@ void Foam::poroDem::particleCellLocator::beginSearch() const
     if (centrePoints_.size() != points.size() || centrePoints_ != points)
     {
         centreAt_.reset();
+        tets_.reset();
         centrePoints_ = points;
     }
 }
@@ -116,6 +119,17 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
         lastCell_ = seed;
         return seed;
     }
+    barycentric w;
+    if (tets_.holds(i, pt, w))
+    {
+        const label celli = tets_.tet(i).cell();
+        ++stats_.centres;
+        centreCell_[i] = celli;
+        centreAt_[i] = particles.x[i];
+        bary_[i] = w;
+        lastCell_ = celli;
+        return celli;
+    }
     if (seed < 0 || seed >= mesh_.nCells())
     {
         seed = (lastCell_ >= 0 && lastCell_ < mesh_.nCells()) ? lastCell_ : 0;
@@ -137,6 +151,8 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
     ++stats_.centres;
     centreCell_[i] = celli;
     centreAt_[i] = particles.x[i];
+    tets_.locate(i, pt, celli, w);
+    bary_[i] = w;
     lastCell_ = celli;
     return celli;
 }

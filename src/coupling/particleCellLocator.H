@@ -29,6 +29,9 @@ SourceFiles
 #include "autoPtr.H"
 #include "meshSearch.H"
 
+#include "particleTets.H"
+#include "interpolationCellPoint.H"
+
 #include "dem/HeldById.hpp"
 #include "dem/Particles.hpp"
 
@@ -66,6 +69,10 @@ private:
     mutable dem::HeldById<dem::Vec3> centreAt_;
     //- The mesh points those were found on (moved: walk again)
     mutable pointField centrePoints_;
+    //- Each centre's cellPoint tet and its coordinates there: a centre
+    //  still in its tet is in its cell (no walk)
+    mutable particleTets tets_;
+    mutable dem::HeldById<barycentric> bary_;
     mutable label lastCell_;
 
     // Octree fallback, rebuilt when the points differ from treePoints_
@@ -93,6 +100,8 @@ public:
     {
         centreCell_.sync(particles.id);
         centreAt_.sync(particles.id);
+        tets_.sync(particles.id);
+        bary_.sync(particles.id);
     }
 
     //- Walk from seed to the cell whose face planes contain pt.
@@ -111,6 +120,14 @@ public:
 
     //- The cell of particle i's centre found last
     label centreCell(std::size_t i) const { return centreCell_[i]; }
+
+    //- cellPoint interpolation (cellPointWeight's) at particle i's centre
+    //  as located last
+    template<class Type>
+    Type interpolate(const interpolationCellPoint<Type>& interp, std::size_t i) const
+    {
+        return interp.interpolate(bary_[i], tets_.tet(i));
+    }
 
     //- Distance from pt to the nearest face plane of celli (> 0 inside)
     scalar insideDistance(const point& pt, label celli) const;

@@ -22,8 +22,7 @@ Foam::poroDem::particleFluidForce::particleFluidForce
     locator_(locator),
     force_(force),
     interpolation_(interpolation),
-    maxPorosity_(maxPorosity),
-    tets_(mesh)
+    maxPorosity_(maxPorosity)
 {}
 
 
@@ -49,10 +48,9 @@ void Foam::poroDem::particleFluidForce::particlePressure
     }
 
     const interpolationCellPoint<scalar> interp(p);
-    tets_.sync(particles.id);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        pp[i] = tets_.interpolate(interp, i, demIO::toVector(particles.x[i]), locator_.centreCell(i));
+        pp[i] = locator_.interpolate(interp, i);
     }
 }
 
@@ -87,13 +85,12 @@ void Foam::poroDem::particleFluidForce::fluidForces
     }
 
     const bool scaled = gradientScale_ != vector::one;
-    if (interp.valid()) tets_.sync(particles.id);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const label celli = locator_.centreCell(i);
         const vector g =
             tsn.valid() ? faceGradient(tsn(), demIO::toVector(particles.x[i]), celli)
-          : interp.valid() ? tets_.interpolate(interp(), i, demIO::toVector(particles.x[i]), celli)
+          : interp.valid() ? locator_.interpolate(interp(), i)
           : gradP[celli];
 
         scalar factor = 1;

@@ -38,8 +38,6 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 
-#include "particleTets.H"
-
 #include <vector>
 
 namespace Foam
@@ -64,8 +62,6 @@ private:
     //- The mesh's gradients to the cell's (meshFrame::scale: the mesh lags
     //  the walls' stretch); one: none
     vector gradientScale_ = vector::one;
-    //- cellPoint: each centre's tet, kept between calls
-    mutable particleTets tets_;
 
     //- grad(p) at x in cell celli from the face-normal gradients sn
     //  (faceGradient): (sum w S S/|S|)^-1 sum w S sn, w = 1/distance to the

@@ -148,9 +148,9 @@ __attribute__((target_clones("avx512f", "avx2", "default")))
 double kernelWeights
 (
     const double x0, const double x1, const double x2, const double invHp2,
-    const int* cand, const std::size_t m,
-    const double* C, const double* invH2, const double* V,
-    double* w
+    const int* __restrict cand, const std::size_t m,
+    const double* __restrict C, const double* __restrict invH2, const double* __restrict V,
+    double* __restrict w
 )
 {
     for (std::size_t k = 0; k < m; ++k)
