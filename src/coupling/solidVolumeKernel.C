@@ -164,15 +164,12 @@ double kernelWeights
         const double a = 1 - q;
         w[k] = a*a*a*a*(1 + 4*q)*V[c];
     }
-    // Four partial sums: the additions are not one chain of latencies
-    double s[4] = {0, 0, 0, 0};
-    std::size_t k = 0;
-    for (; k + 4 <= m; k += 4)
-    {
-        s[0] += w[k]; s[1] += w[k + 1]; s[2] += w[k + 2]; s[3] += w[k + 3];
-    }
-    for (; k < m; ++k) s[0] += w[k];
-    return (s[0] + s[1]) + (s[2] + s[3]);
+    // One sum in list order: the zeros of the cells beyond the support add
+    // nothing exactly, so any candidate list (a restart builds its own)
+    // gives the same bits
+    double sum = 0;
+    for (std::size_t k = 0; k < m; ++k) sum += w[k];
+    return sum;
 }
 }
 
