@@ -208,3 +208,13 @@ add_test(NAME app.poroDemFoam.restartFault
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/restartFault "${tutorials}/triaxialConstantVolume"
             "${scratch}/restartFault")
 set_tests_properties(app.poroDemFoam.restartFault PROPERTIES TIMEOUT 300)
+
+# Issue 19, the studies (cases/studies): the scripts run on a tiny set (two
+# specimens, 0.05 % strain, a few runs per study) and write every table and
+# figure of the report into the scratch directory (doc/studies/ is not
+# touched; the quick and full sets are not run by CTest).
+add_test(NAME studies.tiny
+    COMMAND "$ENV{PORODEM_DIR}/cases/studies/Allrun" -tiny -clean -work "${scratch}/studies" -out "${scratch}/studies/report")
+set_tests_properties(studies.tiny PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "studies: wrote .*studies: tiny set, [0-9]+ runs"
+    FAIL_REGULAR_EXPRESSION "FAILED|Traceback|missing")

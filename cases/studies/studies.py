@@ -58,8 +58,9 @@ class Variant:
     """A setting a user can choose: key (run directory), label, coupling,
     mesh factor (cell counts per direction x factor), DEM step factor."""
 
-    def __init__(self, key, label, coupling, mesh=1.0, dt=1.0, default=False):
+    def __init__(self, key, label, coupling, mesh=1.0, dt=1.0, default=False, seeds=None):
         self.key, self.label, self.coupling, self.mesh, self.dt, self.default = key, label, coupling, mesh, dt, default
+        self.seeds = seeds      # None: all seeds of the set
         self.model = coupling["model"]
 
 
@@ -70,11 +71,14 @@ def paretoVariants(S):
     for f in S["mdMeshes"]:
         v.append(Variant("md-mesh%g-ci%d" % (f, S["mdMeshInterval"]),
                          "meshDarcy mesh x%g (%d cells), couplingInterval %d" % (f, int(480*f**3), S["mdMeshInterval"]),
-                         meshDarcy(S["mdMeshInterval"]), mesh=f))
+                         meshDarcy(S["mdMeshInterval"]), mesh=f, seeds=S.get("mdMeshSeeds") if f > 1 else None))
     for name, kw in S["mdMappings"]:
         v.append(Variant("md-" + name, "meshDarcy " + name + ", couplingInterval 10", meshDarcy(10, **kw)))
     for f in S["mdDeltaT"]:
         v.append(Variant("md-dt%g" % f, "meshDarcy deltaT x%g, couplingInterval 10" % f, meshDarcy(10), dt=f))
+    if S.get("chaosFloor"):
+        v.append(Variant("floor-md-ci10", "meshDarcy couplingInterval 10, deltaT x 0.9999 (a perturbation: the "
+                         "chaos floor)", meshDarcy(10), dt=0.9999))
     for ci in S["msIntervals"]:
         v.append(Variant("ms-ci%d" % ci, "measurementSphere couplingInterval %d" % ci, measurementSphere(ci),
                          default=(ci == 1)))
@@ -100,7 +104,7 @@ def referenceVariant(S):
 
 SETS = {
     "full": dict(
-        seeds=[1, 2, 3, 4, 5], strain=0.10,
+        seeds=[1, 2, 3, 4, 5], strain=0.10, chaosFloor=True,
         reference=dict(mesh=2, ci=1),
         mdIntervals=[1, 2, 5, 10, 20, 50], mdMeshes=[0.5, 2], mdMeshInterval=10,
         mdMappings=[("cellCentre", dict(mapping="cellCentre")), ("subParticle", dict(mapping="subParticle")),
@@ -114,15 +118,15 @@ SETS = {
         sizes=[(475, [1, 2, 3, 4, 5]), (4000, [1, 2, 3, 4, 5]), (30000, [1, 2, 3])], sizeStrain=0.10,
         sizeCouplings=["meshDarcy", "measurementSphere"]),
     "quick": dict(
-        seeds=[1, 2, 3], strain=0.01,
+        seeds=[1, 2, 3], strain=0.01, chaosFloor=True,
         reference=dict(mesh=1, ci=1),
-        mdIntervals=[1, 2, 5, 10, 20], mdMeshes=[0.5, 2], mdMeshInterval=10,
+        mdIntervals=[1, 2, 5, 10, 20], mdMeshes=[0.5, 2], mdMeshInterval=10, mdMeshSeeds=[1],
         mdMappings=[], mdDeltaT=[],
         msIntervals=[1, 10], msRadii=[1.5, 3], msRadiusInterval=10, msOptions=[],
         stabKf=[2.1e5, 2.1e7, 2.1e9], stabK=[1e-7, 1e-4, 1e-2, 1.0], stabStrain=0.002, stabTimeout=45,
         sizes=[(475, [1, 2, 3]), (4000, [1, 2, 3])], sizeStrain=0.005, sizeCouplings=["meshDarcy"]),
     "tiny": dict(
-        seeds=[1, 2], strain=0.0005,
+        seeds=[1, 2], strain=0.0005, chaosFloor=True,
         reference=dict(mesh=1, ci=5),
         mdIntervals=[5, 10], mdMeshes=[], mdMeshInterval=10, mdMappings=[], mdDeltaT=[],
         msIntervals=[10], msRadii=[], msRadiusInterval=10, msOptions=[],
@@ -141,6 +145,8 @@ def shearEstimate(strain, balls, coupling, mesh=1.0, dt=1.0):
     dem = 3.6e-5*balls/475
     ci = coupling.get("couplingInterval", 1)
     if coupling["model"] == "meshDarcy":
+        if mesh > 1:        # cells smaller than the balls: a stiffer fluid, interval and deltaT lowered
+            ci, steps = 1, steps*1.7
         fluid = 4e-4*max(balls/475, mesh**3)/ci
     else:
         fluid = 1.7e-4*balls/475/ci
@@ -185,8 +191,11 @@ class Study:
                 and v.dt == 1.0 and v.coupling == self.reference.coupling]
         if same:        # the reference is one of the variants: its runs serve both
             self.reference.label += " (the runs of %s)" % same[0].key
+        self.paretoSeeds = {}
         for v in ([] if same else [self.reference]) + self.variants:
-            self.pareto[v.key] = [self.shear("pareto", v, 475, s, S["strain"]) for s in S["seeds"]]
+            self.paretoSeeds[v.key] = v.seeds or S["seeds"]
+            self.pareto[v.key] = [self.shear("pareto", v, 475, s, S["strain"]) for s in self.paretoSeeds[v.key]]
+        self.paretoSeeds["reference"] = S["seeds"]
         self.pareto["reference"] = self.pareto[same[0].key] if same else self.pareto["reference"]
         self.stability = []
         for model in ("meshDarcy", "measurementSphere"):
@@ -250,10 +259,19 @@ def analysePareto(st):
     pairs = [curveError.error(a, b, 0, hi) for a, b in itertools.combinations(ok, 2)]
     specimenSpread = {k: float(np.mean([p[k] for p in pairs])) if pairs else float("nan")
                       for k in ("errorU", "errorT")}
+    chaos = {"errorU": float("nan"), "errorT": float("nan")}
+    if "floor-md-ci10" in st.pareto and "md-ci10" in st.pareto:
+        fl = [curveError.error(a, b, 0, hi) for a, b in zip(st.pareto["md-ci10"], st.pareto["floor-md-ci10"])
+              if done(a) and done(b)]
+        if fl:
+            chaos = {k: float(np.mean([p[k] for p in fl])) for k in ("errorU", "errorT")}
+    specimenSpread["chaosU"], specimenSpread["chaosT"] = chaos["errorU"], chaos["errorT"]
     for v in [st.reference] + st.variants:
         cases = st.pareto[v.key]
         errs, cpu, wall, bal, ci, dts = [], [], [], [], [], []
-        for ref, c in zip(refCases, cases):
+        refBySeed = dict(zip(S["seeds"], refCases))
+        for seed, c in zip(st.paretoSeeds[v.key], cases):
+            ref = refBySeed[seed]
             if not (done(ref) and done(c)):
                 continue
             errs.append(curveError.error(ref, c, 0, hi))
@@ -263,6 +281,7 @@ def analysePareto(st):
             bal.append(balanceError(c, kfOf(c)))
             n, dt = studyLib.effectiveCoupling(c)
             ci.append(n)
+            dts.append(dt)
         if not errs:
             rows.append(dict(key=v.key, label=v.label, model=v.model, n=0, default=v.default))
             continue
@@ -280,9 +299,11 @@ def analysePareto(st):
                          cpu=float(np.mean(cpu)), cpuSpread=float(np.std(cpu)), wall=float(np.mean(wall)),
                          errorU=eu, errorUSpread=eus, errorT=et, errorTSpread=ets, errorUFinal=ef,
                          errorBalance=float(np.mean(bal)), interval=("/".join(sorted({str(x) for x in ci}))),
+                         deltaT="/".join(sorted({"%.3g" % x for x in dts if x})),
                          classes=classes, peakU=ens["peakU"], peakT=ens["peakT"], noDifference=nodiff))
     # the Pareto front of (CPU time, max(errorU, errorT)) over the variants (not the reference)
-    cand = [r for r in rows if r["n"] and r["key"] != "reference" and st.pareto[r["key"]] != refCases]
+    cand = [r for r in rows if r["n"] and r["key"] != "reference" and st.pareto[r["key"]] != refCases
+            and not r["key"].startswith("floor-")]
     for r in cand:
         r["error"] = max(r["errorU"], r["errorT"])
     front = []
@@ -452,11 +473,12 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
     import matplotlib.pyplot as plt
     files = {}
     # Pareto
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     style = {"meshDarcy": ("o", "C0"), "measurementSphere": ("s", "C1")}
     for ax, key, name in ((axes[0], "errorU", "u"), (axes[1], "errorT", "t")):
         for model, (m, col) in style.items():
-            sel = [r for r in pareto if r["n"] and r["model"] == model and r["key"] != "reference" and r[key] > 0]
+            sel = [r for r in pareto if r["n"] and r["model"] == model and r["key"] != "reference" and r[key] > 0
+                   and not r["key"].startswith("floor-")]
             ax.errorbar([r["cpu"] for r in sel], [r[key] for r in sel], yerr=[r[key + "Spread"] if math.isfinite(
                 r[key + "Spread"]) else 0 for r in sel], fmt=m, color=col, mfc="none", capsize=2, label=model)
             for r in sel:
@@ -469,6 +491,9 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
             ax.axvline(ref[0]["cpu"], color="k", ls=":", lw=1, label="reference run's CPU time")
         if math.isfinite(spread[key]):
             ax.axhline(spread[key], color="C3", ls="--", lw=1, label="spread between specimens")
+        ck = "chaosU" if key == "errorU" else "chaosT"
+        if math.isfinite(spread[ck]):
+            ax.axhline(spread[ck], color="C2", ls="-.", lw=1, label="chaos floor (default vs deltaT x 0.9999)")
         fr = [r for r in front]
         ax.plot([r["cpu"] for r in fr if r[key] > 0], [r[key] for r in fr if r[key] > 0], "-", color="0.6", lw=0.8,
                 zorder=0, label="Pareto front (of max(error u, error t))")
@@ -479,10 +504,11 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
         ax.grid(alpha=0.3, which="both")
         ax.set_title("error of %s, mean over %d specimens (bars: spread)" % (name, len(st.S["seeds"])), fontsize=9)
     axes[0].plot([], [], "o", color="k", ms=12, mfc="none", mew=2, label="default settings")
-    axes[0].legend(fontsize=7)
+    h, l = axes[0].get_legend_handles_labels()
+    fig.legend(h, l, loc="lower center", ncol=4, fontsize=7)
     fig.suptitle("Speed against error, undrained triaxial test 4 (475 balls) to %g %% axial strain; %s"
                  % (100*st.S["strain"], st.reference.label), fontsize=9)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     files["pareto"] = os.path.join(out, "pareto.png")
     fig.savefig(files["pareto"], dpi=130)
     plt.close(fig)
@@ -527,7 +553,7 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
     fig.savefig(files["costSplit"], dpi=130)
     plt.close(fig)
     # stability map
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.0), sharey=True)
     for ax, model in zip(axes, ("meshDarcy", "measurementSphere")):
         seen = set()
         for o in stab:
@@ -542,7 +568,8 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
         ax.set_title("%s%s" % (model, " (Kf = Ew, waterStrain pores)" if model == "measurementSphere" else
                                 " (couplingInterval 10)"), fontsize=9)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+        ax.margins(0.12)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4)
     axes[0].set_ylabel("fluid bulk modulus Kf [Pa]")
     fig.suptitle("stability, undrained shear of test 4 (475 balls) to %g %%: outcome per run" %
                  (100*st.S["stabStrain"]), fontsize=9)
@@ -597,7 +624,7 @@ def report(st, out, command, elapsed):
     size = analyseSize(st)
     parts, bars = costSplit(st)
     files = figures(st, out, pareto, front, spread, stab, size, parts, bars)
-    pcols = ["key", "model", "n", "default", "interval", "cpu", "wall", "errorU", "errorUSpread", "errorT",
+    pcols = ["key", "model", "n", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorUSpread", "errorT",
              "errorTSpread", "errorUFinal", "errorBalance", "noDifference", "front", "peakU", "peakT", "classes"]
     writeDat(os.path.join(out, "pareto.dat"), pcols, pareto,
              "speed against error: per variant the mean over n specimens (cpu, wall [s] of the shear; errors over "
@@ -623,10 +650,10 @@ def report(st, out, command, elapsed):
 def gitInfo():
     def git(*a):
         try:
-            return subprocess.run(["git", "-C", studyLib.REPO] + list(a), capture_output=True, text=True).stdout.strip()
+            return subprocess.run(["git", "-C", studyLib.REPO] + list(a), capture_output=True, text=True).stdout
         except OSError:
             return ""
-    commit = git("rev-parse", "--short", "HEAD")
+    commit = git("rev-parse", "--short", "HEAD").strip()
     dirty = [l for l in git("status", "--porcelain", "--untracked-files=no").splitlines()
              if "doc/studies/" not in l]
     return commit + (" (with uncommitted changes: %s)" % ", ".join(l[3:] for l in dirty) if dirty else "")
@@ -674,13 +701,16 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
              "axial strain, over the reference's peak, mean (± sample std) over the %d specimens "
              "(`curveError.py`). Spread between specimens (the error of one specimen's reference against "
              "another's, mean over pairs): u %s, t %s; a variant whose errors are both below it is marked "
-             "\"no difference\". `interval`: DEM steps per fluid step the run used (meshDarcy lowers "
+             "\"no difference\" (issue 19, section 1). Chaos floor (the default meshDarcy run against a copy "
+             "with deltaT × 0.9999, a perturbation that changes nothing but the trajectory): u %s, t %s. "
+             "`interval`: DEM steps per fluid step the run used (meshDarcy lowers "
              "couplingInterval to its stable estimate). `balance`: RMS(u − Kf (e0/e − 1)) over its peak, "
              "the closed specimen's exact volume balance. Table: `pareto.dat`; front: `paretoFront.dat`.\n"
-             % (st.reference.label, 100*S["strain"], len(S["seeds"]), g(spread["errorU"]), g(spread["errorT"])))
-    L.append(mdTable(["label", "default", "interval", "cpu", "wall", "errorU", "errorT", "errorUFinal", "errorBalance",
+             % (st.reference.label, 100*S["strain"], len(S["seeds"]), g(spread["errorU"]), g(spread["errorT"]),
+                g(spread["chaosU"]), g(spread["chaosT"])))
+    L.append(mdTable(["label", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorT", "errorUFinal", "errorBalance",
                       "noDifference", "front", "peakU", "peakT"],
-                     ["variant", "default", "interval", "CPU [s]", "wall [s]", "error u", "error t", "error final u",
+                     ["variant", "default", "interval", "DEM step [s]", "CPU [s]", "wall [s]", "error u", "error t", "error final u",
                       "balance", "no difference", "Pareto front", "peak u [kPa]", "peak t [kPa]"],
                      [r for r in pareto if r["n"]],
                      {"errorU": lambda r: "%s ± %s" % (g(r["errorU"]), g(r["errorUSpread"])),
@@ -690,7 +720,8 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
     L.append("\n![curves](curves.png)\n")
     # conclusions from the numbers
     L.append("**What the table says** (computed from it):\n")
-    md = [r for r in pareto if r["n"] and r["model"] == "meshDarcy" and r["key"] != "reference"]
+    md = [r for r in pareto if r["n"] and r["model"] == "meshDarcy" and r["key"] != "reference"
+          and not r["key"].startswith("floor-")]
     msr = [r for r in pareto if r["n"] and r["model"] == "measurementSphere"]
     ref = [r for r in pareto if r["key"] == "reference" and r["n"]]
     if md:
@@ -712,6 +743,20 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
                     g(min(r["errorT"] for r in msr)), g(max(r["errorT"] for r in msr)),
                     g(min(r["peakU"] for r in msr)), g(max(r["peakU"] for r in msr)),
                     g(ref[0]["peakU"]) if ref else "?"))
+    if md and math.isfinite(spread["chaosU"]):
+        below = [r for r in md if r["errorU"] <= 2*spread["chaosU"] and r["errorT"] <= 2*spread["chaosT"]
+                 and st.pareto[r["key"]] != st.pareto["reference"]]
+        L.append("- Chaos: %d of the %d meshDarcy settings differ from the reference by at most twice the chaos "
+                 "floor (%s); at this strain range their errors are mostly the divergence of the trajectory, not "
+                 "a systematic effect of the setting." % (len(below), len([r for r in md if st.pareto[r["key"]] !=
+                                                                         st.pareto["reference"]]), ", ".join(
+                     "*%s*" % r["label"] for r in below) or "none"))
+    lowered = [r for r in md if r.get("deltaT") and r["deltaT"] != "6e-06"]
+    if lowered:
+        L.append("- The solver lowered the DEM step (and couplingInterval) for " + "; ".join(
+            "*%s* (DEM step %s s, interval %s; CPU %.1f s)" % (r["label"], r["deltaT"], r["interval"], r["cpu"])
+            for r in lowered) + ": cells smaller than the balls make the fluid stiffer (the log's `meshDarcy: "
+            "stable coupling step` line), so a finer mesh costs far more than its cell count.")
     if ref:
         L.append("- The closed specimen's exact balance u = Kf (e0/e − 1): the reference run is within %s of its "
                  "peak (RMS)." % g(ref[0]["errorBalance"]))
@@ -754,6 +799,16 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
         counts[o["model"]][o["outcome"]] += 1
     L.append("\n" + "; ".join("%s: %s" % (m, ", ".join("%d %s" % (n, k) for k, n in c.items()))
                               for m, c in counts.items()) + ".\n")
+    bad = [o for o in stab if o["outcome"] != "stable"]
+    if bad:
+        L.append("Not stable: " + "; ".join("%s Kf %s k %s: %s" % (o["model"], g(o["Kf"]), g(o["k"]), o["outcome"])
+                                            for o in bad) + ".\n")
+    stiff = sorted({(o["Kf"], o["deltaT"], o["interval"]) for o in stab
+                    if o["model"] == "meshDarcy" and o.get("deltaT") and o["deltaT"] < 6e-6 - 1e-12})
+    for kf, dt, n in stiff:
+        L.append("meshDarcy at Kf = %s Pa ran with the DEM step lowered to %.3g s and couplingInterval %s "
+                 "(the solver's own limits for the stiff fluid)." % (g(kf), dt, n))
+    L.append("")
     # size
     L.append("## Specimen size\n")
     L.append("![specimen size](specimenSize.png)\n")
@@ -768,6 +823,11 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
                      ["coupling", "N", "seeds", "e0 (mean)", "shear CPU [s]", "shear wall [s]",
                       "generation + consolidation CPU [s]", "peak u [kPa]", "spread", "peak t [kPa]", "spread",
                       "classes"], size))
+    sz = [r for r in size if r.get("runs")]
+    if len(sz) > 1:
+        L.append("\nThe consolidated void ratio is not the same at every N (mean e0 %s): the scaled specimens "
+                 "creep denser in consolidation (benchmarks/coupledStep/README.md), so this figure mixes the size "
+                 "with the density." % ", ".join("%s at N = %d" % (g(r["e0"]), r["N"]) for r in sz))
     for model in S["sizeCouplings"]:
         ex = fitExponent(size, model)
         if math.isfinite(ex):
@@ -837,15 +897,20 @@ TOOLS = """- `cases/studies/Allrun [-quick] [-work DIR] [-out DIR] [-only run|re
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-quick", action="store_true")
+    ap.add_argument("-full", action="store_true", help="the full set (the default)")
     ap.add_argument("-tiny", action="store_true")
     ap.add_argument("-work")
     ap.add_argument("-out")
     ap.add_argument("-only", choices=("run", "report"))
+    ap.add_argument("-clean", action="store_true", help="remove the work directory first (no resuming)")
     a = ap.parse_args()
     name = "tiny" if a.tiny else "quick" if a.quick else "full"
     work = os.path.abspath(a.work or os.path.join(studyLib.REPO, "build", "studies", name))
     out = os.path.abspath(a.out or (os.path.join(work, "report") if name == "tiny"
                                     else os.path.join(studyLib.REPO, "doc", "studies")))
+    if a.clean and os.path.isdir(work):
+        import shutil
+        shutil.rmtree(work)
     st = Study(name, SETS[name], work)
     runs = st.plan()
     t0 = st.t0 = time.time()
@@ -856,6 +921,12 @@ def main():
     command = "cases/studies/Allrun" + ("" if name == "full" else " -" + name)
     if a.only != "run":
         report(st, out, command, elapsed)
+        need = ["README.md", "pareto.png", "pareto.dat", "paretoFront.dat", "costSplit.png", "costSplit.dat",
+                "stabilityMap.png", "stability.dat", "specimenSize.png", "specimenSize.dat"]
+        missing = [f for f in need if not os.path.isfile(os.path.join(out, f))]
+        if missing:
+            print("studies: report files missing: " + ", ".join(missing))
+            ok = False
         print("studies: wrote %s (README.md, *.dat, *.png)" % out)
     print("studies: %s set, %d runs, %s wall-clock%s" % (name, len(runs), studyLib.hms(time.time() - t0),
                                                         "" if ok else ", some runs FAILED (above)"))
