@@ -139,11 +139,17 @@ SETS = {
 # The runs
 # ----------------------------------------------------------------------------
 
-def shearEstimate(strain, balls, coupling, mesh=1.0, dt=1.0):
+def shearEstimate(strain, balls, coupling, mesh=1.0, dt=1.0, transport=None):
     """Rough seconds on an idle core (for the ETA only)."""
     steps = strain/0.01*33333/dt
     dem = 3.6e-5*balls/475
     ci = coupling.get("couplingInterval", 1)
+    kf = (transport or {}).get("fluidBulkModulus", 2.1e6)
+    k = (transport or {}).get("permeability", 1e-3)
+    if coupling["model"] == "meshDarcy" and kf > 1e8:     # the stiff fluid lowers deltaT and the interval
+        steps, ci = steps*3.8*math.sqrt(kf/2.1e9), 1
+    if coupling["model"] == "measurementSphere" and kf < 1e9:   # Darcy exchange sub-cycles grow with k
+        steps *= 1 + 50*k*kf/2.1e7
     if coupling["model"] == "meshDarcy":
         if mesh > 1:        # cells smaller than the balls: a stiffer fluid, interval and deltaT lowered
             ci, steps = 1, steps*1.7
@@ -174,7 +180,7 @@ class Study:
         case = os.path.join(self.work, group, v.key, "N%d-s%d" % (balls, seed))
         run = studyLib.Run("%s/%s N%d seed %d" % (group, v.key, balls, seed), case,
                            lambda: studyLib.makeShear(case, spec, strain, v.coupling, transport, v.mesh, v.dt),
-                           estimate=min(shearEstimate(strain, balls, v.coupling, v.mesh, v.dt), timeout or 1e9),
+                           estimate=min(shearEstimate(strain, balls, v.coupling, v.mesh, v.dt, transport), timeout or 1e9),
                            errorIsOutcome=outcome, timeout=timeout)
         self.runs.append(run)
         return case
