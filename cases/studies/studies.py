@@ -299,6 +299,7 @@ def analysePareto(st):
         et, ets = ms("errorT")
         ef, _ = ms("errorUFinal")
         classes = "/".join(e["class"] for e in errs)
+        classMatch = "%d/%d" % (sum(e["class"] == e["classRef"] for e in errs), len(errs))
         ens = seedEnsemble.ensemble([c for c in cases if done(c)], hi)[1][0]
         nodiff = v.key != "reference" and eu <= specimenSpread["errorU"] and et <= specimenSpread["errorT"]
         rows.append(dict(key=v.key, label=v.label, model=v.model, n=len(errs), default=v.default,
@@ -306,7 +307,7 @@ def analysePareto(st):
                          errorU=eu, errorUSpread=eus, errorT=et, errorTSpread=ets, errorUFinal=ef,
                          errorBalance=float(np.mean(bal)), interval=("/".join(sorted({str(x) for x in ci}))),
                          deltaT="/".join(sorted({"%.3g" % x for x in dts if x})),
-                         classes=classes, peakU=ens["peakU"], peakT=ens["peakT"], noDifference=nodiff))
+                         classes=classes, classMatch=classMatch, peakU=ens["peakU"], peakT=ens["peakT"], noDifference=nodiff))
     # the Pareto front of (CPU time, max(errorU, errorT)) over the variants (not the reference)
     cand = [r for r in rows if r["n"] and r["key"] != "reference" and st.pareto[r["key"]] != refCases
             and not r["key"].startswith("floor-")]
@@ -631,7 +632,7 @@ def report(st, out, command, elapsed):
     parts, bars = costSplit(st)
     files = figures(st, out, pareto, front, spread, stab, size, parts, bars)
     pcols = ["key", "model", "n", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorUSpread", "errorT",
-             "errorTSpread", "errorUFinal", "errorBalance", "noDifference", "front", "peakU", "peakT", "classes"]
+             "errorTSpread", "errorUFinal", "errorBalance", "noDifference", "front", "peakU", "peakT", "classes", "classMatch"]
     writeDat(os.path.join(out, "pareto.dat"), pcols, pareto,
              "speed against error: per variant the mean over n specimens (cpu, wall [s] of the shear; errors over "
              "the reference's peak; noDifference: both errors below the spread between specimens)")
@@ -665,6 +666,20 @@ def gitInfo():
     return commit + (" (with uncommitted changes: %s)" % ", ".join(l[3:] for l in dirty) if dirty else "")
 
 
+def solverNote():
+    """Which poroDemFoam ran: $STUDIES_SOLVER_NOTE if set, else its path and
+    the commit of the checkout it was built in (if a git checkout)."""
+    path = subprocess.run(["which", "poroDemFoam"], capture_output=True, text=True).stdout.strip()
+    note = os.environ.get("STUDIES_SOLVER_NOTE")
+    if note:
+        return "`%s` (%s)" % (path, note)
+    root = path.split("/platforms/")[0] if "/platforms/" in path else ""
+    c = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True,
+                       text=True).stdout.strip() if root else ""
+    return "`%s`%s" % (path, " (checkout %s at %s; the build may differ from that commit if it was not rebuilt)"
+                       % (root, c) if c else "")
+
+
 def machine():
     try:
         out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
@@ -693,7 +708,7 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
              "whichever invocation ran them), %s CPU; this invocation %s, the report included"
              % (command, len(walls), studyLib.hms(sum(walls)),
                 studyLib.hms(sum(info(r.case)["cpu"] for r in st.runs if r.done())), studyLib.hms(elapsed)))
-    L.append("- solver: `%s`\n" % (subprocess.run(["which", "poroDemFoam"], capture_output=True, text=True).stdout.strip()))
+    L.append("- solver: %s\n" % solverNote())
     L.append("All runs shear specimens of the paper's test 4 (tutorials/undrainedTriaxial: packed e 0.87, 20 kPa, "
              "Kf = 2.1e6 Pa, k = 1e-3 m/s, undrained) generated and consolidated once per seed "
              "(seeds %s) and sheared from the consolidated state, so every variant shears the same specimens. "
@@ -711,13 +726,14 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
              "with deltaT × 0.9999, a perturbation that changes nothing but the trajectory): u %s, t %s. "
              "`interval`: DEM steps per fluid step the run used (meshDarcy lowers "
              "couplingInterval to its stable estimate). `balance`: RMS(u − Kf (e0/e − 1)) over its peak, "
-             "the closed specimen's exact volume balance. Table: `pareto.dat`; front: `paretoFront.dat`.\n"
+             "the closed specimen's exact volume balance. `class as the reference's`: on how many specimens the "
+             "summary's class equals the reference run's. Table: `pareto.dat`; front: `paretoFront.dat`.\n"
              % (st.reference.label, 100*S["strain"], len(S["seeds"]), g(spread["errorU"]), g(spread["errorT"]),
                 g(spread["chaosU"]), g(spread["chaosT"])))
     L.append(mdTable(["label", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorT", "errorUFinal", "errorBalance",
-                      "noDifference", "front", "peakU", "peakT"],
+                      "noDifference", "front", "peakU", "peakT", "classMatch"],
                      ["variant", "default", "interval", "DEM step [s]", "CPU [s]", "wall [s]", "error u", "error t", "error final u",
-                      "balance", "no difference", "Pareto front", "peak u [kPa]", "peak t [kPa]"],
+                      "balance", "no difference", "Pareto front", "peak u [kPa]", "peak t [kPa]", "class as the reference's"],
                      [r for r in pareto if r["n"]],
                      {"errorU": lambda r: "%s ± %s" % (g(r["errorU"]), g(r["errorUSpread"])),
                       "errorT": lambda r: "%s ± %s" % (g(r["errorT"]), g(r["errorTSpread"]))}))
@@ -859,7 +875,11 @@ later work:
   class column (`classes`) is only the summary's guess of a short run.
 - **Reference.** The quick reference is the tutorial's mesh at
   couplingInterval 1; the full set's is the finer mesh (×2, 3840 cells) at
-  couplingInterval 1. Neither varies the DEM step. Only test 4 (not tests 2
+  couplingInterval 1 (whose cells, smaller than the balls, make the solver
+  lower the DEM step and the interval itself: the quick table's mesh ×2
+  row). Neither varies the DEM step on purpose. The refined mesh runs on
+  one specimen only in the quick set (it costs ~25 times the default), so
+  its row has no spread. Only test 4 (not tests 2
   and 8), no Terzaghi or Skempton-B errors in this summary (those are
   checked by tutorials/terzaghi and tutorials/skemptonB).
 - **Sweeps.** Quick: meshDarcy couplingInterval 1, 2, 5, 10, 20 and the mesh
@@ -881,7 +901,16 @@ later work:
   not run. The explicit limit of measurementSphere is mapped only as far as
   these points go.
 - **Section 5** (why meshDarcy and measurementSphere differ) is not started:
-  the table above only shows that they do.
+  the table above only shows that they do, and by how much at 1 %.
+- **Chaos.** At 1 % most meshDarcy settings differ from the reference by
+  about as much as the default differs from a copy of itself with deltaT ×
+  0.9999 (the chaos floor): to separate a setting's systematic effect from
+  the divergence of the trajectory needs more specimens or the ensemble
+  mean curves compared (`seedEnsemble.py`), not single runs.
+- **Wall-clock.** On a machine shared with other workers wall-clock is
+  about twice the CPU time and varies; the figures plot CPU time. The
+  timers of the cost split are wall-clock (the code's), so they carry the
+  load too.
 """,
 }
 
