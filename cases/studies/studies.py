@@ -110,7 +110,9 @@ SETS = {
         mdMappings=[("cellCentre", dict(mapping="cellCentre")), ("subParticle", dict(mapping="subParticle")),
                     ("kernelSupport1", dict(support=1)), ("kernelSupport3", dict(support=3))],
         mdDeltaT=[0.5],
-        msIntervals=[1, 2, 5, 10, 20], msRadii=[1.5, 3], msRadiusInterval=10,
+        # couplingInterval 20 is refused at Kf = 2.1e6 Pa (the spheres' explicit
+        # exchange limits deltaT x interval; the solver names the limit)
+        msIntervals=[1, 2, 5, 10], msRadii=[1.5, 3], msRadiusInterval=10,
         msOptions=[("solidFraction", dict(strainMeasure="solidFraction")),
                    ("effectiveStress", dict(poreForces="effectiveStress"))],
         stabKf=[2.1e5, 2.1e6, 2.1e7, 2.1e8, 2.1e9], stabK=[1e-7, 1e-5, 1e-3, 1e-2, 1e-1, 1.0],
@@ -886,8 +888,10 @@ later work:
   ×0.5 and ×2; measurementSphere couplingInterval 1, 10 and radiusRatio 1.5, 3.
   The full set adds couplingInterval 50, the mapping options (cellCentre,
   subParticle, kernel support 1 and 3), deltaT × 0.5, measurementSphere
-  intervals 2, 5, 20, strainMeasure solidFraction and poreForces
-  effectiveStress. A mesh of four ball diameters and "the coarsest mesh that
+  intervals 2, 5, strainMeasure solidFraction and poreForces
+  effectiveStress (measurementSphere couplingInterval 20 is refused by the
+  solver at Kf = 2.1e6 Pa: deltaT × interval beyond the spheres' explicit
+  water-spring limit, 4.3e-6 s per DEM step at interval 20). A mesh of four ball diameters and "the coarsest mesh that
   still works" are not searched for.
 - **Specimen size.** Quick: 475 and 4000 balls, 3 seeds, meshDarcy only, to
   0.5 %. The issue's N ≈ 20 000–30 000, 5/5/3 specimens, measurementSphere
