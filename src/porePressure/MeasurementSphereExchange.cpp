@@ -22,9 +22,10 @@ double MeasurementSpheres::stableTimeStep() const
     // order), then one scaling per sphere (this runs every step: no division
     // per pair)
     const std::vector<double>& rate = conductanceSum_;
-    const double K = waterStiffness();
-    double maxRate = 0.0;
-    for (std::size_t a = 0; a < rate.size(); ++a) maxRate = std::max(maxRate, K*rate[a]/V_[a]);
+    const double* invV = invV_.data();
+    double maxRate = 0.0;  // of sum c / V; K > 0 multiplies the maximum
+    for (std::size_t a = 0; a < rate.size(); ++a) maxRate = std::max(maxRate, rate[a]*invV[a]);
+    maxRate *= waterStiffness();
     return maxRate > 0.0 ? 1.0/maxRate : std::numeric_limits<double>::infinity();
 }
 
@@ -65,7 +66,7 @@ void MeasurementSpheres::exchangeStep(double dt)
     for (std::size_t a = 0; a < P_.size(); ++a)
     {
         netInflow_ += dP_[a];
-        P_[a] += K*dP_[a]/V_[a];
+        P_[a] += K*dP_[a]*invV_[a];
     }
 }
 }

@@ -24,22 +24,23 @@ void MeasurementSpheres::applyForces(dem::Particles& particles, std::vector<std:
     // force. They come sorted by a: the force on a stays in a register for
     // its run (the same additions in the same order; the run's pairs push
     // b > a only).
-    const Pair* pairs = pairs_.data();
-    const std::uint32_t* k = elementPairs_.data();
-    const std::uint32_t* const end = k + nElementPairs_;
+    const ElementPair* q = elementPairs_.data();
+    const ElementPair* const end = q + nElementPairs_;
     dem::Vec3* force = particles.force.data();
     const double* radius = particles.radius.data();
-    while (k != end)
+    const double* P = P_.data();
+    while (q != end)
     {
-        const std::uint32_t a = pairs[*k].a;
-        const double Pa = P_[a], ra = radius[a];
+        const std::uint32_t a = q->a;
+        const double Pa = P[a], ra = radius[a];
+        const double aArea = pi*ra*ra;
         dem::Vec3 fa = force[a];
-        for (; k != end && pairs[*k].a == a; ++k)
+        for (; q != end && q->a == a; ++q)
         {
-            const Pair& q = pairs[*k];
-            const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
-            if (q.bInA) force[q.b] += (Pa*pi*radius[q.b]*radius[q.b])*e;
-            if (q.aInB) fa -= (P_[q.b]*pi*ra*ra)*e;
+            const dem::Vec3 e = q->d*q->inverseDistance;  // from a to b
+            const double rb = radius[q->b];
+            if (q->bInA) force[q->b] += (Pa*pi*rb*rb)*e;
+            if (q->aInB) fa -= (P[q->b]*aArea)*e;
         }
         force[a] = fa;
     }
@@ -62,11 +63,10 @@ double MeasurementSpheres::cutDisc(const Cut& c) const
 void MeasurementSpheres::applyEffectiveStressForces(dem::Particles& particles,
                                                     std::vector<std::unique_ptr<dem::Wall>>& walls) const
 {
-    const Pair* pairs = pairs_.data();
     for (std::size_t k = 0; k < nElementPairs_; ++k)
     {
-        const Pair& q = pairs[elementPairs_[k]];
-        const dem::Vec3 e = (particles.x[q.b] - particles.x[q.a])/q.distance;  // from a to b
+        const ElementPair& q = elementPairs_[k];
+        const dem::Vec3 e = q.d*q.inverseDistance;  // from a to b
         double net = 0.0;  // eq 6's net force on the pair, along e
         if (q.bInA) net += P_[q.a]*pi*particles.radius[q.b]*particles.radius[q.b];
         if (q.aInB) net -= P_[q.b]*pi*particles.radius[q.a]*particles.radius[q.a];
@@ -103,9 +103,10 @@ double MeasurementSpheres::waterSpringFrequency(const dem::Particles& particles)
 {
     // Per sphere: sum pi r_B^2 L_AB and sum m_B L_AB^2 over the balls it pushes
     std::vector<double> num(R_.size(), 0.0), den(R_.size(), 0.0);
-    for (const Pair& q : pairRange())
+    for (std::size_t k = 0; k < nElementPairs_; ++k)
     {
-        const double L = q.distance;
+        const ElementPair& q = elementPairs_[k];
+        const double L = q.d.norm();
         if (q.bInA)
         {
             num[q.a] += pi*particles.radius[q.b]*particles.radius[q.b]*L;

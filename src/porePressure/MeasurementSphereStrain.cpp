@@ -51,12 +51,9 @@ void MeasurementSpheres::balanceVolume()
     hasMeanTarget_ = false;
     meanTarget_ = 0.0;
     if (!use || dEpsV_.empty()) return;
-    double vd = 0.0, v = 0.0;
-    for (std::size_t a = 0; a < dEpsV_.size(); ++a)
-    {
-        vd += sphereVolume(a)*dEpsV_[a];
-        v += sphereVolume(a);
-    }
+    double vd = 0.0;
+    const double v = totalVolume_;  // sum of V, set with the radii
+    for (std::size_t a = 0; a < dEpsV_.size(); ++a) vd += V_[a]*dEpsV_[a];
     const double shift = target - vd/v;
     const double dP = waterStiffness()*shift;
     for (std::size_t a = 0; a < dEpsV_.size(); ++a)
@@ -78,10 +75,11 @@ void MeasurementSpheres::solidFractionStrain(const dem::Particles& particles)
         Vs[a] = dem::sphereVolume(particles.radius[a]);
         Vin[a] = sphereVolume(a);
     }
-    for (const Pair& q : pairRange())
+    for (std::size_t k = 0; k < nElementPairs_; ++k)
     {
-        if (q.bInA) Vs[q.a] += ballVolumeInSphere(R_[q.a], particles.radius[q.b], q.distance);
-        if (q.aInB) Vs[q.b] += ballVolumeInSphere(R_[q.b], particles.radius[q.a], q.distance);
+        const ElementPair& q = elementPairs_[k];
+        if (q.bInA) Vs[q.a] += ballVolumeInSphere(R_[q.a], particles.radius[q.b], q.d.norm());
+        if (q.aInB) Vs[q.b] += ballVolumeInSphere(R_[q.b], particles.radius[q.a], q.d.norm());
     }
     for (const Cut& c : cuts_) Vin[c.sphere] -= sphereCapVolume(R_[c.sphere], c.point.distance);
     phi_.resize(n, -1.0);
@@ -115,35 +113,42 @@ void MeasurementSpheres::addStrainPressure(const dem::Particles& particles, cons
     // Sphere a's elements relative to its own ball, the first one added
     // (the accumulator's origin): ball b at d = x_b - x_a, and ball a in
     // sphere b at -d (the same values as add(x, v) computes).
+    startStrain(particles, velocity.data());
+    const ElementPair* q = elementPairs_.data();
+    const ElementPair* const end = q + nElementPairs_;
+    for (; q != end; ++q) addElementPair(acc_.data(), *q, velocity.data());
+    addWallElements();
+    fitStrainPressure(dt);
+}
+
+void MeasurementSpheres::startStrain(const dem::Particles& particles, const dem::Vec3* velocity)
+{
+    const std::size_t n = particles.size();
     acc_.resize(n);
     for (std::size_t a = 0; a < n; ++a) acc_[a].start(particles.x[a], velocity[a]);
-    const Pair* pairs = pairs_.data();
-    const dem::Vec3* x = particles.x.data();
-    for (std::size_t k = 0; k < nElementPairs_; ++k)
-    {
-        const Pair& q = pairs[elementPairs_[k]];
-        const dem::Vec3 d = x[q.b] - x[q.a];
-        if (q.bInA && q.aInB)
-            StrainRateAccumulator::addPair(acc_[q.a], acc_[q.b], d, velocity[q.b], velocity[q.a]);
-        else if (q.bInA)
-            acc_[q.a].addOffset(d, velocity[q.b]);
-        else
-            acc_[q.b].addOffset(-d, velocity[q.a]);  // -(x_b - x_a) = x_a - x_b exactly
-    }
+}
+
+void MeasurementSpheres::addWallElements()
+{
     using WE = MeasurementSphereParameters::WallElements;
     if (p_.wallElements == WE::wallVelocity)
         for (const Cut& c : cuts_) acc_[c.sphere].add(c.x, c.point.velocity);
+}
 
+void MeasurementSpheres::fitStrainPressure(double dt)
+{
+    const std::size_t n = acc_.size();
     dEpsV_.resize(n);
     rank_.resize(n);
     elements_.resize(n);
     const double K = waterStiffness();
     for (std::size_t a = 0; a < n; ++a)
     {
-        const StrainRateFit f = acc_[a].fit(p_.rankTolerance);
-        dEpsV_[a] = -f.volumetricRate()*dt;  // compression positive
-        rank_[a] = f.rank;
-        elements_[a] = f.elements;
+        int rank = 0;
+        const double rate = acc_[a].volumetricRate(p_.rankTolerance, rank);  // tr B of fit()
+        dEpsV_[a] = -rate*dt;  // compression positive
+        rank_[a] = rank;
+        elements_[a] = acc_[a].size();
         P_[a] += K*dEpsV_[a];
     }
 }

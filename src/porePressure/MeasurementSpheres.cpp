@@ -11,6 +11,10 @@
 #include <limits>
 #include <typeinfo>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace porePressure
 {
 using dem::pi;
@@ -129,10 +133,14 @@ void MeasurementSpheres::setSphereRadii(const dem::Particles& particles)
 {
     R_.resize(particles.size());
     V_.resize(particles.size());
+    invV_.resize(particles.size());
+    totalVolume_ = 0.0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         R_[i] = p_.radiusRatio*particles.radius[i];
         V_[i] = dem::sphereVolume(R_[i]);
+        invV_[i] = 1.0/V_[i];
+        totalVolume_ += V_[i];
     }
 }
 
@@ -153,15 +161,27 @@ bool MeasurementSpheres::syncIds(const dem::Particles& particles)
     return true;
 }
 
-void MeasurementSpheres::setCandidateIndices()
+void MeasurementSpheres::setCandidates(const dem::Particles& particles)
 {
     const std::vector<SpherePairCandidates::Pair>& cand = candidates_.pairs();
-    candidateA_.resize(cand.size());
-    candidateB_.resize(cand.size());
+    const double cPerR2 = p_.conductivity*pi/(p_.waterDensity*p_.gravity);  // k pi / (rho_w g)
+    const double* r = particles.radius.data();
+    const double* R = R_.data();
+    candidateList_.resize(cand.size());
     for (std::size_t k = 0; k < cand.size(); ++k)
     {
-        candidateA_[k] = static_cast<std::uint32_t>(cand[k].first);
-        candidateB_[k] = static_cast<std::uint32_t>(cand[k].second);
+        const std::size_t a = cand[k].first, b = cand[k].second;
+        Candidate& q = candidateList_[k];
+        q.a = static_cast<std::uint32_t>(a);
+        q.b = static_cast<std::uint32_t>(b);
+        const double reach = R[a] + R[b];
+        const double inA = p_.intersectingBalls ? R[a] + r[b] : R[a];
+        const double inB = p_.intersectingBalls ? R[b] + r[a] : R[b];
+        const double rab = 0.5*(r[a] + r[b]);
+        q.reach2 = reach*reach;
+        q.inA2 = inA*inA;
+        q.inB2 = inB*inB;
+        q.conductance = cPerR2*rab*rab;
     }
     // Room for every candidate: the per-update filter writes without allocating
     pairs_.resize(cand.size());
@@ -170,77 +190,112 @@ void MeasurementSpheres::setCandidateIndices()
 
 void MeasurementSpheres::findElements(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls)
 {
-    const bool reordered = syncIds(particles);
+    if (syncIds(particles)) candidates_.invalidate();  // its pairs are by index
+    updateCandidates(particles, walls);
+    findPairs(particles);
+    findCuts(particles, walls);
+}
+
+void MeasurementSpheres::updateCandidates(const dem::Particles& particles,
+                                          const std::vector<std::unique_ptr<dem::Wall>>& walls)
+{
+    // (after syncIds: a reordering invalidated the candidates)
     const std::size_t n = particles.size();
     if (n > std::numeric_limits<std::uint32_t>::max())
         dem::fail("measurement spheres: more than 2^32 - 1 particles");
-    setSphereRadii(particles);
-
-    if (reordered || candidates_.stale(particles))
+    // The radii change only with a rebuild of the candidates (stale when a
+    // radius changed): R_, V_ and the per-candidate values are set there
+    if (R_.size() != n || candidates_.stale(particles))
     {
+        setSphereRadii(particles);
         candidates_.build(particles, R_);
-        setCandidateIndices();
+        setCandidates(particles);
         buildCutCandidates(particles, walls);
     }
     else if (!cutCandidatesValid(walls))
         buildCutCandidates(particles, walls);
+}
 
-    // The pairs of the candidates now in reach, in the candidates' order;
-    // per sphere the sum of its conductances (stableTimeStep) in the same
-    // order as a loop over the pairs.
+void MeasurementSpheres::findPairs(const dem::Particles& particles)
+{
+    // The pairs of the candidates now in reach, in the candidates' order; per
+    // sphere the sum of its conductances (stableTimeStep) in the same order
+    // as a loop over the pairs. L and 1/L of two candidates at a time (one
+    // square root and one division for both), in or out of reach, and every
+    // pair written to the next slot, kept (m advances) when in reach: no
+    // data-dependent branch (a mispredicted branch would expose the latency
+    // of the square root and the division).
+    const std::size_t n = particles.size();
     conductanceSum_.assign(n, 0.0);
-    const double rhoG = p_.waterDensity*p_.gravity;
-    const double kPi = p_.conductivity*pi;  // k pi r_ab^2 = ((k pi) r_ab) r_ab
     const dem::Vec3* x = particles.x.data();
-    const double* r = particles.radius.data();
-    const double* R = R_.data();
-    const std::uint32_t* ca = candidateA_.data();
-    const std::uint32_t* cb = candidateB_.data();
-    const std::size_t nc = candidateA_.size();
+    const Candidate* cand = candidateList_.data();
+    const std::size_t nc = candidateList_.size();
     Pair* out = pairs_.data();
-    std::uint32_t* elements = elementPairs_.data();
+    ElementPair* elements = elementPairs_.data();
+    double* csum = conductanceSum_.data();
     std::size_t m = 0, me = 0;
     // The candidates come sorted by a: the conductance sum of a stays in a
-    // register for its run (the same additions in the same order; a pair of
-    // the run adds to b > a only)
-    constexpr std::uint32_t noSphere = std::numeric_limits<std::uint32_t>::max();
-    std::uint32_t runA = noSphere;
+    // register for its run (a pair of the run adds to b > a only)
+    std::uint32_t runA = nc > 0 ? cand[0].a : 0;
     double sumA = 0.0;
-    for (std::size_t k = 0; k < nc; ++k)
+    const auto keep = [&](const Candidate& q, const dem::Vec3& d, double L2, double invL)
     {
-        const std::uint32_t a = ca[k], b = cb[k];
-        // Most candidates are out of reach: reject them on the squared distance
-        // (with a margin, so that the exact test below decides every pair in)
-        const double L2 = (x[b] - x[a]).squaredNorm();
-        const double reach = R[a] + R[b];
-        if (!(L2 < 1.000001*reach*reach)) continue;
-        const double L = std::sqrt(L2);
-        if (!(L < reach) || !(L > 0.0)) continue;  // coincident centres: no direction, no gradient
-        const double rab = 0.5*(r[a] + r[b]);
-        const double c = kPi*rab*rab/(rhoG*L);
-        Pair& q = out[m];
-        q.a = a;
-        q.b = b;
-        q.distance = L;
-        q.c = c;
-        q.bInA = L < (p_.intersectingBalls ? R[a] + r[b] : R[a]);
-        q.aInB = L < (p_.intersectingBalls ? R[b] + r[a] : R[b]);
-        if (a != runA)
+        const std::uint32_t a = q.a, b = q.b;
+        const bool in = (L2 < q.reach2) & (L2 > 0.0);  // coincident centres: no direction, no gradient
+        const double c = in ? q.conductance*invL : 0.0;
+        Pair& o = out[m];
+        o.a = a;
+        o.b = b;
+        o.c = c;
+        m += in;
+        if (a != runA)  // once per run
         {
-            if (runA != noSphere) conductanceSum_[runA] = sumA;
+            csum[runA] = sumA;
             runA = a;
-            sumA = conductanceSum_[runA];
+            sumA = csum[a];
         }
-        sumA += c;
-        conductanceSum_[b] += c;
-        elements[me] = static_cast<std::uint32_t>(m);
-        me += (q.bInA || q.aInB) ? 1 : 0;
-        ++m;
+        sumA += c;  // + 0 out of reach: no change
+        csum[b] += c;
+        ElementPair& e = elements[me];
+        e.a = a;
+        e.b = b;
+        e.bInA = L2 < q.inA2;
+        e.aInB = L2 < q.inB2;
+        e.inverseDistance = invL;
+        e.d = d;
+        me += in & (e.bInA | e.aInB);
+    };
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128d one = _mm_set1_pd(1.0);
+    for (; k + 1 < nc; k += 2)
+    {
+        const Candidate& q0 = cand[k];
+        const Candidate& q1 = cand[k + 1];
+        const dem::Vec3 d0 = x[q0.b] - x[q0.a];
+        const dem::Vec3 d1 = x[q1.b] - x[q1.a];
+        const double L20 = d0.squaredNorm(), L21 = d1.squaredNorm();
+        alignas(16) double invL[2];
+        // (an out-of-reach or coincident lane gives a value never used)
+        _mm_store_pd(invL, _mm_div_pd(one, _mm_sqrt_pd(_mm_set_pd(L21, L20))));
+        keep(q0, d0, L20, invL[0]);
+        keep(q1, d1, L21, invL[1]);
     }
-    if (runA != noSphere) conductanceSum_[runA] = sumA;
+#endif
+    for (; k < nc; ++k)
+    {
+        const Candidate& q = cand[k];
+        const dem::Vec3 d = x[q.b] - x[q.a];
+        const double L2 = d.squaredNorm();
+        keep(q, d, L2, 1.0/std::sqrt(L2));
+    }
+    if (nc > 0) csum[runA] = sumA;
     nPairs_ = m;
     nElementPairs_ = me;
+}
 
+void MeasurementSpheres::findCuts(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls)
+{
     // The walls that cut a sphere, in the order (wall, sphere) of a test of
     // every sphere against every wall
     cuts_.clear();

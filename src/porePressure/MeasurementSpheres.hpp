@@ -141,29 +141,58 @@ private:
     void applyHeldForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
     // eq 1-5 fit on the given element velocities (velocityFit) over dt
     void addStrainPressure(const dem::Particles& particles, const std::vector<dem::Vec3>& velocity, double dt);
+    // The parts of findElements (findPairs: the pairs in reach and their
+    // elements; findCuts: the walls that cut a sphere) and of
+    // addStrainPressure (velocityFit)
+    void findPairs(const dem::Particles& particles);
+    void findCuts(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls);
+    void updateCandidates(const dem::Particles& particles, const std::vector<std::unique_ptr<dem::Wall>>& walls);
+    void startStrain(const dem::Particles& particles, const dem::Vec3* velocity);
+    void addWallElements();
+    void fitStrainPressure(double dt);
     void exchangeStep(double dt);
     void applyEffectiveStressForces(dem::Particles& particles, std::vector<std::unique_ptr<dem::Wall>>& walls) const;
 
+    // The pairs of this update (spheres within reach, |x_b - x_a| < R_a + R_b),
+    // in the candidates' order (sorted by a, a < b): pairs_[0, nPairs_) for
+    // the exchange, and elementPairs_[0, nElementPairs_) those with an element
+    // (bInA or aInB) for the strain and the forces, with the offset and the
+    // reciprocal distance the filter computed (no second look at positions,
+    // no division). Both vectors keep the candidates' size, so that
+    // findElements writes without allocating.
     struct Pair
     {
-        std::uint32_t a, b;  // a < b
-        bool bInA, aInB;     // ball of one is an element of the other's sphere
-        double distance;     // L = |x_b - x_a|
-        double c;            // k pi r_ab^2 / (rho_w g L) [m^3/(Pa s)]
+        std::uint32_t a, b;
+        double c;  // k pi r_ab^2 / (rho_w g L) [m^3/(Pa s)]
     };
-    // The pairs of this update: pairs_[0, nPairs_) (the vector keeps the
-    // candidates' size, so that findElements writes without allocating)
-    struct PairRange
+    struct ElementPair
     {
-        const Pair* first;
-        const Pair* last;
-        const Pair* begin() const { return first; }
-        const Pair* end() const { return last; }
+        std::uint32_t a, b;
+        bool bInA, aInB;         // ball of one is an element of the other's sphere
+        double inverseDistance;  // 1/L, L = |d| = d.norm() (the same bits)
+        dem::Vec3 d;             // x_b - x_a
     };
-    PairRange pairRange() const { return {pairs_.data(), pairs_.data() + nPairs_}; }
-    // The candidates of candidates_ as 32-bit indices (compact: the filter
-    // reads them every update)
-    void setCandidateIndices();
+    // Per candidate pair, what depends on the radii only (valid as long as the
+    // candidates: they are rebuilt when a radius changes): the squared reach
+    // (R_a + R_b)^2, the squared element distances (bInA: (R_a + r_b)^2, or
+    // R_a^2 with intersectingBalls false; aInB alike) and the conductance
+    // without its distance, k pi r_ab^2 / (rho_w g)
+    struct Candidate
+    {
+        std::uint32_t a, b;
+        double reach2, inA2, inB2, conductance;
+    };
+    void setCandidates(const dem::Particles& particles);
+    // Element pair e into the accumulators of its spheres (velocities v)
+    static void addElementPair(StrainRateAccumulator* acc, const ElementPair& e, const dem::Vec3* v)
+    {
+        if (e.bInA && e.aInB)
+            StrainRateAccumulator::addPair(acc[e.a], acc[e.b], e.d, v[e.b], v[e.a]);
+        else if (e.bInA)
+            acc[e.a].addOffset(e.d, v[e.b]);
+        else
+            acc[e.b].addOffset(-e.d, v[e.a]);  // -(x_b - x_a) = x_a - x_b exactly
+    }
     // The (wall, sphere) pairs that may cut (|distance| < R + skin at the
     // build of candidates_; every sphere for a wall other than a plane or a
     // cylinder), valid while the balls stay within candidates_' skin/2 and
@@ -183,7 +212,8 @@ private:
 
     MeasurementSphereParameters p_;
     dem::IdOrder order_;                   // the ids of the per-sphere state below
-    std::vector<double> P_, R_, V_, dEpsV_;  // V_: sphere volumes of R_
+    std::vector<double> P_, R_, V_, invV_, dEpsV_;  // V_: sphere volumes of R_, invV_ = 1/V_
+    double totalVolume_ = 0.0;                      // sum of V_ (in order)
     double porosity_ = 1.0;
     std::vector<double> wallAreas_;
     mutable std::vector<double> discSum_, wallForce_;  // applyForces scratch, per wall
@@ -195,10 +225,10 @@ private:
     std::vector<int> rank_, elements_;
     std::vector<Pair> pairs_;
     std::size_t nPairs_ = 0;
-    std::vector<std::uint32_t> elementPairs_;  // pairs (in order) with bInA or aInB
+    std::vector<ElementPair> elementPairs_;
     std::size_t nElementPairs_ = 0;
     std::vector<double> conductanceSum_;       // per sphere: sum of c over its pairs
-    std::vector<std::uint32_t> candidateA_, candidateB_;
+    std::vector<Candidate> candidateList_;
     std::vector<Cut> cuts_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> cutCandidates_;  // (wall, sphere), sorted
     std::vector<const dem::Wall*> cutWalls_;  // the walls at their build
@@ -218,7 +248,7 @@ private:
 
     // Candidate pairs (rebuilt only when some ball moved more than skin/2,
     // or the particles / radii changed); pairs_ is filtered from it each step
-    // (candidateA_, candidateB_).
+    // (candidateList_).
     SpherePairCandidates candidates_;
     double netInflow_ = 0.0;
 };

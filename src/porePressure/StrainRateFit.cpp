@@ -71,4 +71,35 @@ StrainRateFit StrainRateAccumulator::fit(double rankTolerance) const
     f.gradient = C*(Q*invLambda.asDiagonal()*Q.transpose());
     return f;
 }
+
+double StrainRateAccumulator::volumetricRate(double rankTolerance, int& rank) const
+{
+    rank = 0;
+    if (n_ < 2) return 0.0;
+    // Central sums (eq 2): M = S - sx xm^T (symmetric: sx_i xm_j and sx_j xm_i
+    // differ by round-off only, the upper triangle is used), C = svx - sv xm^T
+    const double inv = 1.0/n_;
+    const double xm0 = s_[0]*inv, xm1 = s_[1]*inv, xm2 = s_[2]*inv;
+    const double m00 = s_[6] - s_[0]*xm0, m01 = s_[7] - s_[0]*xm1, m02 = s_[8] - s_[0]*xm2;
+    const double m11 = s_[9] - s_[1]*xm1, m12 = s_[10] - s_[1]*xm2, m22 = s_[11] - s_[2]*xm2;
+    const double a00 = m11*m22 - m12*m12, a01 = m02*m12 - m01*m22, a02 = m01*m12 - m02*m11;
+    const double a11 = m00*m22 - m02*m02, a12 = m02*m01 - m00*m12, a22 = m00*m11 - m01*m01;
+    const double tr = m00 + m11 + m22;
+    const double det = m00*a00 + m01*a01 + m02*a02;
+    if (!(tr > 0.0 && det > rankTolerance*tr*tr*tr))
+    {
+        const StrainRateFit f = fit(rankTolerance);
+        rank = f.rank;
+        return f.volumetricRate();
+    }
+    // C column-major in s_[12..20]: C_ij = s_[12 + 3 j + i] - sv_i xm_j
+    const double* c = s_ + 12;
+    const double sv0 = s_[3], sv1 = s_[4], sv2 = s_[5];
+    const double c00 = c[0] - sv0*xm0, c10 = c[1] - sv1*xm0, c20 = c[2] - sv2*xm0;
+    const double c01 = c[3] - sv0*xm1, c11 = c[4] - sv1*xm1, c21 = c[5] - sv2*xm1;
+    const double c02 = c[6] - sv0*xm2, c12 = c[7] - sv1*xm2, c22 = c[8] - sv2*xm2;
+    const double t = c00*a00 + c11*a11 + c22*a22 + (c01 + c10)*a01 + (c02 + c20)*a02 + (c12 + c21)*a12;
+    rank = 3;
+    return t/det;
+}
 }

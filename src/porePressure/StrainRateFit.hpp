@@ -80,6 +80,11 @@ public:
     }
     int size() const { return n_; }
     StrainRateFit fit(double rankTolerance = 1e-6) const;
+    // fit(rankTolerance).volumetricRate() and its rank, to round-off (not bit
+    // for bit: the well-conditioned case forms only the trace,
+    // tr(C M^-1) = sum_ij C_ij adj(M)_ij / det M for the symmetric M, with
+    // C = sum v x^T - sum v xm^T and M = sum x x^T - sum x xm^T; otherwise fit())
+    double volumetricRate(double rankTolerance, int& rank) const;
 
 private:
     static constexpr int size_ = 21;
