@@ -177,6 +177,21 @@ add_test(NAME tutorial.skemptonB
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB")
 set_tests_properties(tutorial.skemptonB PROPERTIES TIMEOUT 300)
 
+# Real water, Kf = 2.1e9 Pa (issue 18; doc/meshDarcy.md, "Real water"):
+# Skempton's B for load steps 20 -> 22 and 20 -> 40 kPa within 1 % of
+# 1/(1 + n K_skel/Kf); the undrained triaxial test with the total sigma3 held
+# at 20 kPa (mean |error| < 2 %, 99th percentile < 5 %) to REAL_WATER_STRAIN
+# (the strain that fits in about 2 minutes on one core).
+add_test(NAME tutorial.skemptonB.realWater
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.realWater"
+        -realWater)
+set_tests_properties(tutorial.skemptonB.realWater PROPERTIES TIMEOUT 300)
+set(REAL_WATER_STRAIN 0.02 CACHE STRING "axial strain of tutorial.undrainedTriaxial.realWater")
+add_test(NAME tutorial.undrainedTriaxial.realWater
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
+        "${scratch}/undrainedTriaxial.realWater" -realWater ${REAL_WATER_STRAIN})
+set_tests_properties(tutorial.undrainedTriaxial.realWater PROPERTIES TIMEOUT 600)
+
 # Terzaghi with particles (issue 5): drained oedometric step (m_v), then the
 # same step with a drained top (sourceParticles skeleton, skeletonMinContacts
 # 4); c_v fitted to the whole history and of the late decay within 10 % of

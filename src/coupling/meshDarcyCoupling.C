@@ -62,6 +62,52 @@ scalar stretchTolerance(const dictionary& coeffs)
     }
     return tol;
 }
+
+// The water's stiffness per volume for the wall control (waterStiffenedServo.H):
+// kappa = w Kf/Vvoid, w = 1 if every patch of p is impermeable (closed), else
+// T/(T + dt) with T = H^2/c_v the water's drainage time over the cell's
+// height (c_v = k Kf/(rhoW g n)); 0 while the fluid is off
+std::function<double()> waterKappa
+(
+    const darcyPressure& fluid,
+    const storageSource& storage,
+    const lab::TriaxialCell& cell,
+    const bool& active
+)
+{
+    return [&fluid, &storage, &cell, &active]
+    {
+        const scalar V = storage.voidVolume();
+        if (!active || !(V > 0)) return 0.0;
+        bool closed = true;
+        for (const fvPatchScalarField& pp : fluid.p().boundaryField())
+        {
+            if (pp.fixesValue()) closed = false;
+        }
+        closed = returnReduce(closed, andOp<bool>());
+        scalar w = 1;
+        if (!closed)
+        {
+            const scalar Vmesh = gSum(storage.V());
+            const scalar cv = fluid.consolidationCoefficient(V/max(Vmesh, VSMALL));
+            const scalar T = cv > 0 ? sqr(cell.height())/cv : GREAT;
+            w = T/(T + cell.world().timeStep());
+        }
+        return double(w*fluid.fluidBulkModulus()/V);
+    };
+}
+
+// The controller of a stress-controlled wall of the cell with the water in
+// it (one undrainedWalls group per stage)
+std::shared_ptr<dem::WallController> waterServo
+(
+    const std::shared_ptr<undrainedWalls>& walls,
+    const std::shared_ptr<lab::StressServo>& servo,
+    const dem::Wall& wall
+)
+{
+    return std::make_shared<undrainedWallServo>(walls, servo, wall);
+}
 }
 
 
@@ -149,6 +195,7 @@ void meshDarcyCoupling::startShearing(lab::TriaxialCell& cell, double)
 void meshDarcyCoupling::startUndrainedLoading(lab::TriaxialCell& cell)
 {
     activate(cell.world(), "undrained (drained no) loading");
+    waterStiffenWalls(cell);
 }
 
 
@@ -161,6 +208,24 @@ void meshDarcyCoupling::resumeShearing(lab::TriaxialCell& cell, double, const la
 void meshDarcyCoupling::resumeUndrainedLoading(lab::TriaxialCell& cell)
 {
     resume(cell.world(), "undrained (drained no) loading");
+    waterStiffenWalls(cell);
+}
+
+
+void meshDarcyCoupling::waterStiffenWalls(lab::TriaxialCell& cell)
+{
+    // The stage's stress servos (it keeps them: targets, errors, restart
+    // state) solved together with the water (waterStiffenedServo.H)
+    auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
+    for (dem::Wall* w : {static_cast<dem::Wall*>(&cell.bottom()), static_cast<dem::Wall*>(&cell.top()),
+                         static_cast<dem::Wall*>(&cell.cylinder())})
+    {
+        auto* servo = dynamic_cast<lab::StressServo*>(w->controller());
+        if (!servo) continue;   // a fixed wall (oedometric): it takes no water
+        // Not owned: the stage holds its servos for the whole run
+        std::shared_ptr<lab::StressServo> s(servo, [](lab::StressServo*) {});
+        w->setController(waterServo(walls, s, *w));
+    }
 }
 
 
@@ -394,14 +459,16 @@ std::shared_ptr<dem::WallController> meshDarcyCoupling::radialController
     double confiningStress
 )
 {
-    // cell.radialStress() holds the fluid's push on the cylinder: TOTAL stress
+    // cell.radialStress() holds the fluid's push on the cylinder: TOTAL
+    // stress. The plates move at their rates (ShearStage): the feedforward.
     auto servo = std::dynamic_pointer_cast<lab::StressServo>(radialStressServo(cell, confiningStress));
     if (!servo) return radialStressServo(cell, confiningStress);
-    const storageSource& storage = storage_;
-    return std::make_shared<waterStiffenedServo>
-    (
-        servo, cell, fluid_.fluidBulkModulus(), [&storage] { return storage.voidVolume(); }
-    );
+    auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
+    const lab::TriaxialCell* c = &cell;
+    auto plateArea = [c] { return constant::mathematical::pi*sqr(c->radius()); };
+    walls->addMovingWall(cell.bottom(), 1, plateArea);
+    walls->addMovingWall(cell.top(), 1, plateArea);
+    return waterServo(walls, servo, cell.cylinder());
 }
 
 

@@ -242,6 +242,9 @@ public:
     ) override;
     void startUndrainedLoading(lab::TriaxialCell& cell) override;
     void resumeUndrainedLoading(lab::TriaxialCell& cell) override;
+    //- The stage's stress servos of the cell's walls, with the water
+    //  (undrainedWalls, waterStiffenedServo.H)
+    void waterStiffenWalls(lab::TriaxialCell& cell);
     std::shared_ptr<dem::WallController> radialController
     (
         lab::TriaxialCell& cell,

@@ -1,7 +1,9 @@
 #include "waterStiffenedServo.H"
+#include "dem/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace Foam
@@ -9,45 +11,103 @@ namespace Foam
 namespace poroDem
 {
 
-namespace
+undrainedWalls::undrainedWalls(std::function<double()> kappa)
+:
+    kappa_(std::move(kappa)),
+    solvedTime_(std::numeric_limits<double>::quiet_NaN()),
+    solvedDt_(std::numeric_limits<double>::quiet_NaN())
 {
-constexpr double twoPi = 2*M_PI;        // constant::mathematical::twoPi
-constexpr double vSmall = 1.0e-300;                 // VSMALL (double)
-
-double cylinderArea(const lab::TriaxialCell& cell) { return twoPi*cell.radius()*cell.height(); }
+    if (!kappa_) dem::fail("undrainedWalls: the water stiffness function must be set");
 }
 
 
-waterStiffenedServo::waterStiffenedServo
+std::size_t undrainedWalls::addServo(const dem::Wall& wall, const lab::StressServo& servo)
+{
+    servos_.push_back(servoWall{&wall, &servo});
+    return servos_.size() - 1;
+}
+
+
+void undrainedWalls::addMovingWall(const dem::Wall& wall, const double inward, std::function<double()> area)
+{
+    if (inward != 1.0 && inward != -1.0) dem::fail("undrainedWalls: inward must be +1 or -1, got ", inward);
+    moving_.push_back(movingWall{&wall, inward, std::move(area)});
+}
+
+
+double undrainedWalls::compression(const std::size_t i, const double time, const double dt)
+{
+    if (!(time == solvedTime_ && dt == solvedDt_))
+    {
+        solve(dt);
+        solvedTime_ = time;
+        solvedDt_ = dt;
+    }
+    return servos_[i].x;
+}
+
+
+void undrainedWalls::solve(const double dt)
+{
+    const std::size_t m = servos_.size();
+    const double kappa = std::max(kappa_(), 0.0);
+    if (!std::isfinite(kappa)) dem::fail("undrainedWalls: the water stiffness is not finite: ", kappa);
+
+    // The volume the other walls take from the water this step [m3]
+    double D = 0;
+    for (const movingWall& w : moving_) D += w.inward*w.wall->rate()*dt*w.area();
+
+    std::vector<double> A(m), c(m), r(m);
+    double Aservo = 0;
+    for (std::size_t j = 0; j < m; ++j)
+    {
+        const servoWall& s = servos_[j];
+        A[j] = s.servo->area();
+        Aservo += A[j];
+        c[j] = double(std::max<std::size_t>(s.wall->contacts, 1))*s.servo->contactStiffness(*s.wall, dt)/A[j];
+        r[j] = -s.servo->alpha()*(s.servo->measuredStress() - s.servo->target()) - kappa*D;
+    }
+    for (std::size_t j = 0; j < m; ++j) servos_[j].share = c[j]/(c[j] + kappa*Aservo);
+
+    // (diag(c) + kappa 1 A^T) x = r: Sherman-Morrison, diag(c) > 0
+    //   x = r/c - (kappa sum_l A_l r_l/c_l)/(1 + kappa sum_l A_l/c_l) / c
+    double num = 0, den = 1;
+    for (std::size_t j = 0; j < m; ++j)
+    {
+        num += kappa*A[j]*r[j]/c[j];
+        den += kappa*A[j]/c[j];
+    }
+    const double common = num/den;
+    for (std::size_t j = 0; j < m; ++j) servos_[j].x = (r[j] - common)/c[j];
+}
+
+
+undrainedWallServo::undrainedWallServo
 (
+    std::shared_ptr<undrainedWalls> walls,
     std::shared_ptr<lab::StressServo> servo,
-    const lab::TriaxialCell& cell,
-    const double Kf,
-    std::function<double()> voidVolume
+    const dem::Wall& wall
 )
 :
-    servo_(std::move(servo)),
-    cell_(cell),
-    Kf_(Kf),
-    voidVolume_(std::move(voidVolume))
-{}
-
-
-double waterStiffenedServo::waterStiffness() const
+    walls_(std::move(walls)),
+    servo_(std::move(servo))
 {
-    const double V = voidVolume_();
-    return Kf_*cylinderArea(cell_)/(V > vSmall ? V : vSmall);
+    if (!walls_ || !servo_) dem::fail("undrainedWallServo: the walls and the servo must be set");
+    index_ = walls_->addServo(wall, *servo_);
 }
 
 
-void waterStiffenedServo::update(dem::Wall& wall, const double time, const double dt)
+void undrainedWallServo::update(dem::Wall& wall, const double time, const double dt)
 {
+    // The servo's own update: its error (the stages' convergence checks)
+    // and integral action; its rate is replaced below unless there is no
+    // water (kappa 0: the StressServo as it is)
     servo_->update(wall, time, dt);
-    const double A = cylinderArea(cell_);
-    const double kContacts =
-        double(std::max<std::size_t>(wall.contacts, 1))*servo_->contactStiffness(wall, dt)/A;
-    const double kWater = waterStiffness();
-    wall.setRate(wall.rate()*kContacts/(kContacts + kWater));
+    if (!(walls_->kappa() > 0)) return;
+    const double x = walls_->compression(index_, time, dt);
+    const double rate =
+        servo_->inward()*x/dt + walls_->contactShare(index_)*servo_->baseRate();
+    wall.setRate(std::clamp(rate, -servo_->maxRate(), servo_->maxRate()));
 }
 
 } // End namespace poroDem

@@ -1,15 +1,42 @@
 /*---------------------------------------------------------------------------*\
 Class
-    Foam::poroDem::waterStiffenedServo
+    Foam::poroDem::undrainedWalls, Foam::poroDem::undrainedWallServo
 
 Description
-    meshDarcy's cylinder servo with the water in its gain. lab::StressServo
-    takes the wall's contacts as the only springs: dsigma/dx = contacts k/A.
-    The closed water adds Kf A/Vvoid (the void volume the wall sweeps),
-    which with the real Kf = 2.1e9 Pa is several times the contacts' and
-    makes the servo overshoot; its rate is scaled by
-    k_contacts/(k_contacts + k_water). The restart state is the inner
-    servo's.
+    meshDarcy's wall control with the pore water in it (issue 18).
+
+    The walls of the cell enclose one body of water. A wall displacement x_l
+    (compressive, > 0 into the specimen) of area A_l changes the pore
+    pressure of a closed specimen by kappa A_l x_l, kappa = w Kf/Vvoid, and
+    the wall's own contact stress by c_l x_l, c_l = max(contacts, 1)
+    (kn + eta/dt)/A_l (lab::StressServo's one-step contact stiffness). Each
+    DEM step, for the stress-controlled walls j (their StressServo: target,
+    alpha) together, undrainedWalls solves the linear model
+
+        c_j x_j + kappa (sum_servo A_l x_l + D) = -alpha_j e_j
+
+    e_j = measured - target (the wall's TOTAL stress: contacts plus the
+    fluid's load on it), D = sum over the other walls (plates at a constant
+    rate) of A_l x_l this step. The kappa D term is the feedforward: with a
+    stiff water and few contacts the cylinder then keeps the water's volume
+    against the plates exactly (dR = -R dH/(2H) when c << kappa A, as
+    lab::ConstantVolumeRadius), weighted by kappa A/(c + kappa A) otherwise;
+    the rest is a Newton step on the stress error with the combined
+    stiffness (not the contact servo's rate scaled towards zero). Several
+    servos (an isotropic loading stage) are solved together: the water
+    takes the common part of their errors, the contacts the differences
+    (the matrix diag(c) + kappa 1 A^T, Gaussian elimination).
+
+    w (the water's weight, from the coupling) is 1 for a closed specimen
+    (every patch of p zeroGradient) and T/(T + dt) with a drained patch, T
+    the water's drainage time (doc/meshDarcy.md); kappa = 0 gives back the
+    StressServo, bit for bit.
+
+    undrainedWallServo is the controller of one stress-controlled wall: its
+    StressServo's own update keeps its error and integral action (its base
+    rate, scaled by the contacts' share c/(c + kappa A_servo), is added to
+    the solved rate), the rate is clamped at the servo's maxRate. The
+    restart state is the inner servo's.
 
     No OpenFOAM type: tests/coupling/testWaterStiffenedServo.
 
@@ -22,7 +49,6 @@ SourceFiles
 #define poroDem_waterStiffenedServo_H
 
 #include "laboratory/Servo.hpp"
-#include "laboratory/TriaxialCell.hpp"
 
 #include <functional>
 #include <memory>
@@ -33,29 +59,76 @@ namespace Foam
 namespace poroDem
 {
 
-class waterStiffenedServo
+class undrainedWalls
+{
+public:
+
+    //- kappa(): the water's stiffness per volume [Pa/m3], w Kf/Vvoid now
+    //  (0: no water)
+    explicit undrainedWalls(std::function<double()> kappa);
+
+    //- A stress-controlled wall (the servo measures its stress and holds
+    //  its target); returns its index for compression()
+    std::size_t addServo(const dem::Wall& wall, const lab::StressServo& servo);
+
+    //- A wall moved by its own controller (a plate at a constant rate):
+    //  inward +1 if a positive rate compresses, its area [m2]. Its rate of
+    //  this step counts if it comes before the servos in world.walls.
+    void addMovingWall(const dem::Wall& wall, double inward, std::function<double()> area);
+
+    //- The compressive displacement [m] of servo i this step (all servos
+    //  solved at the first call of a step)
+    double compression(std::size_t i, double time, double dt);
+
+    //- The contacts' share c_i/(c_i + kappa A_servo) of servo i this step
+    double contactShare(std::size_t i) const { return servos_[i].share; }
+
+    //- kappa now [Pa/m3]
+    double kappa() const { return kappa_(); }
+
+private:
+
+    struct servoWall
+    {
+        const dem::Wall* wall;
+        const lab::StressServo* servo;
+        double x = 0, share = 1;
+    };
+    struct movingWall
+    {
+        const dem::Wall* wall;
+        double inward;
+        std::function<double()> area;
+    };
+
+    std::function<double()> kappa_;
+    std::vector<servoWall> servos_;
+    std::vector<movingWall> moving_;
+    double solvedTime_, solvedDt_;
+
+    void solve(double dt);
+};
+
+
+class undrainedWallServo
 :
     public dem::WallController
 {
+    std::shared_ptr<undrainedWalls> walls_;
     std::shared_ptr<lab::StressServo> servo_;
-    const lab::TriaxialCell& cell_;
-    double Kf_;
-    std::function<double()> voidVolume_;
+    std::size_t index_;
 
 public:
 
-    //- The servo of the cylinder of cell, the water's bulk modulus Kf [Pa]
-    //  and its void volume now [m3]
-    waterStiffenedServo
+    //- The controller of wall (servo: its stress servo), registered in walls
+    undrainedWallServo
     (
+        std::shared_ptr<undrainedWalls> walls,
         std::shared_ptr<lab::StressServo> servo,
-        const lab::TriaxialCell& cell,
-        double Kf,
-        std::function<double()> voidVolume
+        const dem::Wall& wall
     );
 
-    //- The water's stiffness on the cylinder [Pa/m]: Kf A/Vvoid
-    double waterStiffness() const;
+    const lab::StressServo& servo() const { return *servo_; }
 
     void update(dem::Wall& wall, double time, double dt) override;
 

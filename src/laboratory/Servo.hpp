@@ -53,6 +53,13 @@ public:
     void setApproachRate(double rate);
     double approachRate() const { return approachRate_; }
     double maxRate() const { return maxRate_; }
+    // The servo's measurement and geometry (read-only; controllers that
+    // wrap the servo, e.g. meshDarcy's undrainedWalls, use them).
+    double measuredStress() const { return stress_(); }
+    double area() const { return area_(); }
+    double inward() const { return inward_; }
+    double alpha() const { return alpha_; }
+    double baseRate() const { return baseRate_; }  // the integral action's base rate
     // Mass for the wall dashpot eta_n(m) in the gain: the (largest) mass of
     // the particles that touch the wall.
     void setContactMass(double mass);
