@@ -186,7 +186,7 @@ add_test(NAME tutorial.skemptonB.realWater
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.realWater"
         -realWater)
 set_tests_properties(tutorial.skemptonB.realWater PROPERTIES TIMEOUT 300)
-set(REAL_WATER_STRAIN 0.02 CACHE STRING "axial strain of tutorial.undrainedTriaxial.realWater")
+set(REAL_WATER_STRAIN 0.02)  # axial strain of tutorial.undrainedTriaxial.realWater
 add_test(NAME tutorial.undrainedTriaxial.realWater
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
         "${scratch}/undrainedTriaxial.realWater" -realWater ${REAL_WATER_STRAIN})

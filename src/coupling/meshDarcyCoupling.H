@@ -119,7 +119,7 @@ Structure (issue 16): this class is the orchestrator; its jobs are
         stabilityEstimate    the fluid stiffness -> couplingLimits (fluidStiffness)
         meshDarcyState       the restart state <time>/uniform/meshDarcyState
         meshDarcyTable       the time series postProcessing/meshDarcy/0/meshDarcy.dat
-        waterStiffenedServo  the cylinder's servo with the water in its gain
+        undrainedWalls       the stress-controlled walls with the water (waterStiffenedServo.H)
     update() runs a fluid step when one is due (called by the simulation's
     step()); stabilityLimits() returns the limits, and maxTimeStep() the DEM
     step they allow, which the solver sets (simulation::limitTimeStep).
