@@ -333,7 +333,9 @@ void meshDarcyCoupling::update(dem::World& world)
 
 void meshDarcyCoupling::useFrame()
 {
-    storage_.setVolumeRatio(motion_->frame().volumeRatio());
+    storage_.setCellVolumes(motion_->cellVolumes());
+    const meshFrame toBlockMesh(motion_->referenceFrame());
+    map_.setKernelFrame(toBlockMesh.scale, toBlockMesh.offset);
     map_.setGradientScale(motion_->frame().scale);
     loads_.setFrame(motion_->frame());
 }

@@ -33,6 +33,7 @@ meshStretch::meshStretch(fvMesh& mesh, const scalar tolerance)
 :
     mesh_(mesh),
     points0_(blockMeshPoints(mesh)),
+    V0_(mesh.V().field()),
     tolerance_(tolerance)
 {}
 
@@ -178,6 +179,22 @@ meshFrame cylinderStretch::frameOf(const scalarField& gm, const scalarField& gw)
 }
 
 
+scalar cylinderStretch::volumeFactor(const scalarField& g) const
+{
+    return sqr(g[0]/radius0_)*(g[2] - g[1])/(z1_ - z0_);
+}
+
+
+scalarField cylinderStretch::referenceGeometry() const
+{
+    scalarField g(3);
+    g[0] = radius0_;
+    g[1] = z0_;
+    g[2] = z1_;
+    return g;
+}
+
+
 void cylinderStretch::describe(Ostream& os) const
 {
     os  << "blockMesh radius " << rMax_ << " m, of equal area " << radius0_
@@ -261,6 +278,26 @@ meshFrame boxStretch::frameOf(const scalarField& gm, const scalarField& gw) cons
     }
     f.identity = false;
     return f;
+}
+
+
+scalar boxStretch::volumeFactor(const scalarField& g) const
+{
+    scalar f = 1;
+    for (label d = 0; d < 3; ++d) f *= (g[2*d + 1] - g[2*d])/(hi0_[d] - lo0_[d]);
+    return f;
+}
+
+
+scalarField boxStretch::referenceGeometry() const
+{
+    scalarField g(6);
+    for (label d = 0; d < 3; ++d)
+    {
+        g[2*d] = lo0_[d];
+        g[2*d + 1] = hi0_[d];
+    }
+    return g;
 }
 
 

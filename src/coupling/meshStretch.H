@@ -24,7 +24,8 @@ Description
     exact for the affine stretch (cell centres, volumes, which ball is in
     which cell); the mesh's metric (face areas over distances, the kernel's
     distances) is off by at most the tolerance. tolerance 0 moves the mesh
-    at every change (the frame is the identity).
+    at every change (the frame is the identity). The cells' volumes the
+    water balance uses are cellVolumes(), analytic in the stretch.
 
     The restart state holds both geometries (cylinder: R, bottom, top; box:
     lower and upper bound per axis): geometry() of the mesh and
@@ -74,8 +75,9 @@ class meshStretch
 protected:
 
     fvMesh& mesh_;
-    //- The blockMesh points the stretch starts from
+    //- The blockMesh points the stretch starts from, and its cells' volumes
     const pointField points0_;
+    const scalarField V0_;
     //- Relative change of the stretch that moves the mesh
     scalar tolerance_;
     //- Geometry of the mesh (its last movePoints) and of the walls (the
@@ -89,6 +91,10 @@ protected:
     virtual pointField pointsOf(const scalarField& g) const = 0;
     //- The map from a wall geometry onto a mesh geometry
     virtual meshFrame frameOf(const scalarField& gMesh, const scalarField& gWalls) const = 0;
+    //- Volume of a geometry over that of the blockMesh points
+    virtual scalar volumeFactor(const scalarField& g) const = 0;
+    //- The geometry of the blockMesh points
+    virtual scalarField referenceGeometry() const = 0;
 
     //- The frame of the two geometries (identity if they are equal)
     void updateFrame();
@@ -124,8 +130,18 @@ public:
     //- The map from the cell onto the mesh at the last follow()
     const meshFrame& frame() const { return frame_; }
 
+    //- The map from the mesh (where it is) back onto the blockMesh points
+    meshFrame referenceFrame() const { return frameOf(referenceGeometry(), meshGeometry_); }
+
     //- The mesh points on the walls' geometry (what paraFoam should show)
     pointField wallPoints() const { return pointsOf(wallGeometry_); }
+
+    //- The cells' volumes on the walls' geometry: the blockMesh volumes
+    //  times the stretch's volume factor. Not the moved mesh's own volumes:
+    //  with warped faces (the O-grid's arcs) movePoints' volumes are not
+    //  exactly affine in the stretch (~2e-7), and the closed water saw that
+    //  as a jump of u by 1-2 kPa (Kf 2.1e9) at every move.
+    tmp<scalarField> cellVolumes() const { return V0_*volumeFactor(wallGeometry_); }
 
     //- The geometry of the mesh and of the walls (restart state) and its size
     const scalarField& geometry() const { return meshGeometry_; }
@@ -153,6 +169,8 @@ class cylinderStretch
     scalarField wallGeometryOf(const dem::World&) const override;
     pointField pointsOf(const scalarField& g) const override;
     meshFrame frameOf(const scalarField& gMesh, const scalarField& gWalls) const override;
+    scalar volumeFactor(const scalarField& g) const override;
+    scalarField referenceGeometry() const override;
 
 public:
 
@@ -176,6 +194,8 @@ class boxStretch
     scalarField wallGeometryOf(const dem::World& world) const override;
     pointField pointsOf(const scalarField& g) const override;
     meshFrame frameOf(const scalarField& gMesh, const scalarField& gWalls) const override;
+    scalar volumeFactor(const scalarField& g) const override;
+    scalarField referenceGeometry() const override;
 
 public:
 

@@ -143,6 +143,10 @@ public:
 
     // Mesh -> particles and walls
 
+        //- kernel: positions x are on a stretch of the mesh the map was
+        //  built on, offset + scale x on that mesh (meshStretch::referenceFrame)
+        void setKernelFrame(const vector& scale, const vector& offset) { volume_.setKernelFrame(scale, offset); }
+
         //- The mesh lags the walls' stretch: its gradients times s are the
         //  cell's (meshFrame::scale; one: no lag)
         void setGradientScale(const vector& s) { force_.setGradientScale(s); }

@@ -26,7 +26,10 @@ Foam::poroDem::solidVolumeKernel::solidVolumeKernel
     support_(support),
     binOrigin_(Zero),
     binSize_(1),
-    nBins_{1, 1, 1}
+    nBins_{1, 1, 1},
+    refC_(mesh.cellCentres()),
+    refV_(mesh.V().field()),
+    refPoints_(mesh.points())
 {}
 
 
@@ -34,11 +37,15 @@ Foam::poroDem::solidVolumeKernel::solidVolumeKernel
 
 void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
 {
-    if (rMax == updateRMax_ && updatePoints_.size() == mesh_.nPoints() && updatePoints_ == mesh_.points())
+    if (!frameSet_ && (refPoints_.size() != mesh_.nPoints() || refPoints_ != mesh_.points()))
     {
-        return;
+        // No frame: the kernel follows the mesh as it is
+        refC_ = mesh_.cellCentres();
+        refV_ = mesh_.V().field();
+        refPoints_ = mesh_.points();
+        updateRMax_ = -1;
     }
-    updatePoints_ = mesh_.points();
+    if (rMax == updateRMax_) return;
     updateRMax_ = rMax;
     for (std::vector<label>& c : candidates_) c.clear();
     std::fill(anchor_.begin(), anchor_.end(), point::uniform(GREAT));
@@ -46,8 +53,8 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
     // H_c = support h_c, h_c = 2 R_c/sqrt(3): every point of a convex cell
     // lies within R_c < H_c of its centre, so the own cell always has a
     // positive weight (support >= 1 > sqrt(3)/2)
-    const pointField& points = mesh_.points();
-    const vectorField& C = mesh_.cellCentres();
+    const pointField& points = refPoints_;
+    const vectorField& C = refC_;
     const labelListList& cellPoints = mesh_.cellPoints();
     H_.setSize(mesh_.nCells());
     invH2_.setSize(mesh_.nCells());
@@ -110,7 +117,7 @@ void Foam::poroDem::solidVolumeKernel::collect
     std::vector<label>& out
 ) const
 {
-    const vectorField& C = mesh_.cellCentres();
+    const vectorField& C = refC_;
     out.clear();
     label k[3];
     for (direction d = 0; d < 3; ++d)
@@ -190,8 +197,8 @@ void Foam::poroDem::solidVolumeKernel::weighOver
     (
         x.x(), x.y(), x.z(), 1/sqr(particleSupport*r),
         candidates.data(), candidates.size(),
-        reinterpret_cast<const double*>(mesh_.cellCentres().cdata()), invH2_.cdata(),
-        mesh_.V().field().cdata(), weights_.data()
+        reinterpret_cast<const double*>(refC_.cdata()), invH2_.cdata(),
+        refV_.cdata(), weights_.data()
     );
 
     if (!(sum > 0))
@@ -216,9 +223,21 @@ void Foam::poroDem::solidVolumeKernel::weigh
     const label centreCell
 ) const
 {
+    const point xr = toRef(x);
+    const scalar rr = r*radiusScale_;
     std::vector<label> all;
-    collect(x, particleSupport*r, 0, all);
-    weighOver(x, r, centreCell, all);
+    collect(xr, particleSupport*rr, 0, all);
+    weighOver(xr, rr, centreCell, all);
+}
+
+
+void Foam::poroDem::solidVolumeKernel::setReferenceFrame(const vector& scale, const vector& offset)
+{
+    frameSet_ = true;
+    refScale_ = scale;
+    refOffset_ = offset;
+    refIdentity_ = scale == vector::one && offset == vector::zero;
+    radiusScale_ = std::cbrt(scale.x()*scale.y()*scale.z());
 }
 
 
@@ -240,13 +259,15 @@ void Foam::poroDem::solidVolumeKernel::weighParticle
     const label centreCell
 )
 {
-    const scalar skin = skinFactor*r;
-    if (magSqr(x - anchor_[i]) > skin*skin)
+    const point xr = toRef(x);
+    const scalar rr = r*radiusScale_;
+    const scalar skin = skinFactor*rr;
+    if (magSqr(xr - anchor_[i]) > skin*skin)
     {
-        collect(x, particleSupport*r, skin, candidates_[i]);
-        anchor_[i] = x;
+        collect(xr, particleSupport*rr, skin, candidates_[i]);
+        anchor_[i] = xr;
     }
-    weighOver(x, r, centreCell, candidates_[i]);
+    weighOver(xr, rr, centreCell, candidates_[i]);
 }
 
 

@@ -59,9 +59,27 @@ class solidVolumeKernel
     mutable std::vector<label> cells_;
     mutable std::vector<scalar> weights_;
 
-    //- The mesh points and rMax of the last update() (unchanged: no update)
-    pointField updatePoints_;
+    //- The mesh as it was built on (the blockMesh points in meshDarcy): the
+    //  kernel lives there, so that it does not change when the mesh moves
+    //  (without a frame, the mesh as it is: rebuilt when its points moved)
+    vectorField refC_;
+    scalarField refV_;
+    pointField refPoints_;
+    bool frameSet_ = false;
+    //- Positions given -> that mesh: x_ref = offset + scale x (meshDarcy:
+    //  the stretched mesh's frame back onto the blockMesh's), and the radius
+    //  scale cbrt(s_x s_y s_z)
+    vector refScale_ = vector::one;
+    vector refOffset_ = Zero;
+    scalar radiusScale_ = 1;
+    bool refIdentity_ = true;
+    //- rMax of the last update() (unchanged: no update)
     scalar updateRMax_ = -1;
+
+    point toRef(const point& x) const
+    {
+        return refIdentity_ ? x : refOffset_ + point(cmptMultiply(refScale_, x));
+    }
 
     // Per particle (by id): the cells within its support plus a skin
     // around the position it had then (candidates_, anchor_), so that a
@@ -94,9 +112,16 @@ public:
     //- H_c of each cell at the last update()
     const scalarField& supportRadius() const { return H_; }
 
-    //- H_c of every cell and the bin grid for spheres up to rMax, if the
-    //  mesh points or rMax changed (then the particles' candidates too)
+    //- H_c of every cell and the bin grid for spheres up to rMax, if rMax
+    //  changed (then the particles' candidates too)
     void update(scalar rMax);
+
+    //- The positions given are those of a mesh stretched from the one the
+    //  kernel was built on: x_built = offset + scale x. The kernel's cells,
+    //  supports and bins stay those of the built mesh, and a ball's weights
+    //  are affine-invariant (its support an ellipsoid that follows the
+    //  stretch), so that moving the mesh does not move its solid volume.
+    void setReferenceFrame(const vector& scale, const vector& offset);
 
     //- The candidates follow the particles' ids (call before weighParticle)
     void sync(const std::vector<dem::ParticleId>& ids);

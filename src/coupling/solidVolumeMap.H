@@ -128,6 +128,10 @@ public:
     //- kernel: support radius H_c of each cell at the last solidVolume
     const scalarField& kernelSupportRadius() const { return kernel_.supportRadius(); }
 
+    //- kernel: the positions given are a stretch of the mesh it was built
+    //  on (solidVolumeKernel::setReferenceFrame)
+    void setKernelFrame(const vector& scale, const vector& offset) { kernel_.setReferenceFrame(scale, offset); }
+
     //- Sample offsets for a unit radius (empty for cellCentre and kernel)
     const List<vector>& unitSamples() const { return unitSamples_; }
 

@@ -49,9 +49,9 @@ storageSource::storageSource(const fvMesh& mesh, particleMeshMap& map, const dic
 }
 
 
-void storageSource::setVolumeRatio(const scalar ratio)
+void storageSource::setCellVolumes(const scalarField& V)
 {
-    V_ = mesh_.V().field()*ratio;
+    V_ = V;
 }
 
 

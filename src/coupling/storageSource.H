@@ -56,7 +56,7 @@ class storageSource
     //- Always read (its entries are checked also with sourceParticles all)
     skeletonSolid skeleton_;
 
-    //- The cells' volumes in the cell: the mesh's times the frame's ratio
+    //- The cells' volumes on the walls (meshStretch::cellVolumes)
     scalarField V_;
     scalarField Vs_;            //!< solid volume per cell [m3]
     scalarField Vvoid_;         //!< void volume per cell at the last fluid step [m3]
@@ -87,9 +87,9 @@ public:
     void setPorosity(volScalarField& n, const scalarField& Vvoid) const;
     void setPorosity(volScalarField& n) const { setPorosity(n, Vvoid_); }
 
-    //- The mesh moved or lags the walls (meshFrame::volumeRatio): call
-    //  after every motion
-    void setVolumeRatio(scalar ratio);
+    //- The cells' volumes on the walls (meshStretch::cellVolumes): call
+    //  after every motion of the walls
+    void setCellVolumes(const scalarField& V);
     //- Volume of each cell in the cell [m3]
     const scalarField& V() const { return V_; }
 
