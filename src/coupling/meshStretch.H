@@ -22,10 +22,12 @@ Description
     between the mesh is a stretched copy of the cell, and frame() maps the
     cell onto it: x_mesh = offset + scale x (per component). The map is
     exact for the affine stretch (cell centres, volumes, which ball is in
-    which cell); the mesh's metric (face areas over distances, the kernel's
-    distances) is off by at most the tolerance. tolerance 0 moves the mesh
+    which cell); the mesh's metric (face areas over distances: the
+    Laplacian) is off by at most the tolerance. tolerance 0 moves the mesh
     at every change (the frame is the identity). The cells' volumes the
-    water balance uses are cellVolumes(), analytic in the stretch.
+    water balance uses are cellVolumes(), analytic in the stretch, and the
+    kernel of the mapping lives on the blockMesh's cells (referenceFrame()),
+    so that a move of the mesh moves no solid volume between cells.
 
     The restart state holds both geometries (cylinder: R, bottom, top; box:
     lower and upper bound per axis): geometry() of the mesh and
