@@ -217,7 +217,11 @@ void triaxialOutput::openTable() const
         << " sigma3Eff porePressure sEff t pEff q coordination" << nl
         << "# stresses [Pa] compression positive; strains from the start of shearing,"
         << " compression positive; MIT s'=(s1'+s3')/2, t=(s1'-s3')/2;"
-        << " Cambridge p'=(s1'+2s3')/3, q=s1'-s3'" << nl;
+        << " Cambridge p'=(s1'+2s3')/3, q=s1'-s3'" << nl
+        << "# sigma1, sigma3: TOTAL stresses on the plates and the cylinder (contacts + the pore"
+        << " water's load on the wall); porePressure u: the coupling's mean pore pressure (meshDarcy:"
+        << " volume mean over the mesh; postProcessing/meshDarcy has the water's load on each wall);"
+        << " sigma1Eff = sigma1 - u, sigma3Eff = sigma3 - u" << nl;
     for (const std::string& line : kept_) *table_ << line.c_str() << nl;
     table_->flush();
     kept_.clear();
