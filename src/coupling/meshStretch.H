@@ -65,8 +65,6 @@ struct meshFrame
     bool identity = true;
 
     point toMesh(const point& x) const { return offset + point(cmptMultiply(scale, x)); }
-    //- A gradient on the mesh as a gradient in the cell
-    vector gradientToCell(const vector& g) const { return vector(cmptMultiply(scale, g)); }
     //- Cell volume / mesh volume (the same for every cell)
     scalar volumeRatio() const { return 1/(scale.x()*scale.y()*scale.z()); }
 };

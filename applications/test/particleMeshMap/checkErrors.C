@@ -6,14 +6,9 @@ namespace pmmTest
 
 void errors(context& c)
 {
-    [[maybe_unused]] Foam::fvMesh& mesh = c.mesh;
-    [[maybe_unused]] const Foam::argList& args = c.args;
-    [[maybe_unused]] const Foam::Time& runTime = c.mesh.time();
-    [[maybe_unused]] const Foam::boundBox& bb = c.bb;
-    [[maybe_unused]] const Foam::scalar h = c.h, hMax = c.hMax;
-    [[maybe_unused]] const bool uniformCells = c.uniformCells;
-    [[maybe_unused]] std::mt19937_64& rng = c.rng;
-    [[maybe_unused]] std::uniform_real_distribution<double>& u01 = c.u01;
+Foam::fvMesh& mesh = c.mesh;
+const Foam::boundBox& bb = c.bb;
+    const Foam::scalar h = c.h;
 
     // (e) Errors ------------------------------------------------------------
     Info<< nl << "(e) errors" << nl;
