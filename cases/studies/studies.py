@@ -26,6 +26,7 @@ sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 sys.dont_write_bytecode = True
 import studyLib  # noqa: E402
 import curveError  # noqa: E402
+import couplingsExplained  # noqa: E402
 import seedEnsemble  # noqa: E402
 
 SIGMA3 = 20e3           # [Pa] the confining stress of the tutorial
@@ -44,14 +45,28 @@ def meshDarcy(ci=10, mapping="kernel", support=None):
     return c
 
 
-def measurementSphere(ci=1, rr=2, strainMeasure="velocityFit", poreForces=None):
+def measurementSphere(ci=1, rr=2, strainMeasure="velocityFit", poreForces=None, waterStrain="pores",
+                      volumeBalance="specimen", wallElements=None):
     """The set-up of tutorials/undrainedTriaxial/measurementSphere (Kf = Ew
     under waterStrain pores, so fluidBulkModulus is the sphere modulus)."""
     c = {"model": "measurementSphere", "radiusRatio": rr, "strainMeasure": strainMeasure,
-         "volumeBalance": "specimen", "waterStrain": "pores", "couplingInterval": ci}
+         "volumeBalance": volumeBalance, "waterStrain": waterStrain, "couplingInterval": ci}
     if poreForces:
         c["poreForces"] = poreForces
+    if wallElements:
+        c["wallElements"] = wallElements
+    if waterStrain == "sphere":     # eq 6 as written: Ew on the sphere's strain, the paper's 2.1e6 Pa
+        c["sphereModulus"] = 2.1e6
     return c
+
+
+# Section 5 (couplingsExplained.py): one measurement-sphere reading changed
+# at a time; also Pareto variants (couplingInterval 10)
+MS_READINGS = [("effectiveStress", dict(poreForces="effectiveStress")),
+               ("solidFraction", dict(strainMeasure="solidFraction")),
+               ("waterStrainSphere", dict(waterStrain="sphere")),
+               ("volumeBalanceNone", dict(volumeBalance="none")),
+               ("wallElementsNone", dict(wallElements="none"))]
 
 
 class Variant:
@@ -113,8 +128,7 @@ SETS = {
         # couplingInterval 20 is refused at Kf = 2.1e6 Pa (the spheres' explicit
         # exchange limits deltaT x interval; the solver names the limit)
         msIntervals=[1, 2, 5, 10], msRadii=[1.5, 3], msRadiusInterval=10,
-        msOptions=[("solidFraction", dict(strainMeasure="solidFraction")),
-                   ("effectiveStress", dict(poreForces="effectiveStress"))],
+        msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e6, 2.1e7, 2.1e8, 2.1e9], stabK=[1e-7, 1e-5, 1e-3, 1e-2, 1e-1, 1.0],
         stabStrain=0.01, stabTimeout=1800,
         sizes=[(475, [1, 2, 3, 4, 5]), (4000, [1, 2, 3, 4, 5]), (30000, [1, 2, 3])], sizeStrain=0.10,
@@ -124,14 +138,14 @@ SETS = {
         reference=dict(mesh=1, ci=1),
         mdIntervals=[1, 2, 5, 10, 20], mdMeshes=[0.5, 2], mdMeshInterval=10, mdMeshSeeds=[1],
         mdMappings=[], mdDeltaT=[],
-        msIntervals=[1, 10], msRadii=[1.5, 3], msRadiusInterval=10, msOptions=[],
+        msIntervals=[1, 10], msRadii=[1.5, 3], msRadiusInterval=10, msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e7, 2.1e9], stabK=[1e-7, 1e-4, 1e-2, 1.0], stabStrain=0.002, stabTimeout=45,
         sizes=[(475, [1, 2, 3]), (4000, [1, 2, 3])], sizeStrain=0.005, sizeCouplings=["meshDarcy"]),
     "tiny": dict(
         seeds=[1, 2], strain=0.0005, chaosFloor=True,
         reference=dict(mesh=1, ci=5),
         mdIntervals=[5, 10], mdMeshes=[], mdMeshInterval=10, mdMappings=[], mdDeltaT=[],
-        msIntervals=[10], msRadii=[], msRadiusInterval=10, msOptions=[],
+        msIntervals=[10], msRadii=[], msRadiusInterval=10, msOptions=MS_READINGS[:1],
         stabKf=[2.1e6, 2.1e9], stabK=[1e-3], stabStrain=0.0002, stabTimeout=30,
         sizes=[(475, [1, 2]), (700, [1, 2])], sizeStrain=0.0003, sizeCouplings=["meshDarcy"]),
 }
@@ -633,6 +647,7 @@ def report(st, out, command, elapsed):
     size = analyseSize(st)
     parts, bars = costSplit(st)
     files = figures(st, out, pareto, front, spread, stab, size, parts, bars)
+    explained = couplingsExplained.section(st, pareto, done, out, g, mdTable, writeDat)
     pcols = ["key", "model", "n", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorUSpread", "errorT",
              "errorTSpread", "errorUFinal", "errorBalance", "noDifference", "front", "peakU", "peakT", "classes", "classMatch"]
     writeDat(os.path.join(out, "pareto.dat"), pcols, pareto,
@@ -653,7 +668,7 @@ def report(st, out, command, elapsed):
         rows, stats, cv = seedEnsemble.ensemble(ens, S["strain"])
         seedEnsemble.writeTable(os.path.join(out, "ensembleReference.dat"), rows, stats, cv,
                                 "seed ensemble of the reference run (%s)" % st.reference.label)
-    readme(st, out, command, time.time() - st.t0, pareto, front, spread, stab, size, parts, bars, files)
+    readme(st, out, command, time.time() - st.t0, pareto, front, spread, stab, size, parts, bars, files, explained)
 
 
 def gitInfo():
@@ -694,7 +709,7 @@ def machine():
     return m + "; load average at the end %.1f / %.1f / %.1f (1/5/15 min)" % load
 
 
-def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, bars, files):
+def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, bars, files, explained):
     S = st.S
     name = st.name
     L = []
@@ -762,7 +777,7 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
     if msr:
         L.append("- measurementSphere against the meshDarcy reference: error of u %s–%s, of t %s–%s; its peak u "
                  "%s–%s kPa against the reference's %s kPa: the two couplings disagree by far more than the "
-                 "spread between specimens (section 5 of the issue is to explain why; not done here)."
+                 "spread between specimens (why: the next section)."
                  % (g(min(r["errorU"] for r in msr)), g(max(r["errorU"] for r in msr)),
                     g(min(r["errorT"] for r in msr)), g(max(r["errorT"] for r in msr)),
                     g(min(r["peakU"] for r in msr)), g(max(r["peakU"] for r in msr)),
@@ -785,6 +800,7 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
         L.append("- The closed specimen's exact balance u = Kf (e0/e − 1): the reference run is within %s of its "
                  "peak (RMS)." % g(ref[0]["errorBalance"]))
     L.append("")
+    L += explained
     # cost split
     L.append("## Cost of one step, by part\n")
     L.append("![cost split](costSplit.png)\n")
@@ -885,11 +901,12 @@ later work:
   and 8), no Terzaghi or Skempton-B errors in this summary (those are
   checked by tutorials/terzaghi and tutorials/skemptonB).
 - **Sweeps.** Quick: meshDarcy couplingInterval 1, 2, 5, 10, 20 and the mesh
-  ×0.5 and ×2; measurementSphere couplingInterval 1, 10 and radiusRatio 1.5, 3.
+  ×0.5 and ×2; measurementSphere couplingInterval 1, 10, radiusRatio 1.5, 3
+  and the readings of section 5 (poreForces, strainMeasure, waterStrain,
+  volumeBalance, wallElements).
   The full set adds couplingInterval 50, the mapping options (cellCentre,
   subParticle, kernel support 1 and 3), deltaT × 0.5, measurementSphere
-  intervals 2, 5, strainMeasure solidFraction and poreForces
-  effectiveStress (measurementSphere couplingInterval 20 is refused by the
+  intervals 2, 5 (measurementSphere couplingInterval 20 is refused by the
   solver at Kf = 2.1e6 Pa: deltaT × interval beyond the spheres' explicit
   water-spring limit, 4.3e-6 s per DEM step at interval 20). A mesh of four ball diameters and "the coarsest mesh that
   still works" are not searched for.
@@ -904,8 +921,10 @@ later work:
   constantVolume and k → ∞ against drained; the loose, liquefying test) are
   not run. The explicit limit of measurementSphere is mapped only as far as
   these points go.
-- **Section 5** (why meshDarcy and measurementSphere differ) is not started:
-  the table above only shows that they do, and by how much at 1 %.
+- **Section 5** (why the couplings differ) runs one reading at a time at
+  1 % strain on 3 specimens, where the effect of a reading on peak u is
+  measurable; its effect on the class and the steady state (10 %) needs the
+  full set.
 - **Chaos.** At 1 % most meshDarcy settings differ from the reference by
   about as much as the default differs from a copy of itself with deltaT ×
   0.9999 (the chaos floor): to separate a setting's systematic effect from
@@ -961,6 +980,7 @@ def main():
     if a.only != "run":
         report(st, out, command, elapsed)
         need = ["README.md", "pareto.png", "pareto.dat", "paretoFront.dat", "costSplit.png", "costSplit.dat",
+                "couplings.png", "couplings.dat",
                 "stabilityMap.png", "stability.dat", "specimenSize.png", "specimenSize.dat"]
         missing = [f for f in need if not os.path.isfile(os.path.join(out, f))]
         if missing:
