@@ -15,15 +15,36 @@ Foam::poroDem::particleFluidForce::particleFluidForce
     const particleCellLocator& locator,
     const forceModel force,
     const interpolationMethod interpolation,
-    const scalar maxPorosity
+    const scalar maxPorosity,
+    const solidVolumeKernel* kernel
 )
 :
     mesh_(mesh),
     locator_(locator),
     force_(force),
     interpolation_(interpolation),
-    maxPorosity_(maxPorosity)
-{}
+    maxPorosity_(maxPorosity),
+    kernel_(kernel)
+{
+    if (interpolation_ == interpolationMethod::kernel && !kernel_)
+    {
+        FatalErrorInFunction
+            << "pressureInterpolation kernel without the mapping's kernel" << exit(FatalError);
+    }
+}
+
+
+const Foam::poroDem::solidVolumeKernel&
+Foam::poroDem::particleFluidForce::readyKernel() const
+{
+    if (!kernel_->ready())
+    {
+        FatalErrorInFunction
+            << "pressureInterpolation kernel before the first solid-volume mapping"
+            << exit(FatalError);
+    }
+    return *kernel_;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -43,6 +64,18 @@ void Foam::poroDem::particleFluidForce::particlePressure
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
             pp[i] = p[locator_.centreCell(i)];
+        }
+        return;
+    }
+    if (interpolation_ == interpolationMethod::kernel)
+    {
+        const solidVolumeKernel& kernel = readyKernel();
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            kernel.weighWithGradients(demIO::toVector(particles.x[i]), particles.radius[i], locator_.centreCell(i));
+            scalar v = 0;
+            forAll(kernel.cells(), k) v += kernel.weights()[k]*p[kernel.cells()[k]];
+            pp[i] = v;
         }
         return;
     }
@@ -70,6 +103,12 @@ void Foam::poroDem::particleFluidForce::fluidForces
     }
 
     locator_.locateAllCentres(particles);
+
+    if (interpolation_ == interpolationMethod::kernel)
+    {
+        kernelForces(p, porosity, particles, F);
+        return;
+    }
 
     const tmp<volVectorField> tgradP(fvc::grad(p));
     const volVectorField& gradP = tgradP();
@@ -101,6 +140,39 @@ void Foam::poroDem::particleFluidForce::fluidForces
             factor = 1/(1 - n);
         }
 
+        const vector f =
+            -dem::sphereVolume(particles.radius[i])*factor*(scaled ? vector(cmptMultiply(gradientScale_, g)) : g);
+        F[i] = dem::Vec3(f.x(), f.y(), f.z());
+    }
+}
+
+
+void Foam::poroDem::particleFluidForce::kernelForces
+(
+    const volScalarField& p,
+    const volScalarField& porosity,
+    const dem::Particles& particles,
+    std::vector<dem::Vec3>& F
+) const
+{
+    const solidVolumeKernel& kernel = readyKernel();
+    const bool scaled = gradientScale_ != vector::one;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        kernel.weighWithGradients(demIO::toVector(particles.x[i]), particles.radius[i], locator_.centreCell(i));
+        const std::vector<label>& cells = kernel.cells();
+        vector g = Zero;
+        scalar n = 0;
+        forAll(cells, k)
+        {
+            g += p[cells[k]]*kernel.gradients()[k];
+            n += kernel.weights()[k]*porosity[cells[k]];
+        }
+        scalar factor = 1;
+        if (force_ == forceModel::darcy)
+        {
+            factor = 1/(1 - min(max(n, 0.0), maxPorosity_));
+        }
         const vector f =
             -dem::sphereVolume(particles.radius[i])*factor*(scaled ? vector(cmptMultiply(gradientScale_, g)) : g);
         F[i] = dem::Vec3(f.x(), f.y(), f.z());

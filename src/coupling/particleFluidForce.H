@@ -20,7 +20,13 @@ Description
     plane) (linear between opposite faces of a hex, the face's own snGrad
     on the face), so that the force sees the odd-even pressure mode that
     fvc::grad misses and matches the Darcy fluxes (p itself is then
-    interpolated cellPoint). n is the porosity of the centre's cell,
+    interpolated cellPoint); or `kernel` (mapping kernel only): p and
+    grad(p) of the kernel interpolant p(x) = sum_c w_c(x) p_c with the
+    mapping's own weights, whose exact gradient sum_c p_c grad w_c makes
+    the force the adjoint of the solid-volume deposit (buoyancy: exactly
+    minus the derivative of sum_c p_c Vs_c), so that every pressure mode the
+    deposit creates pushes back on the balls (doc/meshDarcy.md, "k -> 0").
+    n is the porosity of the centre's cell (kernel: its kernel mean),
     clamped to [0, darcyCoeffs.maxPorosity] (default 0.9, i.e. at most
     10 V_p |grad p|) so that a nearly empty cell cannot make 1/(1-n) blow up.
 
@@ -35,6 +41,7 @@ SourceFiles
 #define poroDem_particleFluidForce_H
 
 #include "particleCellLocator.H"
+#include "solidVolumeKernel.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 
@@ -50,7 +57,7 @@ class particleFluidForce
 public:
 
     enum class forceModel { darcy, buoyancy, none };
-    enum class interpolationMethod { cell, cellPoint, faceGradient };
+    enum class interpolationMethod { cell, cellPoint, faceGradient, kernel };
 
 private:
 
@@ -59,6 +66,8 @@ private:
     forceModel force_;
     interpolationMethod interpolation_;
     scalar maxPorosity_;
+    //- The mapping's kernel (pressureInterpolation kernel)
+    const solidVolumeKernel* kernel_;
     //- The mesh's gradients to the cell's (meshFrame::scale: the mesh lags
     //  the walls' stretch); one: none
     vector gradientScale_ = vector::one;
@@ -73,6 +82,18 @@ private:
         const label celli
     ) const;
 
+    //- The kernel, which must have mapped once (FatalError otherwise)
+    const solidVolumeKernel& readyKernel() const;
+
+    //- fluidForces with pressureInterpolation kernel
+    void kernelForces
+    (
+        const volScalarField& p,
+        const volScalarField& porosity,
+        const dem::Particles& particles,
+        std::vector<dem::Vec3>& F
+    ) const;
+
 public:
 
     //- maxPorosity: darcyCoeffs.maxPorosity (checked by the caller)
@@ -82,7 +103,8 @@ public:
         const particleCellLocator& locator,
         forceModel force,
         interpolationMethod interpolation,
-        scalar maxPorosity
+        scalar maxPorosity,
+        const solidVolumeKernel* kernel = nullptr
     );
 
     particleFluidForce(const particleFluidForce&) = delete;

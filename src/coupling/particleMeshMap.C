@@ -26,6 +26,7 @@ Foam::poroDem::particleMeshMap::interpolationMethodNames
     { interpolationMethod::cell, "cell" },
     { interpolationMethod::cellPoint, "cellPoint" },
     { interpolationMethod::faceGradient, "faceGradient" },
+    { interpolationMethod::kernel, "kernel" },
 });
 
 const Foam::Enum<Foam::poroDem::particleMeshMap::depositMethod>
@@ -83,6 +84,17 @@ Foam::poroDem::particleMeshMap::read(const dictionary& dict)
         }
     }
 
+    if
+    (
+        s.interpolation == interpolationMethod::kernel
+     && s.volume.method != mappingMethod::kernel
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "pressureInterpolation kernel in " << dict.name()
+            << " is the adjoint of the kernel mapping: it needs mapping kernel, not "
+            << mappingMethodNames[s.volume.method] << exit(FatalIOError);
+    }
     if (s.force == forceModel::darcy)
     {
         const dictionary coeffs(dict.subOrEmptyDict("darcyCoeffs"));
@@ -117,7 +129,8 @@ Foam::poroDem::particleMeshMap::particleMeshMap
         locator_,
         settings_.force,
         settings_.interpolation,
-        settings_.maxPorosity
+        settings_.maxPorosity,
+        &volume_.kernel()
     )
 {
     Info<< "particleMeshMap: mapping " << mappingMethodNames[method()];

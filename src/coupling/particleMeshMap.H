@@ -16,7 +16,7 @@ Description
     - particleFluidForce   mesh -> particles: p at the centres and the fluid
                            force (`particleForce` darcy | buoyancy | none,
                            times `pressureInterpolation` cellPoint | cell |
-                           faceGradient); mesh -> walls: patchForce.
+                           faceGradient | kernel); mesh -> walls: patchForce.
 
     The methods are described in the parts' headers. A centre outside the
     mesh is a FatalError naming the particle. Serial only.
@@ -28,7 +28,7 @@ Description
     kernelCoeffs            { support 2; }  // H_c / h_c, >= 1
     particleForce           darcy;          // darcy | buoyancy | none
     darcyCoeffs             { maxPorosity 0.9; }
-    pressureInterpolation   cellPoint;      // cellPoint | cell | faceGradient
+    pressureInterpolation   cellPoint;      // cellPoint | cell | faceGradient | kernel
     \endverbatim
 
 SourceFiles

@@ -231,6 +231,53 @@ void Foam::poroDem::solidVolumeKernel::weigh
 }
 
 
+void Foam::poroDem::solidVolumeKernel::weighWithGradients
+(
+    const point& x,
+    const scalar r,
+    const label centreCell
+) const
+{
+    const point xr = toRef(x);
+    const scalar rr = r*radiusScale_;
+    collect(xr, particleSupport*rr, 0, cells_);
+    const scalar invHp2 = 1/sqr(particleSupport*rr);
+    const label m = cells_.size();
+    weights_.resize(m);
+    gradients_.resize(m);
+    // psi = (1 - q)^4 (1 + 4q), dpsi/dq = -20 q (1 - q)^3 and
+    // dq/dx = h d/q (q^2 = |d|^2 h): grad psi = -20 (1 - q)^3 h d, regular at q = 0
+    scalar sum = 0;
+    vector gradSum = Zero;
+    for (label k = 0; k < m; ++k)
+    {
+        const label c = cells_[k];
+        const vector d = xr - refC_[c];
+        const scalar h = min(invH2_[c], invHp2);
+        const scalar q = std::sqrt(min(magSqr(d)*h, scalar(1)));
+        const scalar a = 1 - q;
+        weights_[k] = a*a*a*a*(1 + 4*q)*refV_[c];
+        gradients_[k] = (-20*a*a*a*h*refV_[c])*d;
+        sum += weights_[k];
+        gradSum += gradients_[k];
+    }
+    if (!(sum > 0))
+    {
+        cells_.assign(1, centreCell);
+        weights_.assign(1, 1.0);
+        gradients_.assign(1, Zero);
+        return;
+    }
+    // w = W/S: grad w = (grad W - w grad S)/S, then d x_ref/d x = refScale
+    const scalar inv = 1/sum;
+    for (label k = 0; k < m; ++k)
+    {
+        weights_[k] *= inv;
+        gradients_[k] = cmptMultiply(refScale_, (gradients_[k] - weights_[k]*gradSum)*inv);
+    }
+}
+
+
 void Foam::poroDem::solidVolumeKernel::setReferenceFrame(const vector& scale, const vector& offset)
 {
     frameSet_ = true;

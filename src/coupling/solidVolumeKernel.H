@@ -58,6 +58,7 @@ class solidVolumeKernel
     labelList binCells_;
     mutable std::vector<label> cells_;
     mutable std::vector<scalar> weights_;
+    mutable std::vector<vector> gradients_;
 
     //- The mesh as it was built on (the blockMesh points in meshDarcy): the
     //  kernel lives there, so that it does not change when the mesh moves
@@ -139,6 +140,17 @@ public:
 
     const std::vector<label>& cells() const { return cells_; }
     const std::vector<scalar>& weights() const { return weights_; }
+
+    //- weigh() and the gradients of the normalised weights with respect to
+    //  x (the position as given: through the reference frame), gradients();
+    //  the kernel interpolant p(x) = sum w_c p_c then has the exact gradient
+    //  sum p_c grad w_c, the adjoint of the solid-volume deposit (a force
+    //  -V sum p_c grad w_c is minus the derivative of sum p_c Vs_c)
+    void weighWithGradients(const point& x, scalar r, label centreCell) const;
+    const std::vector<vector>& gradients() const { return gradients_; }
+
+    //- update() has been called (the supports and bins exist)
+    bool ready() const { return updateRMax_ >= 0; }
 };
 
 } // End namespace poroDem

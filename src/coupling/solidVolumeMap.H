@@ -125,6 +125,9 @@ public:
     depositMethod deposit() const { return deposit_; }
     scalar kernelSupport() const { return kernel_.support(); }
 
+    //- The kernel (mapping kernel; its weights also interpolate, particleFluidForce)
+    const solidVolumeKernel& kernel() const { return kernel_; }
+
     //- kernel: support radius H_c of each cell at the last solidVolume
     const scalarField& kernelSupportRadius() const { return kernel_.supportRadius(); }
 

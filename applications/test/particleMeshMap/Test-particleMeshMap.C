@@ -38,6 +38,11 @@ Description
         solidVolumeKernel (weights >= 0, sum 1, within the supports),
         solidVolumeMap and particleFluidForce give exactly what
         particleMeshMap gives (all mappings; darcy x every interpolation).
+    (g) pressureInterpolation kernel: a uniform p loads no ball (1e-12),
+        the buoyancy force is minus the derivative of sum_c p_c Vs_c with
+        respect to each centre (central differences, 1e-5), a linear p
+        gives -V_p G/(1 - n) to the kernel's first-moment error (10 %
+        on cells of equal volume, 25 % graded), refused without mapping kernel.
     Timing per call for 500 and 20000 particles (printed, not asserted;
     asserted: no octree search in warm calls).
 
@@ -78,6 +83,7 @@ int main(int argc, char *argv[])
     compression(c);
     errors(c);
     parts(c);
+    kernelAdjoint(c);
     timing(c);
 
     Info<< nl << "Test-particleMeshMap: " << nChecks << " checks, " << nFailed

@@ -248,6 +248,7 @@ void compression(context&);
 void errors(context&);
 void parts(context&);
 void timing(context&);
+void kernelAdjoint(context&);
 
 } // End namespace pmmTest
 
