@@ -27,6 +27,7 @@ sys.dont_write_bytecode = True
 import studyLib  # noqa: E402
 import curveError  # noqa: E402
 import couplingsExplained  # noqa: E402
+import limits  # noqa: E402
 import seedEnsemble  # noqa: E402
 
 SIGMA3 = 20e3           # [Pa] the confining stress of the tutorial
@@ -73,8 +74,9 @@ class Variant:
     """A setting a user can choose: key (run directory), label, coupling,
     mesh factor (cell counts per direction x factor), DEM step factor."""
 
-    def __init__(self, key, label, coupling, mesh=1.0, dt=1.0, default=False, seeds=None):
+    def __init__(self, key, label, coupling, mesh=1.0, dt=1.0, default=False, seeds=None, drained=()):
         self.key, self.label, self.coupling, self.mesh, self.dt, self.default = key, label, coupling, mesh, dt, default
+        self.drained = drained  # patches with p = 0 (fixedValue) instead of impermeable
         self.seeds = seeds      # None: all seeds of the set
         self.model = coupling["model"]
 
@@ -130,7 +132,7 @@ SETS = {
         msIntervals=[1, 2, 5, 10], msRadii=[1.5, 3], msRadiusInterval=10,
         msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e6, 2.1e7, 2.1e8, 2.1e9], stabK=[1e-7, 1e-5, 1e-3, 1e-2, 1e-1, 1.0],
-        stabStrain=0.01, stabTimeout=1800,
+        stabStrain=0.01, stabTimeout=1800, limitSeeds=[1, 2, 3], limitStrain=0.10,
         sizes=[(475, [1, 2, 3, 4, 5]), (4000, [1, 2, 3, 4, 5]), (30000, [1, 2, 3])], sizeStrain=0.10,
         sizeCouplings=["meshDarcy", "measurementSphere"]),
     "quick": dict(
@@ -140,6 +142,7 @@ SETS = {
         mdMappings=[], mdDeltaT=[],
         msIntervals=[1, 10], msRadii=[1.5, 3], msRadiusInterval=10, msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e7, 2.1e9], stabK=[1e-7, 1e-4, 1e-2, 1.0], stabStrain=0.002, stabTimeout=45,
+        limitSeeds=[1, 2, 3], limitStrain=0.003,
         sizes=[(475, [1, 2, 3]), (4000, [1, 2, 3])], sizeStrain=0.005, sizeCouplings=["meshDarcy"]),
     "tiny": dict(
         seeds=[1, 2], strain=0.0005, chaosFloor=True,
@@ -147,6 +150,7 @@ SETS = {
         mdIntervals=[5, 10], mdMeshes=[], mdMeshInterval=10, mdMappings=[], mdDeltaT=[],
         msIntervals=[10], msRadii=[], msRadiusInterval=10, msOptions=MS_READINGS[:1],
         stabKf=[2.1e6, 2.1e9], stabK=[1e-3], stabStrain=0.0002, stabTimeout=30,
+        limitSeeds=[1, 2], limitStrain=0.0002,
         sizes=[(475, [1, 2]), (700, [1, 2])], sizeStrain=0.0003, sizeCouplings=["meshDarcy"]),
 }
 
@@ -195,7 +199,8 @@ class Study:
         spec = self.specimen(balls, seed)
         case = os.path.join(self.work, group, v.key, "N%d-s%d" % (balls, seed))
         run = studyLib.Run("%s/%s N%d seed %d" % (group, v.key, balls, seed), case,
-                           lambda: studyLib.makeShear(case, spec, strain, v.coupling, transport, v.mesh, v.dt),
+                           lambda: studyLib.makeShear(case, spec, strain, v.coupling, transport, v.mesh, v.dt,
+                                                      v.drained),
                            estimate=min(shearEstimate(strain, balls, v.coupling, v.mesh, v.dt, transport), timeout or 1e9),
                            errorIsOutcome=outcome, timeout=timeout)
         self.runs.append(run)
@@ -228,6 +233,7 @@ class Study:
                                   transport={"fluidBulkModulus": kf, "permeability": k}, outcome=True,
                                   timeout=S["stabTimeout"])
                 self.stability.append((model, kf, k, case))
+        self.limits = limits.plan(self, Variant, meshDarcy)
         self.size = {}
         for model in S["sizeCouplings"]:
             v = Variant("md-ci10" if model == "meshDarcy" else "ms-ci1", model,
@@ -648,6 +654,7 @@ def report(st, out, command, elapsed):
     parts, bars = costSplit(st)
     files = figures(st, out, pareto, front, spread, stab, size, parts, bars)
     explained = couplingsExplained.section(st, pareto, done, out, g, mdTable, writeDat)
+    explained += limits.section(st, st.limits, done, out, g, mdTable, writeDat)
     pcols = ["key", "model", "n", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorUSpread", "errorT",
              "errorTSpread", "errorUFinal", "errorBalance", "noDifference", "front", "peakU", "peakT", "classes", "classMatch"]
     writeDat(os.path.join(out, "pareto.dat"), pcols, pareto,
@@ -980,7 +987,7 @@ def main():
     if a.only != "run":
         report(st, out, command, elapsed)
         need = ["README.md", "pareto.png", "pareto.dat", "paretoFront.dat", "costSplit.png", "costSplit.dat",
-                "couplings.png", "couplings.dat",
+                "couplings.png", "couplings.dat", "limits.png", "limits.dat",
                 "stabilityMap.png", "stability.dat", "specimenSize.png", "specimenSize.dat"]
         missing = [f for f in need if not os.path.isfile(os.path.join(out, f))]
         if missing:

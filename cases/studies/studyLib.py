@@ -164,10 +164,11 @@ def makeSpecimen(case, balls, seed):
     return ["blockMesh", "poroDemFoam"]
 
 
-def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaTFactor=1.0):
+def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaTFactor=1.0, drainedPatches=()):
     """A shear of the consolidated specimen to `strain` with a coupling
     (couplingProperties dict), the water (transportProperties entries to
-    change) and the mesh (cell-count factor per direction)."""
+    change), the mesh (cell-count factor per direction) and the patches
+    whose p is held at 0 (drained; the others stay impermeable)."""
     if os.path.exists(case):
         shutil.rmtree(case)
     t = timeDirs(specimen)[-1]
@@ -177,6 +178,15 @@ def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaT
     shutil.rmtree(os.path.join(case, "constant", "polyMesh"), ignore_errors=True)
     if os.path.exists(os.path.join(specimen, "0", "p")) and not os.path.exists(os.path.join(case, t, "p")):
         shutil.copy(os.path.join(specimen, "0", "p"), os.path.join(case, t, "p"))
+    for patch in drainedPatches:
+        pf = os.path.join(case, t, "p")
+        with open(pf) as f:
+            text = f.read()
+        text, n = re.subn(r"(\b%s\s*\{)[^}]*\}" % re.escape(patch), r"\1 type fixedValue; value uniform 0; }", text)
+        if n != 1:
+            raise ValueError("%s: no single boundaryField entry of patch %s" % (pf, patch))
+        with open(pf, "w") as f:
+            f.write(text)
     cd = os.path.join(case, "system", "controlDict")
     setEntry(cd, "startFrom", "startTime")
     setEntry(cd, "startTime", t)
