@@ -922,12 +922,13 @@ later work:
   in the okada2007 set-up, class frequencies, peak φ′ and steady-state t,
   the inertial number and "from which N the class no longer depends on the
   specimen" need the full set to 10 % (hours).
-- **Stability.** Only Kf × k at one DEM step; the time-step factor axis and
-  the issue's hard cases (Kf = 2.1e9 with the confining stress held, which
-  needs the "Real water" issue; the limits Kf → ∞, k → 0 against
-  constantVolume and k → ∞ against drained; the loose, liquefying test) are
-  not run. The explicit limit of measurementSphere is mapped only as far as
-  these points go.
+- **Stability.** Only Kf × k at one DEM step, with the default
+  pressureInterpolation (cellPoint: the Kf 2.1e9, k 1e-7 point drifts; the
+  limits section runs it with `kernel`); the time-step factor axis and the
+  loose, liquefying test are not run. The limits (stiff water against
+  constantVolume, drained plates against drained) run to 0.3 % only. The
+  explicit limit of measurementSphere is mapped only as far as these points
+  go.
 - **Section 5** (why the couplings differ) runs one reading at a time at
   1 % strain on 3 specimens, where the effect of a reading on peak u is
   measurable; its effect on the class and the steady state (10 %) needs the
