@@ -186,6 +186,11 @@ add_test(NAME tutorial.skemptonB.realWater
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.realWater"
         -realWater)
 set_tests_properties(tutorial.skemptonB.realWater PROPERTIES TIMEOUT 300)
+# ... and on a loose specimen (packed e 0.90, seed 7): B at 2.1e9 within 1 %
+add_test(NAME tutorial.skemptonB.realWaterLoose
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.realWaterLoose"
+        -realWaterLoose)
+set_tests_properties(tutorial.skemptonB.realWaterLoose PROPERTIES TIMEOUT 300)
 set(REAL_WATER_STRAIN 0.02)  # axial strain of tutorial.undrainedTriaxial.realWater
 add_test(NAME tutorial.undrainedTriaxial.realWater
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
