@@ -2,6 +2,9 @@
 #include "demDictionaries.H"
 #include "demGuard.H"
 
+#include "laboratory/CyclicTriaxialStage.hpp"
+#include "dem/SphereGeometry.hpp"
+
 // The stages of constant/loadingProperties: the table of stage types and
 // their readers (entries, derived limits).
 
@@ -106,6 +109,112 @@ std::unique_ptr<lab::Stage> newShearStage(const stageInput& in)
     checkWallRate(s, "axialRate", c.axialRate, "the top plate", in.cell.world());
     return stage;
 }
+
+// The fewest DEM steps in a loading period of cyclicTriaxial: the plate
+// servo needs O(100) steps to settle on a change of its target (the
+// specimen's compliance in series with the plate contacts), and a stress
+// wave crosses the paper's specimen in ~100 steps; with fewer than 1000
+// steps per period the response is dynamic and the peaks miss the target
+// amplitude by more than 5 %.
+constexpr label minStepsPerPeriod = 1000;
+
+std::unique_ptr<lab::Stage> newCyclicStage(const stageInput& in)
+{
+    const dictionary& s = in.dict;
+    checkEntries(s, {"type", "control", "csr", "deviatorAmplitude", "strainAmplitude", "waveform", "period",
+        "confiningStress", "porePressureRatio", "doubleAmplitudeStrain", "maxCycles", "servoAlpha",
+        "maxWallRate", "integralSteps", "rolling", "rollingLimit"});
+    lab::CyclicSpec c;
+    const word control = s.found("control") ? readModelName(s, "control", {"stress", "strain"}) : word("stress");
+    c.control = control == "strain" ? lab::CyclicSpec::Control::strain : lab::CyclicSpec::Control::stress;
+    c.waveform = (s.found("waveform") ? readModelName(s, "waveform", {"sine", "triangle"}) : word("sine"))
+        == "triangle" ? lab::CyclicSpec::Waveform::triangle : lab::CyclicSpec::Waveform::sine;
+    // The amplitude entries of the control (the others refused, not ignored)
+    const wordList amplitudes = c.control == lab::CyclicSpec::Control::stress
+        ? wordList{"csr", "deviatorAmplitude"} : wordList{"strainAmplitude"};
+    for (const word key : {"csr", "deviatorAmplitude", "strainAmplitude"})
+    {
+        if (s.found(key) && !amplitudes.found(key))
+        {
+            FatalIOErrorInFunction(s)
+                << key << " in " << s.name() << " is not an amplitude of control " << control
+                << "; its amplitude is " << (amplitudes.size() == 1 ? "" : "one of ") << amplitudes
+                << exit(FatalIOError);
+        }
+    }
+    if (c.control == lab::CyclicSpec::Control::stress && s.found("csr") == s.found("deviatorAmplitude"))
+    {
+        FatalIOErrorInFunction(s)
+            << "control stress in " << s.name() << " needs exactly one amplitude: csr (q_cyc/(2 sigma'3,0))"
+            << " or deviatorAmplitude (q_cyc [Pa])" << exit(FatalIOError);
+    }
+    for (const word& key : amplitudes)
+    {
+        if (!s.found(key)) continue;
+        const scalar a = s.get<scalar>(key);
+        if (!(a > 0) || !std::isfinite(a))
+        {
+            FatalIOErrorInFunction(s) << key << " " << a << " in " << s.name() << " must be positive"
+                << exit(FatalIOError);
+        }
+    }
+    c.csr = s.getOrDefault<scalar>("csr", 0);
+    c.deviatorAmplitude = s.getOrDefault<scalar>("deviatorAmplitude", 0);
+    c.strainAmplitude = c.control == lab::CyclicSpec::Control::strain ? s.get<scalar>("strainAmplitude") : 0;
+    c.period = s.get<scalar>("period");
+    c.confiningStress = s.get<scalar>("confiningStress");
+    c.porePressureRatio = s.getOrDefault<scalar>("porePressureRatio", 0);
+    c.doubleAmplitudeStrain = s.getOrDefault<scalar>("doubleAmplitudeStrain", 0);
+    // Required: every cyclic stage ends
+    c.maxCycles = readCount(s, "maxCycles", 1);
+    c.servoAlpha = s.getOrDefault<scalar>("servoAlpha", c.servoAlpha);
+    c.maxWallRate = s.getOrDefault<scalar>("maxWallRate", c.maxWallRate);
+    c.integralSteps = s.getOrDefault<scalar>("integralSteps", c.integralSteps);
+    for (const word key : {"porePressureRatio", "doubleAmplitudeStrain"})
+    {
+        if (s.found(key) && !(s.get<scalar>(key) > 0))
+        {
+            FatalIOErrorInFunction(s) << key << " " << s.get<scalar>(key) << " in " << s.name()
+                << " must be positive (leave it out to not use the criterion)" << exit(FatalIOError);
+        }
+    }
+    if (!(c.period > 0) || !std::isfinite(c.period))
+    {
+        FatalIOErrorInFunction(s) << "period " << c.period << " s in " << s.name() << " must be positive"
+            << exit(FatalIOError);
+    }
+    const scalar dt = in.cell.world().timeStep();
+    if (dt > 0 && c.period < minStepsPerPeriod*dt)
+    {
+        FatalIOErrorInFunction(s)
+            << "period " << c.period << " s in " << s.name() << " is " << c.period/dt << " DEM steps (deltaT "
+            << dt << " s), fewer than " << minStepsPerPeriod << nl
+            << "    The plate servo settles in O(100) steps and a stress wave crosses the specimen in about"
+            << " as many: a shorter period loads it dynamically and misses the amplitude." << nl
+            << "    Use period >= " << minStepsPerPeriod*dt << " s at this deltaT" << exit(FatalIOError);
+    }
+    auto stage = guarded(s, [&] { return std::make_unique<lab::CyclicTriaxialStage>(in.cell, c, in.coupling); });
+    checkStressOverlap(s, "confiningStress", c.confiningStress, in.cell.world());
+    if (c.control == lab::CyclicSpec::Control::stress)
+    {
+        checkWallRate(s, "maxWallRate", c.maxWallRate, "the top plate up to", in.cell.world());
+    }
+    else
+    {
+        // The plate's peak speed: eps_cyc H 2 pi/T (sine), 4 eps_cyc H/T (triangle)
+        const scalar k = c.waveform == lab::CyclicSpec::Waveform::sine ? 2*dem::pi : 4;
+        const scalar rate = k*c.strainAmplitude*in.cell.height()/c.period, rMin = minRadius(in.cell.world());
+        if (dt > 0 && rMin > 0 && !(rate*dt <= maxStepMotion*rMin))
+        {
+            FatalIOErrorInFunction(s)
+                << "strainAmplitude " << c.strainAmplitude << " with period " << c.period << " s in " << s.name()
+                << " moves the top plate at up to " << rate << " m/s, " << rate*dt << " m per DEM step, more than "
+                << 100*maxStepMotion << " % of the smallest ball radius " << rMin << " m" << nl
+                << "    Lower strainAmplitude or lengthen the period" << exit(FatalIOError);
+        }
+    }
+    return stage;
+}
 }
 
 
@@ -117,6 +226,7 @@ const std::vector<stageModel>& stageModels()
         {"isotropicConsolidation", newConsolidationStage},
         {"oedometricLoading", newConsolidationStage},
         {"triaxialShear", newShearStage},
+        {"cyclicTriaxial", newCyclicStage},
     };
     return models;
 }

@@ -269,6 +269,94 @@ void triaxialOutput::write(const lab::TriaxialState& s)
 }
 
 
+void triaxialOutput::writeCycles(const lab::CyclicTriaxialStage& stage, const bool final)
+{
+    cyclic_ = &stage;
+    const std::size_t n = stage.cycles().cycles().size();
+    if (!final && n == cyclesWritten_) return;
+    cyclesWritten_ = n;
+    const std::vector<lab::CycleRecord> rows = final ? stage.allCycles() : stage.cycles().cycles();
+    OFstream os(dir_/"0"/"cycles.dat");
+    os  << "# cycle complete startTime endTime qMax qMin strainMax strainMin doubleAmplitudeStrain"
+        << " uMax ruMax pEffMin shearModulus dampingRatio loopArea" << nl
+        << "# one row per cycle of the cyclicTriaxial stage (a cycle = one loading period T = "
+        << stage.spec().period << " s from t0 = " << stage.cycles().startTime() << " s; complete 0: the cycle"
+        << " the stage stopped in, not a full period); times [s]; stresses [Pa] compression positive;"
+        << " strains axial from the start of the stage" << nl
+        << "# doubleAmplitudeStrain = strainMax - strainMin; ruMax = uMax/sigma'3,0 (sigma'3,0 = "
+        << stage.sigma3Eff0() << " Pa); shearModulus G = (qMax - qMin)/(3 (strainMax - strainMin)) [Pa];"
+        << " loopArea W_D = closed integral of q d(eps_a) [J/m3]; dampingRatio D = W_D/(4 pi W_S),"
+        << " W_S = (qMax - qMin)(strainMax - strainMin)/8" << nl;
+    os.precision(10);
+    for (const lab::CycleRecord& c : rows)
+    {
+        os  << label(c.index) << ' ' << label(c.complete) << ' ' << c.startTime << ' ' << c.endTime << ' '
+            << c.qMax << ' ' << c.qMin << ' ' << c.strainMax << ' ' << c.strainMin << ' '
+            << c.doubleAmplitudeStrain() << ' ' << c.uMax << ' ' << c.ruMax << ' ' << c.pEffMin << ' '
+            << c.shearModulus() << ' ' << c.dampingRatio() << ' ' << c.loopArea << nl;
+    }
+}
+
+
+void triaxialOutput::writeCyclicSummary(Ostream& os) const
+{
+    const lab::CyclicTriaxialStage& c = *cyclic_;
+    const lab::CyclicSpec& spec = c.spec();
+    const bool stress = spec.control == lab::CyclicSpec::Control::stress;
+    os.writeEntry("cyclicControl", word(stress ? "stress" : "strain"));
+    os.writeEntry("cyclicPeriod", spec.period);
+    os.writeEntry("sigma3Eff0", c.sigma3Eff0());
+    os.writeEntry("deviator0", c.deviator0());
+    if (stress)
+    {
+        os.writeEntry("deviatorAmplitude", c.deviatorAmplitude());
+        os.writeEntry("csr", c.deviatorAmplitude()/(2*c.sigma3Eff0()));
+    }
+    else
+    {
+        os.writeEntry("strainAmplitude", spec.strainAmplitude);
+    }
+    os.writeEntry("cyclesFinished", label(c.cycles().cycles().size()));
+    os.writeEntry("stopCriterion", word(lab::nameOf(c.stopReason())));
+    os.writeEntry("stopCycle", label(c.stopCycle()));
+    os.writeEntry("stopCycles", c.stopCycles());
+    // The cycles elapsed when each criterion was first met (-1: not met or not used)
+    os.writeEntry("cyclesToPorePressureRatio", c.cyclesToPorePressureRatio());
+    os.writeEntry("cyclesToDoubleAmplitudeStrain", c.cyclesToDoubleAmplitude());
+    scalar ruMax = 0, daMax = 0;
+    const std::vector<lab::CycleRecord> all = c.allCycles();
+    for (const lab::CycleRecord& r : all)
+    {
+        ruMax = max(ruMax, r.ruMax);
+        daMax = max(daMax, r.doubleAmplitudeStrain());
+    }
+    os.writeEntry("porePressureRatioMax", ruMax);
+    os.writeEntry("doubleAmplitudeStrainMax", daMax);
+    if (stress && c.deviatorAmplitude() > 0)
+    {
+        // The plate servo: each full cycle's peaks |q - q0| over the target
+        // amplitude, their mean and the worst
+        scalar sum = 0, worst = 0;
+        label n = 0;
+        for (const lab::CycleRecord& r : c.cycles().cycles())
+        {
+            for (const scalar peak : {r.qMax - c.deviator0(), c.deviator0() - r.qMin})
+            {
+                const scalar e = peak/c.deviatorAmplitude() - 1;
+                sum += e;
+                worst = mag(e) > mag(worst) ? e : worst;
+                ++n;
+            }
+        }
+        os.writeEntry("peakDeviatorErrorMean", n ? sum/n : 0);
+        os.writeEntry("peakDeviatorErrorWorst", worst);
+        os.writeEntry("firstCycleAmplitudeRatio", c.firstCycleAmplitudeRatio());
+    }
+    os  << "// cyclicBehaviour rule: " << lab::cyclicBehaviourRule() << nl;
+    os.writeEntry("cyclicBehaviour", word(lab::nameOf(c.behaviour())));
+}
+
+
 void triaxialOutput::writeSummary
 (
     label nParticles,
@@ -322,11 +410,12 @@ void triaxialOutput::writeSummary
         os.writeEntry("porePressureFinal", last.porePressure);
         os.writeEntry("volumetricStrainFinal", last.volumetricStrain);
         os.writeEntry("axialStrainFinal", last.axialStrain);
-        // Too short a history (or one with p'0 <= 0) cannot be classified.
-        word behaviour("undetermined");
+        // Too short a history (or one with p'0 <= 0) cannot be classified;
+        // a cyclic test is classified by its cycles (below).
+        word behaviour(cyclic_ ? lab::nameOf(cyclic_->behaviour()) : "undetermined");
         try
         {
-            if (history_.size() >= 3)
+            if (history_.size() >= 3 && !cyclic_)
             {
                 behaviour = lab::nameOf(lab::classify(history_));
                 // What the class was decided on (TriaxialTest.hpp).
@@ -346,6 +435,7 @@ void triaxialOutput::writeSummary
         }
         os.writeEntry("behaviour", behaviour);
     }
+    if (cyclic_) writeCyclicSummary(os);
     os.writeEntry("wallClockConsolidation", wallClockConsolidation);
     os.writeEntry("wallClockShear", wallClockShear);
     os.writeEntry("wallClockTotal", runTime_.elapsedClockTime());

@@ -32,6 +32,7 @@ SourceFiles
 #include "Time.H"
 #include "autoPtr.H"
 
+#include "laboratory/CyclicTriaxialStage.hpp"
 #include "laboratory/Specimen.hpp"
 #include "laboratory/TriaxialTest.hpp"
 
@@ -140,6 +141,12 @@ class triaxialOutput
     std::vector<lab::TriaxialState> history_;
     //- Rows of a continued run's table, until it is rewritten
     mutable std::vector<std::string> kept_;
+    //- The cyclic stage of the run (null: none), for cycles.dat and the summary
+    const lab::CyclicTriaxialStage* cyclic_ = nullptr;
+    std::size_t cyclesWritten_ = 0;
+
+    //- The cyclic stage's entries of the summary
+    void writeCyclicSummary(Ostream& os) const;
 
     //- Open 0/triaxial.dat (truncated) with the kept rows
     void openTable() const;
@@ -165,6 +172,14 @@ public:
         const lab::ConsolidationStage& c,
         const lab::TriaxialCell& cell
     );
+
+    //- postProcessing/triaxial/0/cycles.dat of a cyclicTriaxial stage, one
+    //  row per finished cycle: rewritten whole (a small file) when a cycle
+    //  has finished since the last call, so that it always matches the
+    //  stage's restart state; final (the stage's end): with the cycle the
+    //  stage stopped in (complete 0 if it is not a full period). The stage
+    //  is then also summarised by writeSummary.
+    void writeCycles(const lab::CyclicTriaxialStage& stage, bool final = false);
 
     //- Write the summary dictionary.
     void writeSummary

@@ -48,13 +48,13 @@ const char* cyclicBehaviourRule()
 {
     return "noLiquefaction: stopped by maxCycles, or by doubleAmplitudeStrain with r_u < 0.8 throughout;"
            " liquefied: stopped by porePressureRatio, or by doubleAmplitudeStrain with r_u >= 0.8;"
-           " flowLiquefaction: liquefied with a sudden strain and q collapse in the last cycle (its DA >= 1 %"
-           " and >= 3 x the previous cycle's, its peak |q - q0| < 80 % of the target reached in it);"
+           " flowLiquefaction: liquefied, the deviator collapsed in the last cycle (stress control: q - q0"
+           " below half the target q* - q0 while |q* - q0| >= q_cyc/2; strain control: the cycle's peak"
+           " |q - q0| below half the first cycle's) and its DA >= 2 x the previous cycle's;"
            " cyclicMobility: liquefied otherwise (Castro 1969, Robertson & Wride 1998, Yang & Sze 2011)";
 }
 
-CyclicBehaviour classifyCycles(const std::vector<CycleRecord>& cycles, CyclicStop stop, double q0, double qCyc,
-                               double lastTargetPeak)
+CyclicBehaviour classifyCycles(const std::vector<CycleRecord>& cycles, CyclicStop stop, bool deviatorCollapsed)
 {
     if (cycles.empty()) return CyclicBehaviour::noLiquefaction;
     double ruMax = 0.0;
@@ -62,14 +62,9 @@ CyclicBehaviour classifyCycles(const std::vector<CycleRecord>& cycles, CyclicSto
     const bool liquefied = stop == CyclicStop::porePressureRatio
                         || (stop == CyclicStop::doubleAmplitudeStrain && ruMax >= 0.8);
     if (!liquefied) return CyclicBehaviour::noLiquefaction;
-    const CycleRecord& last = cycles.back();
     const double daPrev = cycles.size() > 1 ? cycles[cycles.size() - 2].doubleAmplitudeStrain() : 0.0;
-    const double da = last.doubleAmplitudeStrain();
-    const bool sudden = da >= 0.01 && da >= 3.0*daPrev;
-    const auto peak = [q0](const CycleRecord& c) { return std::max(c.qMax - q0, q0 - c.qMin); };
-    const double reference = qCyc > 0.0 ? qCyc*std::clamp(lastTargetPeak, 0.0, 1.0) : peak(cycles.front());
-    const bool collapse = reference > 0.0 && peak(last) < 0.8*reference;
-    return sudden && collapse ? CyclicBehaviour::flowLiquefaction : CyclicBehaviour::cyclicMobility;
+    const bool runaway = cycles.back().doubleAmplitudeStrain() >= 2.0*daPrev;
+    return deviatorCollapsed && runaway ? CyclicBehaviour::flowLiquefaction : CyclicBehaviour::cyclicMobility;
 }
 
 CycleAnalysis::CycleAnalysis(double startTime, double period, double sigma3Eff0)

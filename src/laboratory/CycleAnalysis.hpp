@@ -67,32 +67,29 @@ enum class CyclicStop { none, porePressureRatio, doubleAmplitudeStrain, maxCycle
 const char* nameOf(CyclicStop s);
 
 // The class of a cyclic test's outcome, after the distinction of Castro
-// (1969) and Robertson & Wride (1998), as used by Yang & Sze (2011) for
-// triaxial tests:
+// (1969) and Robertson & Wride (1998) between flow liquefaction (a
+// contractive specimen loses its strength: sudden, run-away strain as the
+// deviator collapses) and cyclic mobility (r_u transiently near 1 when q
+// passes zero, the specimen still carries the load and the strain grows
+// gradually, cycle by cycle), as applied to triaxial tests by Yang & Sze
+// (2011):
 //   noLiquefaction    the stage ended by maxCycles, or by the strain
 //                     criterion with r_u below 0.8 throughout (cyclic
-//                     failure of a drained or dilative specimen: no
-//                     liquefaction)
-//   flowLiquefaction  liquefied (r_u criterion met, or DA with r_u >= 0.8)
-//                     with a sudden large strain and a collapse of q in the
-//                     last cycle: its DA >= 1 % and >= 3 x the previous
-//                     cycle's, and its peak |q - q0| below 80 % of the
-//                     target reached so far in it (q_cyc max|f| over the
-//                     part of the period done; strain control: below 80 % of
-//                     the first cycle's peak |q - q0|)
-//   cyclicMobility    liquefied otherwise: r_u transiently near 1 while the
-//                     specimen still carries the load and the strain grows
-//                     gradually from cycle to cycle
+//                     failure of a drained or dilative specimen)
+//   flowLiquefaction  liquefied (r_u criterion met, or DA with r_u >= 0.8),
+//                     the deviator collapsed in the last cycle
+//                     (deviatorCollapsed: the stage's judgement, see
+//                     CyclicTriaxialStage::deviatorCollapsed) and the strain
+//                     ran away: the last cycle's DA >= 2 x the previous one's
+//                     (always so in cycle 1)
+//   cyclicMobility    liquefied otherwise
 enum class CyclicBehaviour { noLiquefaction, flowLiquefaction, cyclicMobility };
 const char* nameOf(CyclicBehaviour b);
-// The rule above in one line (for the summary's header)
+// The rule above in one line (for the summary)
 const char* cyclicBehaviourRule();
 // cycles: every cycle to the stop, the last the one the stage stopped in
-// (complete or not); q0 the consolidated deviator, qCyc the stress
-// amplitude (0: strain control); lastTargetPeak the largest |f| of the
-// waveform over the part of the last cycle done (0..1).
-CyclicBehaviour classifyCycles(const std::vector<CycleRecord>& cycles, CyclicStop stop, double q0, double qCyc,
-                               double lastTargetPeak);
+// (complete or not).
+CyclicBehaviour classifyCycles(const std::vector<CycleRecord>& cycles, CyclicStop stop, bool deviatorCollapsed);
 
 class CycleAnalysis
 {

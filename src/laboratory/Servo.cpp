@@ -58,16 +58,21 @@ void StressServo::setContactMass(double mass)
     contactMass_ = mass;
 }
 
-double StressServo::contactStiffness(const dem::Wall& wall, double dt) const
+double wallContactStiffness(const dem::Wall& wall, double mass, double dt)
 {
     const dem::ContactModel& m = wall.contact();
     double k = m.kn;
     if (m.damping != dem::DampingType::none)
     {
         const dem::DashpotCoefficient& d = m.normalDashpot;
-        k += (d.perSqrtMass*std::sqrt(contactMass_) + d.perMass*contactMass_ + d.constant)/dt;
+        k += (d.perSqrtMass*std::sqrt(mass) + d.perMass*mass + d.constant)/dt;
     }
     return k;
+}
+
+double StressServo::contactStiffness(const dem::Wall& wall, double dt) const
+{
+    return wallContactStiffness(wall, contactMass_, dt);
 }
 
 void StressServo::update(dem::Wall& wall, double, double dt)
@@ -105,6 +110,71 @@ double maxParticleMass(const dem::World& world)
 {
     const auto& m = world.particles.mass;
     return m.empty() ? 0.0 : *std::max_element(m.begin(), m.end());
+}
+
+// ---------------------------------------------------------------- DeviatorServo
+
+DeviatorServo::DeviatorServo(std::function<double()> deviator, std::function<double()> area, double alpha,
+                             double maxRate, double integralSteps)
+    : deviator_(std::move(deviator)), area_(std::move(area)), alpha_(alpha), maxRate_(maxRate),
+      integralSteps_(integralSteps), approachRate_(0.1*maxRate)
+{
+    if (!deviator_ || !area_) dem::fail("DeviatorServo: the deviator and area functions must be set");
+    if (!(alpha_ > 0.0 && alpha_ <= 1.0)) dem::fail("DeviatorServo: alpha must be in (0, 1], got ", alpha_);
+    if (!(maxRate_ > 0.0) || !std::isfinite(maxRate_))
+        dem::fail("DeviatorServo: maxRate must be positive, got ", maxRate_);
+    if (!(integralSteps_ >= 0.0) || !std::isfinite(integralSteps_))
+        dem::fail("DeviatorServo: integralSteps must be >= 0, got ", integralSteps_);
+}
+
+void DeviatorServo::setContactMass(double mass)
+{
+    if (!(mass >= 0.0) || !std::isfinite(mass)) dem::fail("DeviatorServo: contact mass must be >= 0, got ", mass);
+    contactMass_ = mass;
+}
+
+void DeviatorServo::setState(const std::vector<double>& s)
+{
+    if (s.size() != 2) dem::fail("DeviatorServo: a restart state has 2 values (base rate, error), got ", s.size());
+    baseRate_ = s[0];
+    lastError_ = s[1];
+}
+
+void DeviatorServo::update(dem::Wall& wall, double, double dt)
+{
+    const double error = deviator_() - target_;
+    lastError_ = error;
+    if (wall.contacts == 0)
+    {
+        // Off the specimen: approach it if more load is wanted, else stay
+        // (a plate cannot pull); the integral action holds its value.
+        wall.setRate(error < 0.0 ? approachRate_ : 0.0);
+        return;
+    }
+    if (!(wall.contact().kn > 0.0))
+        dem::fail("DeviatorServo on wall ", wall.name(), ": the wall contact stiffness kn is zero");
+    const double k = wallContactStiffness(wall, contactMass_, dt);
+    const double n = static_cast<double>(wall.contacts);
+    const double pRate = -alpha_*error*area_()/(n*k)/dt;
+    if (integralSteps_ > 0.0) baseRate_ = std::clamp(baseRate_ + pRate/integralSteps_, -maxRate_, maxRate_);
+    wall.setRate(std::clamp(baseRate_ + pRate, -maxRate_, maxRate_));
+}
+
+// ---------------------------------------------------------------- AxialStrainPath
+
+AxialStrainPath::AxialStrainPath(const TriaxialCell& cell, double h0, std::function<double(double)> strain)
+    : cell_(cell), h0_(h0), strain_(std::move(strain))
+{
+    if (!(h0_ > 0.0)) dem::fail("AxialStrainPath: the reference height must be positive, got ", h0_);
+    if (!strain_) dem::fail("AxialStrainPath: the strain function must be set");
+}
+
+void AxialStrainPath::update(dem::Wall& wall, double time, double dt)
+{
+    // The bottom plate is fixed: the top plate alone closes the gap between
+    // the height now and the target height at the end of this step.
+    const double hTarget = h0_*(1.0 - strain_(time + dt));
+    wall.setRate((cell_.height() - hTarget)/dt);
 }
 
 // ---------------------------------------------------------------- ConstantVolumeRadius

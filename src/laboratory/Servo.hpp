@@ -89,6 +89,58 @@ private:
     double lastError_ = 1.0;
 };
 
+// The per-contact stiffness a wall servo's gain uses: kn + eta_n(m)/dt of
+// the wall's contact law for a particle of mass m (StressServo, above).
+double wallContactStiffness(const dem::Wall& wall, double mass, double dt);
+
+// The top plate of a cyclic triaxial test, driven so that the deviator
+// q = sigma_axial - sigma_radial (a function, the walls' stresses) follows a
+// target the stage sets every step (setTarget; any sign: extension is
+// q < 0). The gain is StressServo's, on the deviator error:
+//   compression = -alpha (q - q*) A/(max(n, 1) k),  k = kn + eta_n(m)/dt,
+//   rate = clamp(base + compression/dt, -maxRate, maxRate)
+// with the same integral action (base += proportional rate/integralSteps):
+// it makes the loop follow a moving target (a sine) without the lag of a
+// pure proportional servo. A plate that touches nothing approaches the
+// specimen (q below target) at approachRate or stays (q above target: it
+// cannot pull). The plate normal points inside (a positive rate compresses).
+class DeviatorServo : public dem::WallController
+{
+public:
+    DeviatorServo(std::function<double()> deviator, std::function<double()> area, double alpha,
+                  double maxRate, double integralSteps);
+    void update(dem::Wall& wall, double time, double dt) override;
+    void setTarget(double q) { target_ = q; }
+    double target() const { return target_; }
+    // q - q* of the last update [Pa]
+    double error() const { return lastError_; }
+    void setContactMass(double mass);
+    double maxRate() const { return maxRate_; }
+    // Restart: {base rate of the integral action, last error}.
+    std::vector<double> state() const override { return {baseRate_, lastError_}; }
+    void setState(const std::vector<double>& s) override;
+
+private:
+    std::function<double()> deviator_, area_;
+    double alpha_, maxRate_, integralSteps_, approachRate_;
+    double target_ = 0.0, contactMass_ = 0.0, baseRate_ = 0.0, lastError_ = 0.0;
+};
+
+// The top plate of a strain-controlled cyclic test: it moves so that the
+// axial strain (h0 - H)/h0 is strain(t) at the end of every step (bottom
+// plate fixed), i.e. rate = (H - h0 (1 - strain(t + dt)))/dt.
+class AxialStrainPath : public dem::WallController
+{
+public:
+    AxialStrainPath(const TriaxialCell& cell, double h0, std::function<double(double)> strain);
+    void update(dem::Wall& wall, double time, double dt) override;
+
+private:
+    const TriaxialCell& cell_;
+    double h0_;
+    std::function<double(double)> strain_;
+};
+
 // The largest particle mass of the world (0 if empty): the contact mass of
 // the servos on the cell's walls.
 double maxParticleMass(const dem::World& world);

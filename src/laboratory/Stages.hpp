@@ -82,6 +82,20 @@ public:
     // must have been restored first (dem/Restart.hpp).
     virtual void saveState(RestartState& state) const = 0;
     virtual void resume(const RestartState& state) = 0;
+    // What the application logs when the stage has finished (why it
+    // stopped, warnings); empty: nothing.
+    virtual std::string endMessage() const { return {}; }
+};
+
+// A stage that loads the consolidated specimen and is measured as a
+// triaxial test (the rows of triaxial.dat): triaxialShear, cyclicTriaxial.
+class LoadingStage : public Stage
+{
+public:
+    // The state now (strains from the start of this stage). For a coupling
+    // whose walls feel the contacts only (constantVolume) the wall stresses
+    // are the effective ones and total = effective + u. O(N).
+    virtual TriaxialState state() const = 0;
 };
 
 struct ConsolidationSpec
@@ -171,7 +185,7 @@ struct ShearSpec
     double confiningStress = 20e3;  // [Pa], total radial stress
 };
 
-class ShearStage : public Stage
+class ShearStage : public LoadingStage
 {
 public:
     ShearStage(TriaxialCell& cell, const ShearSpec& spec, PorePressureCoupling& coupling);
@@ -185,10 +199,7 @@ public:
     void saveState(RestartState& state) const override;
     void resume(const RestartState& state) override;
 
-    // The state now (strains from the start of this stage). For a coupling
-    // whose walls feel the contacts only (constantVolume) the wall stresses
-    // are the effective ones and total = effective + u.
-    TriaxialState state() const;
+    TriaxialState state() const override;
     // (H0 - H)/H0, O(1) (state() is O(N)).
     double axialStrain() const;
 

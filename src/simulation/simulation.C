@@ -70,6 +70,7 @@ void simulation::writeTableRow()
         triaxial_->write(shear_->state());
         progress_.nextOutput += outputInterval_;
     }
+    if (cyclic_ && world_.stepCount() > 0) triaxial_->writeCycles(*cyclic_);
 }
 
 
@@ -118,7 +119,8 @@ bool simulation::nextStage()
     const std::size_t k = std::size_t(progress_.stage);
     if (k >= stages_.size()) return false;
     stage_ = stages_[k].get();
-    shear_ = dynamic_cast<lab::ShearStage*>(stage_);
+    shear_ = dynamic_cast<lab::LoadingStage*>(stage_);
+    cyclic_ = dynamic_cast<lab::CyclicTriaxialStage*>(stage_);
     stageClock_ = clockTime();
     stageSteps_ = 0;
     stageRolling_->apply
@@ -190,6 +192,8 @@ void simulation::endStage()
         return;
     }
     if (shear_) triaxial_->write(shear_->state());
+    if (cyclic_) triaxial_->writeCycles(*cyclic_, true);
+    if (!stage_->endMessage().empty()) Info<< "  " << stage_->endMessage().c_str() << nl;
 
     const scalar wallClock = stageClock_.elapsedTime();
     if (consolidation)

@@ -103,7 +103,8 @@ class simulation
 
     //- The run: the stage being run (null: the free run), its clock and steps
     lab::Stage* stage_ = nullptr;
-    lab::ShearStage* shear_ = nullptr;
+    lab::LoadingStage* shear_ = nullptr;     // a measured loading stage (triaxial.dat rows)
+    lab::CyclicTriaxialStage* cyclic_ = nullptr;
     clockTime stageClock_;
     label stageSteps_ = 0;
     bool freeRunStarted_ = false;

@@ -176,3 +176,33 @@ TEST(CycleAnalysis, BadInput)
     s.time = 0.4;
     EXPECT_THROW(a.add(s), dem::Error);
 }
+
+// The outcome classes (classifyCycles, the rule in CycleAnalysis.hpp)
+TEST(CycleAnalysis, OutcomeClasses)
+{
+    auto cycle = [](double da, double ru) {
+        lab::CycleRecord c;
+        c.strainMax = 0.5*da;
+        c.strainMin = -0.5*da;
+        c.ruMax = ru;
+        return c;
+    };
+    using lab::CyclicBehaviour;
+    using lab::CyclicStop;
+    const std::vector<lab::CycleRecord> gradual{cycle(0.001, 0.5), cycle(0.004, 0.8), cycle(0.006, 0.96)};
+    const std::vector<lab::CycleRecord> sudden{cycle(0.001, 0.5), cycle(0.0012, 0.6), cycle(0.02, 0.96)};
+    const std::vector<lab::CycleRecord> drained{cycle(0.01, 0.0), cycle(0.03, 0.0), cycle(0.06, 0.0)};
+    EXPECT_EQ(lab::classifyCycles(gradual, CyclicStop::maxCycles, false), CyclicBehaviour::noLiquefaction);
+    EXPECT_EQ(lab::classifyCycles(gradual, CyclicStop::porePressureRatio, false), CyclicBehaviour::cyclicMobility);
+    // a collapse of q without a run-away strain is still mobility
+    EXPECT_EQ(lab::classifyCycles(gradual, CyclicStop::porePressureRatio, true), CyclicBehaviour::cyclicMobility);
+    EXPECT_EQ(lab::classifyCycles(sudden, CyclicStop::porePressureRatio, true), CyclicBehaviour::flowLiquefaction);
+    EXPECT_EQ(lab::classifyCycles(sudden, CyclicStop::doubleAmplitudeStrain, true), CyclicBehaviour::flowLiquefaction);
+    EXPECT_EQ(lab::classifyCycles(sudden, CyclicStop::porePressureRatio, false), CyclicBehaviour::cyclicMobility);
+    // the strain criterion without pore pressure (drained) is no liquefaction
+    EXPECT_EQ(lab::classifyCycles(drained, CyclicStop::doubleAmplitudeStrain, true), CyclicBehaviour::noLiquefaction);
+    // liquefied in the first cycle: the run-away is trivially met
+    EXPECT_EQ(lab::classifyCycles({cycle(0.002, 0.95)}, CyclicStop::porePressureRatio, true),
+              CyclicBehaviour::flowLiquefaction);
+    EXPECT_EQ(lab::classifyCycles({}, CyclicStop::porePressureRatio, true), CyclicBehaviour::noLiquefaction);
+}
