@@ -233,3 +233,21 @@ add_test(NAME studies.tiny
 set_tests_properties(studies.tiny PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "studies: wrote .*studies: tiny set, [0-9]+ runs"
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback|missing")
+
+# Issue 21, cyclic triaxial loading: the tutorial (a loose specimen at
+# constant volume liquefies, the plate servo's peaks within 5 %); a restart
+# in the middle of the cyclic stage continues bit-identically; the stage
+# with the drained and meshDarcy couplings and strain control (two cycles
+# each, meshDarcy restarted mid-stage); its bad input.
+add_test(NAME tutorial.cyclicTriaxial
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/cyclicTriaxial" "${scratch}/cyclicTriaxial")
+set_tests_properties(tutorial.cyclicTriaxial PROPERTIES TIMEOUT 300 FIXTURES_SETUP cyclicCase)
+add_test(NAME app.poroDemFoam.cyclicRestart
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicRestart "${scratch}/cyclicTriaxial" "${scratch}/cyclicRestart")
+set_tests_properties(app.poroDemFoam.cyclicRestart PROPERTIES FIXTURES_REQUIRED cyclicCase TIMEOUT 300)
+add_test(NAME app.poroDemFoam.cyclicCouplings
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicCouplings "${tutorials}" "${scratch}/cyclicCouplings")
+set_tests_properties(app.poroDemFoam.cyclicCouplings PROPERTIES TIMEOUT 300)
+add_test(NAME app.poroDemFoam.cyclicBadInput
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicBadInput "${tutorials}/cyclicTriaxial" "${scratch}/cyclicBadInput")
+set_tests_properties(app.poroDemFoam.cyclicBadInput PROPERTIES TIMEOUT 300)

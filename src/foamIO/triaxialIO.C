@@ -350,7 +350,8 @@ void triaxialOutput::writeCyclicSummary(Ostream& os) const
         }
         os.writeEntry("peakDeviatorErrorMean", n ? sum/n : 0);
         os.writeEntry("peakDeviatorErrorWorst", worst);
-        os.writeEntry("firstCycleAmplitudeRatio", c.firstCycleAmplitudeRatio());
+        // (q - q0)/(q* - q0) at its smallest in the first cycle where |q* - q0| >= q_cyc/2
+        os.writeEntry("firstCycleTracking", c.firstCycleTracking());
     }
     os  << "// cyclicBehaviour rule: " << lab::cyclicBehaviourRule() << nl;
     os.writeEntry("cyclicBehaviour", word(lab::nameOf(c.behaviour())));

@@ -121,7 +121,7 @@ void CyclicTriaxialStage::start()
     analysis_ = std::make_unique<CycleAnalysis>(t0_, spec_.period, sigma3Eff0_);
     analysis_->add(sample());
     stop_ = CyclicStop::none;
-    tracking_ = 1.0;
+    tracking_ = tracking1_ = 1.0;
     trackingCycle_ = 1;
     started_ = true;
 }
@@ -142,6 +142,7 @@ void CyclicTriaxialStage::saveState(RestartState& s) const
     s["cyclesToPorePressureRatio"] = toRu_;
     s["cyclesToDoubleAmplitude"] = toDa_;
     s["tracking"] = tracking_;
+    s["tracking1"] = tracking1_;
     s["trackingCycle"] = double(trackingCycle_);
     saveController(s, "topController", cell_.top().controller());
     saveController(s, "cylinderController", cell_.cylinder().controller());
@@ -171,6 +172,7 @@ void CyclicTriaxialStage::resume(const RestartState& s)
     toRu_ = restartValue(s, "cyclesToPorePressureRatio");
     toDa_ = restartValue(s, "cyclesToDoubleAmplitude");
     tracking_ = restartValue(s, "tracking");
+    tracking1_ = restartValue(s, "tracking1");
     trackingCycle_ = restartCount(s, "trackingCycle");
     attachControllers();
     if (servo_) restoreController(s, "topController", *servo_);
@@ -205,6 +207,7 @@ bool CyclicTriaxialStage::endStep()
     analysis_->add(s);
     if (analysis_->current().index != trackingCycle_)
     {
+        if (trackingCycle_ == 1) tracking1_ = tracking_;
         trackingCycle_ = analysis_->current().index;
         tracking_ = 1.0;
     }
@@ -241,13 +244,6 @@ TriaxialState CyclicTriaxialStage::state() const
     s.sigma1 = s.sigma1Eff + u;
     s.sigma3 = s.sigma3Eff + u;
     return s;
-}
-
-double CyclicTriaxialStage::firstCycleAmplitudeRatio() const
-{
-    if (spec_.control != CyclicSpec::Control::stress || !(qCyc_ > 0.0)) return 1.0;
-    const CycleRecord& c = analysis_->cycles().empty() ? analysis_->current() : analysis_->cycles().front();
-    return std::max(c.qMax - q0_, q0_ - c.qMin)/qCyc_;
 }
 
 std::vector<CycleRecord> CyclicTriaxialStage::allCycles() const
@@ -304,10 +300,10 @@ std::string CyclicTriaxialStage::endMessage() const
     if (stop_ == CyclicStop::porePressureRatio) os << " (r_u >= " << spec_.porePressureRatio << ")";
     if (stop_ == CyclicStop::doubleAmplitudeStrain) os << " (DA >= " << spec_.doubleAmplitudeStrain << ")";
     if (stop_ == CyclicStop::maxCycles) os << " (no other criterion met)";
-    const double a = firstCycleAmplitudeRatio();
-    if (a < 0.8)
+    const double a = firstCycleTracking();
+    if (spec_.control == CyclicSpec::Control::stress && a < 0.5)
         os << "\n    Warning: the deviator amplitude " << qCyc_ << " Pa exceeds what the specimen carried in its "
-           << "first cycle (peak |q - q0| = " << a*qCyc_ << " Pa, " << 100.0*a << " % of the target): "
+           << "first cycle (q - q0 fell to " << 100.0*a << " % of the target q* - q0 while |q* - q0| >= q_cyc/2): "
            << "it failed in the first cycle; lower csr or deviatorAmplitude for a liquefaction test";
     return os.str();
 }

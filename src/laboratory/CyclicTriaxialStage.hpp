@@ -88,10 +88,12 @@ public:
     double cyclesToPorePressureRatio() const { return toRu_; }
     double cyclesToDoubleAmplitude() const { return toDa_; }
 
-    // The peak deviator of the first cycle over the target, (max |q - q0|)/q_cyc;
-    // < 0.8 means the amplitude exceeds what the specimen carries
-    // (warned in endMessage()). Stress control only (1 for strain control).
-    double firstCycleAmplitudeRatio() const;
+    // How far the specimen followed the target in the first cycle: the
+    // smallest (q - q0)/(q* - q0) over its steps with |q* - q0| >= q_cyc/2
+    // (1: followed; stress control only, 1 for strain control). Below 0.5
+    // the amplitude exceeds what the specimen carries: warned in
+    // endMessage().
+    double firstCycleTracking() const { return trackingCycle_ == 1 ? tracking_ : tracking1_; }
     // Every cycle to now: the finished ones and the one in progress (if it
     // has begun); and the class of the outcome (classifyCycles) once stopped
     std::vector<CycleRecord> allCycles() const;
@@ -117,7 +119,7 @@ private:
     double stopCycles_ = 0.0, toRu_ = -1.0, toDa_ = -1.0;
     // Stress control: the smallest (q - q0)/(q* - q0) of the cycle in
     // progress over its steps with |q* - q0| >= q_cyc/2 (1: none yet)
-    double tracking_ = 1.0;
+    double tracking_ = 1.0, tracking1_ = 1.0;  // tracking1_: the first cycle's
     std::size_t trackingCycle_ = 1;
 
     // O(1) measurements of the walls: q, u, effective stresses
