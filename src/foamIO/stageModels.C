@@ -64,7 +64,7 @@ std::unique_ptr<lab::Stage> newConsolidationStage(const stageInput& in)
 {
     const dictionary& s = in.dict;
     checkEntries(s, {"type", "stress", "tolerance", "unbalancedForceRatio", "maxTime",
-        "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "rolling", "rollingLimit"});
+        "servoAlpha", "maxWallRate", "drained", "minTime", "loadRate", "stressRatio", "rolling", "rollingLimit"});
     lab::ConsolidationSpec c;
     c.stress = s.get<scalar>("stress");
     c.tolerance = s.getOrDefault<scalar>("tolerance", c.tolerance);
@@ -78,6 +78,18 @@ std::unique_ptr<lab::Stage> newConsolidationStage(const stageInput& in)
     c.oedometric = s.get<word>("type") == "oedometricLoading";
     c.minTime = s.getOrDefault<scalar>("minTime", c.minTime);
     c.loadRate = s.getOrDefault<scalar>("loadRate", c.loadRate);
+    // anisotropicConsolidation: K = sigma3/sigma1 (required there, refused elsewhere)
+    c.anisotropic = s.get<word>("type") == "anisotropicConsolidation";
+    if (c.anisotropic)
+    {
+        c.stressRatio = s.get<scalar>("stressRatio");
+    }
+    else if (s.found("stressRatio"))
+    {
+        FatalIOErrorInFunction(s)
+            << "stressRatio in " << s.name() << " is an entry of type anisotropicConsolidation, not "
+            << s.get<word>("type") << exit(FatalIOError);
+    }
     if (!c.drained && !dynamic_cast<lab::UndrainedLoading*>(&in.coupling))
     {
         std::string which;
@@ -91,7 +103,7 @@ std::unique_ptr<lab::Stage> newConsolidationStage(const stageInput& in)
             << "), not " << in.coupling.type() << exit(FatalIOError);
     }
     auto stage = guarded(s, [&] { return std::make_unique<lab::ConsolidationStage>(in.cell, c, &in.coupling); });
-    checkStressOverlap(s, "stress", c.stress, in.cell.world());
+    checkStressOverlap(s, "stress", c.stress/min(c.stressRatio, scalar(1)), in.cell.world());
     checkWallRate(s, "maxWallRate", c.maxWallRate, "a servo-controlled wall up to", in.cell.world());
     return stage;
 }
@@ -110,13 +122,14 @@ std::unique_ptr<lab::Stage> newShearStage(const stageInput& in)
     return stage;
 }
 
-// The fewest DEM steps in a loading period of cyclicTriaxial: the plate
-// servo needs O(100) steps to settle on a change of its target (the
-// specimen's compliance in series with the plate contacts), and a stress
-// wave crosses the paper's specimen in ~100 steps; with fewer than 1000
-// steps per period the response is dynamic and the peaks miss the target
-// amplitude by more than 5 %.
-constexpr label minStepsPerPeriod = 1000;
+// The fewest DEM steps in a loading period of cyclicTriaxial. The plate
+// servo's peaks depend on it (tests/laboratory/testCyclicStage.cpp, drained,
+// q_cyc 5 kPa about q0 10 kPa, the paper's law): 16000 steps a period
+// within 3.5 % of the amplitude, 8000 about 10 %, 4000 30 %, 2000 100 %
+// (the plate contacts, the specimen's compliance and its inertia in one
+// loop: a stress wave crosses the specimen in ~70 steps). Below 15000 steps
+// the 5 % criterion is not met.
+constexpr label minStepsPerPeriod = 15000;
 
 std::unique_ptr<lab::Stage> newCyclicStage(const stageInput& in)
 {
@@ -189,8 +202,8 @@ std::unique_ptr<lab::Stage> newCyclicStage(const stageInput& in)
         FatalIOErrorInFunction(s)
             << "period " << c.period << " s in " << s.name() << " is " << c.period/dt << " DEM steps (deltaT "
             << dt << " s), fewer than " << minStepsPerPeriod << nl
-            << "    The plate servo settles in O(100) steps and a stress wave crosses the specimen in about"
-            << " as many: a shorter period loads it dynamically and misses the amplitude." << nl
+            << "    With fewer steps the plate servo misses the amplitude by more than 5 % (measured: 8000 steps"
+            << " about 10 %, 4000 30 %): the specimen is loaded dynamically." << nl
             << "    Use period >= " << minStepsPerPeriod*dt << " s at this deltaT" << exit(FatalIOError);
     }
     auto stage = guarded(s, [&] { return std::make_unique<lab::CyclicTriaxialStage>(in.cell, c, in.coupling); });
@@ -225,6 +238,7 @@ const std::vector<stageModel>& stageModels()
     {
         {"isotropicConsolidation", newConsolidationStage},
         {"oedometricLoading", newConsolidationStage},
+        {"anisotropicConsolidation", newConsolidationStage},
         {"triaxialShear", newShearStage},
         {"cyclicTriaxial", newCyclicStage},
     };

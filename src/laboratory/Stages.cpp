@@ -50,6 +50,10 @@ ConsolidationStage::ConsolidationStage(TriaxialCell& cell, const ConsolidationSp
     if (!(spec_.minTime >= 0.0 && spec_.minTime < spec_.maxTime))
         dem::fail("isotropicConsolidation: minTime must lie in [0, maxTime), got ", spec_.minTime);
     if (spec_.checkInterval == 0) dem::fail("isotropicConsolidation: checkInterval must be at least 1");
+    if (!(spec_.stressRatio >= 0.2 && spec_.stressRatio <= 5.0))
+        dem::fail(type(), ": stressRatio K = sigma3/sigma1 must be in [0.2, 5], got ", spec_.stressRatio);
+    if (spec_.oedometric && spec_.stressRatio != 1.0)
+        dem::fail("oedometricLoading: no stressRatio (the ring is rigid: K0 is the result, not a target)");
     if (!(spec_.loadRate >= 0.0) || !std::isfinite(spec_.loadRate))
         dem::fail("isotropicConsolidation: loadRate must be >= 0 (0: a step), got ", spec_.loadRate);
     // (checked by the servos too, but only at start(): after the output is open)
@@ -82,9 +86,9 @@ bool ConsolidationStage::rampTargets(double t)
     StressServo* servos[3] = {bottomServo_.get(), topServo_.get(), radialServo_.get()};
     for (int k = firstRamped(); k < endRamped(); ++k)
     {
-        const double gap = spec_.stress - rampFrom_[k], step = spec_.loadRate*t;
+        const double gap = target(k) - rampFrom_[k], step = spec_.loadRate*t;
         if (std::abs(gap) > step) reached = false;
-        servos[k]->setTarget(std::abs(gap) <= step ? spec_.stress : rampFrom_[k] + std::copysign(step, gap));
+        servos[k]->setTarget(std::abs(gap) <= step ? target(k) : rampFrom_[k] + std::copysign(step, gap));
     }
     return reached;
 }
@@ -98,13 +102,13 @@ void ConsolidationStage::start()
     const dem::Wall* bottom = &cell_.bottom();
     const dem::Wall* top = &cell_.top();
 
-    bottomServo_ = std::make_shared<StressServo>(plateStress(bottom), plateArea, 1.0, spec_.stress,
+    bottomServo_ = std::make_shared<StressServo>(plateStress(bottom), plateArea, 1.0, target(0),
                                                  spec_.servoAlpha, spec_.maxWallRate);
-    topServo_ = std::make_shared<StressServo>(plateStress(top), plateArea, 1.0, spec_.stress,
+    topServo_ = std::make_shared<StressServo>(plateStress(top), plateArea, 1.0, target(1),
                                               spec_.servoAlpha, spec_.maxWallRate);
     radialServo_ = std::make_shared<StressServo>(
         [c] { return c->radialStress(); }, [c] { return 2.0*pi*c->radius()*c->height(); }, -1.0,
-        spec_.stress, spec_.servoAlpha, spec_.maxWallRate);
+        target(2), spec_.servoAlpha, spec_.maxWallRate);
     const double m = maxParticleMass(cell_.world());
     for (auto* servo : {bottomServo_.get(), topServo_.get(), radialServo_.get()}) servo->setContactMass(m);
     cell_.bottom().setController(bottomServo_);
@@ -264,8 +268,8 @@ double ConsolidationStage::progress() const
         // and a ramp as far as its targets
         const double t = cell_.world().time() - startTime_;
         for (int k = firstRamped(); k < endRamped(); ++k)
-            if (std::abs(spec_.stress - rampFrom_[k]) > 0.0)
-                p = std::min(p, std::min(spec_.loadRate*t/std::abs(spec_.stress - rampFrom_[k]), 0.99));
+            if (std::abs(target(k) - rampFrom_[k]) > 0.0)
+                p = std::min(p, std::min(spec_.loadRate*t/std::abs(target(k) - rampFrom_[k]), 0.99));
     }
     return std::clamp(p, 0.0, 1.0);
 }

@@ -5,7 +5,8 @@
 // solver (poroDem::simulation::step()) runs the DEM phases itself between
 // beginStep() and endStep().
 //   Consolidation  isotropic: both plates and the cylinder servo-controlled to
-//                  the target stress (StressServo, Servo.hpp: plates on their
+//                  the target stress (anisotropic: the plates to stress/K,
+//                  K = stressRatio = sigma3/sigma1) (StressServo, Servo.hpp: plates on their
 //                  own normal force over pi R^2, the cylinder on
 //                  TriaxialCell::radialStress()); done when all three wall
 //                  stresses are within `tolerance` of the target and the
@@ -118,6 +119,12 @@ struct ConsolidationSpec
     // stress at the start towards `stress` at this rate (0: a step, the
     // targets are `stress` at once). The stage ends only after the ramp.
     double loadRate = 0.0;
+    // Anisotropic (type anisotropicConsolidation): K = sigma3/sigma1, the
+    // cylinder's target `stress` (sigma3), the plates' stress/K (sigma1);
+    // 1: isotropic. The deviator it leaves, q0 = sigma1 - sigma3, is the
+    // static offset of a cyclic stage that follows.
+    double stressRatio = 1.0;
+    bool anisotropic = false;          // the stage's type name
 };
 
 class ConsolidationStage : public Stage
@@ -126,7 +133,11 @@ public:
     // An undrained stage (spec.drained false) needs a coupling that is an
     // UndrainedLoading (dem::Error otherwise).
     ConsolidationStage(TriaxialCell& cell, const ConsolidationSpec& spec, PorePressureCoupling* coupling = nullptr);
-    const char* type() const override { return spec_.oedometric ? "oedometricLoading" : "isotropicConsolidation"; }
+    const char* type() const override
+    {
+        return spec_.oedometric ? "oedometricLoading"
+             : spec_.anisotropic ? "anisotropicConsolidation" : "isotropicConsolidation";
+    }
     void start() override;
     bool finished() const override;
     void beginStep() override;
@@ -173,6 +184,8 @@ private:
     // loadRate: set the servos' targets for the time t since the start;
     // true once every target has reached spec_.stress
     bool rampTargets(double t);
+    // The target of servo k (0 bottom, 1 top, 2 radial): stress/K on the plates
+    double target(int k) const { return k < 2 ? spec_.stress/spec_.stressRatio : spec_.stress; }
     // The ramped servos, indices into rampFrom_ (oedometric: only the top plate's)
     int firstRamped() const { return spec_.oedometric ? 1 : 0; }
     int endRamped() const { return spec_.oedometric ? 2 : 3; }
