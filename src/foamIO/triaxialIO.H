@@ -12,11 +12,13 @@ Description
     - the reader of couplingModel measurementSphere (the table of
       couplings is src/simulation/couplingModels.C);
     - constant/loadingProperties lists the stages (isotropicConsolidation,
-      triaxialShear; isotropicConsolidation with `drained no;` is an
+      anisotropicConsolidation, oedometricLoading, triaxialShear,
+      cyclicTriaxial; isotropicConsolidation with `drained no;` is an
       undrained isotropic loading with the coupling's fluid on) and the
       output interval of postProcessing/triaxial/0/triaxial.dat (the end of
-      each consolidation stage: consolidation.dat); a summary dictionary
-      postProcessing/triaxial/summary is written at the end.
+      each consolidation stage: consolidation.dat; a cyclic stage's cycles:
+      cycles.dat); a summary dictionary postProcessing/triaxial/summary is
+      written at the end.
 
 SourceFiles
     triaxialIO.C
