@@ -251,3 +251,10 @@ set_tests_properties(app.poroDemFoam.cyclicCouplings PROPERTIES TIMEOUT 300)
 add_test(NAME app.poroDemFoam.cyclicBadInput
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicBadInput "${tutorials}/cyclicTriaxial" "${scratch}/cyclicBadInput")
 set_tests_properties(app.poroDemFoam.cyclicBadInput PROPERTIES TIMEOUT 300)
+# The case series cases/cyclicLiquefaction on its tiny set (two CSR values of
+# the loose specimen: both liquefy, the fit CSR = a N_L^-b and CRR15 written)
+add_test(NAME cases.cyclicLiquefaction.tiny
+    COMMAND "$ENV{PORODEM_DIR}/cases/cyclicLiquefaction/Allrun" -tiny -clean -work "${scratch}/cyclicLiquefaction")
+set_tests_properties(cases.cyclicLiquefaction.tiny PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "loose constantVolume [0-9.e+-]+ [0-9.e+-]+ [0-9.e+-]+ 2"
+    FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
