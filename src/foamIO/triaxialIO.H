@@ -12,11 +12,13 @@ Description
     - the reader of couplingModel measurementSphere (the table of
       couplings is src/simulation/couplingModels.C);
     - constant/loadingProperties lists the stages (isotropicConsolidation,
-      triaxialShear; isotropicConsolidation with `drained no;` is an
+      anisotropicConsolidation, oedometricLoading, triaxialShear,
+      cyclicTriaxial; isotropicConsolidation with `drained no;` is an
       undrained isotropic loading with the coupling's fluid on) and the
       output interval of postProcessing/triaxial/0/triaxial.dat (the end of
-      each consolidation stage: consolidation.dat); a summary dictionary
-      postProcessing/triaxial/summary is written at the end.
+      each consolidation stage: consolidation.dat; a cyclic stage's cycles:
+      cycles.dat); a summary dictionary postProcessing/triaxial/summary is
+      written at the end.
 
 SourceFiles
     triaxialIO.C
@@ -32,6 +34,7 @@ SourceFiles
 #include "Time.H"
 #include "autoPtr.H"
 
+#include "laboratory/CyclicTriaxialStage.hpp"
 #include "laboratory/Specimen.hpp"
 #include "laboratory/TriaxialTest.hpp"
 
@@ -140,6 +143,12 @@ class triaxialOutput
     std::vector<lab::TriaxialState> history_;
     //- Rows of a continued run's table, until it is rewritten
     mutable std::vector<std::string> kept_;
+    //- The cyclic stage of the run (null: none), for cycles.dat and the summary
+    const lab::CyclicTriaxialStage* cyclic_ = nullptr;
+    std::size_t cyclesWritten_ = 0;
+
+    //- The cyclic stage's entries of the summary
+    void writeCyclicSummary(Ostream& os) const;
 
     //- Open 0/triaxial.dat (truncated) with the kept rows
     void openTable() const;
@@ -165,6 +174,14 @@ public:
         const lab::ConsolidationStage& c,
         const lab::TriaxialCell& cell
     );
+
+    //- postProcessing/triaxial/0/cycles.dat of a cyclicTriaxial stage, one
+    //  row per finished cycle: rewritten whole (a small file) when a cycle
+    //  has finished since the last call, so that it always matches the
+    //  stage's restart state; final (the stage's end): with the cycle the
+    //  stage stopped in (complete 0 if it is not a full period). The stage
+    //  is then also summarised by writeSummary.
+    void writeCycles(const lab::CyclicTriaxialStage& stage, bool final = false);
 
     //- Write the summary dictionary.
     void writeSummary
