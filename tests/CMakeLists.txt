@@ -233,3 +233,14 @@ add_test(NAME studies.tiny
 set_tests_properties(studies.tiny PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "studies: wrote .*studies: tiny set, [0-9]+ runs"
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback|missing")
+
+# Issue 20, parallel runs (doc/parallel.md): the DEM distributed by space
+# against the serial run. The unit tests (tests/dem/testParallelGhosts.cpp,
+# threads as ranks) are found by addUnitTests above; this one runs the
+# settling box with mpirun -np 2 poroDemFoam -parallel and reconstructPar
+# and compares it with the serial run at every write time (tolerances in the
+# script); a case decomposed for 2 ranks run on 3 must stop with an error.
+add_test(NAME app.poroDemFoam.parallelSettling
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelSettling "${tutorials}/dem/settlingBox" "${scratch}/parallelSettling")
+set_tests_properties(app.poroDemFoam.parallelSettling PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "parallelSettling: all checks passed")

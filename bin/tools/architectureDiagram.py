@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-LAYERS = ["dem", "porePressure", "laboratory", "foamIO", "coupling", "simulation"]
+LAYERS = ["dem", "porePressure", "laboratory", "foamIO", "parallel", "coupling", "simulation"]
 APPS = ["poroDemFoam", "darcyFoam"]
 
 

@@ -15,9 +15,14 @@
 //                        wall force, normal force and contact count summed
 //                        over the ranks, so that every rank's controller
 //                        sees the whole wall
-//   sum, max             global quantities (energies, unbalanced force,
-//                        a coupling's totals)
+//   sum, max, min        global quantities (energies, unbalanced force,
+//                        a coupling's totals, the critical time step)
+//
+// DomainCommunicator (DomainCommunicator.hpp) is the implementation for a
+// run distributed by space, over any Transport (MPI: src/parallel).
 #pragma once
+
+#include <vector>
 
 namespace dem
 {
@@ -33,6 +38,13 @@ public:
     virtual void sumWallForces(World&) {}
     virtual double sum(double x) const { return x; }
     virtual double max(double x) const { return x; }
+    double min(double x) const { return -max(-x); }
+    // Every rank's `values` one after the other in rank order, on every rank
+    // (the whole state for output)
+    virtual void gather(std::vector<double>&) const {}
+    // The number of processes (1: serial) and this one's rank.
+    virtual int ranks() const { return 1; }
+    virtual int rank() const { return 0; }
 };
 
 // One process: every point is a no-op.

@@ -9,6 +9,17 @@
 namespace dem
 {
 
+namespace
+{
+struct IdPairHash
+{
+    std::size_t operator()(const std::pair<ParticleId, ParticleId>& k) const
+    {
+        return std::hash<ParticleId>()(k.first*1000003 ^ k.second);
+    }
+};
+}
+
 NeighbourList::NeighbourList(double skin, int sortInterval)
     : skin_(0.0), sortInterval_(sortInterval)
 {
@@ -31,7 +42,7 @@ bool NeighbourList::update(Particles& p, const std::vector<std::unique_ptr<Wall>
 
 bool NeighbourList::needsBuild(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls) const
 {
-    if (!valid_ || xRef_.size() != p.size() || wallPositionRef_.size() != walls.size()) return true;
+    if (!valid_ || xRef_.size() != p.sizeWithGhosts() || wallPositionRef_.size() != walls.size()) return true;
     double maxDisp2 = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
@@ -57,7 +68,8 @@ bool NeighbourList::needsBuild(const Particles& p, const std::vector<std::unique
 
 void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>& walls)
 {
-    const std::size_t n = p.size();
+    const std::size_t n = p.sizeWithGhosts();
+    const std::size_t nOwned = p.size();
     if (n >= std::numeric_limits<Index>::max() - 1) fail("neighbour list: too many particles for 32-bit indices");
 
     // Bounding box; a non-finite position is a blown-up run: stop and say who.
@@ -75,7 +87,9 @@ void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>
 
     // Cells at least as large as the largest cut-off; coarser if the particles
     // are so spread out that the grid would be much larger than N.
-    double h = std::max(2.0*p.maxRadius() + skin_, 1e-12);
+    // (ghosts included: a pair of an owned particle and a ghost has its cut-off too)
+    const double rMax = n == 0 ? 0.0 : *std::max_element(p.radius.begin(), p.radius.end());
+    double h = std::max(2.0*rMax + skin_, 1e-12);
     // Finite but absurdly spread particles (a run blowing up) would overflow
     // the cell counts below: say so instead of trapping an FPE.
     for (int d = 0; d < 3; ++d)
@@ -112,7 +126,7 @@ void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>
     // been appended since (then they have no old row); any other change of the
     // particle set drops the history.
     const std::size_t oldN = oldId_.size();
-    const bool carry = n >= oldN && rowStart.size() == oldN + 1;
+    const bool carry = !carryById_ && n >= oldN && rowStart.size() == oldN + 1;
     oldRowStart_.swap(rowStart);
     oldPartner_.swap(partner);
     oldHistory_.swap(history);
@@ -142,6 +156,9 @@ void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>
                     const std::size_t c = static_cast<std::size_t>(c3[0] + nx_*(c3[1] + ny_*c3[2]));
                     order.insert(order.end(), cellParticles.begin() + cellStart[c], cellParticles.begin() + cellStart[c + 1]);
                 }
+        // owned particles first, each range in cell order
+        if (nOwned < n)
+            std::stable_partition(order.begin(), order.end(), [nOwned](std::size_t i) { return i < nOwned; });
         p.reorder(order);
         std::vector<std::size_t> sortedCellOf(n);
         for (std::size_t k = 0; k < n; ++k) sortedCellOf[k] = cellOf[order[k]];
@@ -152,6 +169,8 @@ void NeighbourList::build(Particles& p, const std::vector<std::unique_ptr<Wall>>
 
     buildPairs(p, cellOf, cellStart, cellParticles, carry ? &order : nullptr);
     buildWallContacts(p, walls, carry && wallPositionRef_.size() == walls.size());
+    carryById_ = false;
+    pendingHistory_ = HistoryById{};
 
     xRef_ = p.x;
     wallPositionRef_.resize(walls.size());
@@ -169,15 +188,21 @@ void NeighbourList::buildPairs(const Particles& p, const std::vector<std::size_t
                                const std::vector<Index>& cellStart, const std::vector<Index>& cellParticles,
                                const std::vector<std::size_t>* oldIndexOf)
 {
-    const std::size_t n = p.size();
+    const std::size_t n = p.sizeWithGhosts();
+    const std::size_t nOwned = p.size();
     rowStart.assign(n + 1, 0);
     partner.clear();
     partner.reserve(oldPartner_.size() + n);
     history.clear();
     history.reserve(oldPartner_.size() + n);
     const std::size_t oldN = oldRowStart_.empty() ? 0 : oldRowStart_.size() - 1;
+    // (migration: the histories handed over, by ids)
+    std::unordered_map<std::pair<ParticleId, ParticleId>, ContactHistory, IdPairHash> byId;
+    if (carryById_)
+        for (const auto& pr : pendingHistory_.pairs) byId.emplace(std::make_pair(pr.a, pr.b), pr.history);
 
-    for (std::size_t i = 0; i < n; ++i)
+    // ghosts (i >= nOwned) have no rows
+    for (std::size_t i = 0; i < nOwned; ++i)
     {
         const long c = static_cast<long>(cellOf[i]);
         const long ix = c % nx_, iy = (c/nx_) % ny_, iz = c/(nx_*ny_);
@@ -210,6 +235,13 @@ void NeighbourList::buildPairs(const Particles& p, const std::vector<std::size_t
                 }
         rowStart[i + 1] = static_cast<Index>(partner.size());
 
+        if (!byId.empty())
+            for (Index kn = rowStart[i]; kn < rowStart[i + 1]; ++kn)
+            {
+                const auto it = byId.find(std::make_pair(idi, p.id[partner[kn]]));
+                if (it != byId.end()) history[kn] = it->second;
+            }
+
         // Carry over the history of pairs that were touching at the last build.
         if (!oldIndexOf) continue;
         const std::size_t oi = (*oldIndexOf)[i];
@@ -222,6 +254,7 @@ void NeighbourList::buildPairs(const Particles& p, const std::vector<std::size_t
                 if (p.id[partner[kn]] == idj) { history[kn] = oldHistory_[ko]; break; }
         }
     }
+    for (std::size_t i = nOwned; i < n; ++i) rowStart[i + 1] = static_cast<Index>(partner.size());
 }
 
 void NeighbourList::buildWallContacts(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls,
@@ -230,7 +263,10 @@ void NeighbourList::buildWallContacts(const Particles& p, const std::vector<std:
     // History of touching particle-wall pairs, keyed by (particle id, wall).
     const std::size_t nWalls = walls.size();
     std::unordered_map<ParticleId, ContactHistory> old;
-    if (carry)
+    if (carryById_)
+        for (const auto& wp : pendingHistory_.wallPairs)
+            old.emplace(wp.particle*static_cast<ParticleId>(nWalls) + wp.wall, wp.history);
+    else if (carry)
         for (const auto& wc : wallContacts)
             if (!wc.history.isZero()) old.emplace(oldId_[wc.particle]*static_cast<ParticleId>(nWalls) + wc.wall, wc.history);
 
@@ -257,7 +293,7 @@ namespace dem
 NeighbourListState NeighbourList::state(const Particles& p) const
 {
     NeighbourListState s;
-    s.valid = valid_ && rowStart.size() == p.size() + 1 && xRef_.size() == p.size();
+    s.valid = valid_ && rowStart.size() == p.sizeWithGhosts() + 1 && xRef_.size() == p.sizeWithGhosts();
     s.builds = builds_;
     if (!s.valid) return s;
     s.referenceId = p.id;
@@ -350,6 +386,31 @@ void NeighbourList::restore(const NeighbourListState& s, const Particles& p, std
     // As after a build: the next build carries the history over from here.
     oldId_ = p.id;
     valid_ = true;
+}
+
+}
+
+namespace dem
+{
+
+HistoryById NeighbourList::historyById(const Particles& p) const
+{
+    HistoryById h;
+    if (!carryById_ && rowStart.size() != p.sizeWithGhosts() + 1) return h;  // no list: no history
+    if (carryById_) return pendingHistory_;  // not built since it was handed over
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (Index k = rowStart[i]; k < rowStart[i + 1]; ++k)
+            if (!history[k].isZero()) h.pairs.push_back({p.id[i], p.id[partner[k]], history[k]});
+    for (const auto& wc : wallContacts)
+        if (!wc.history.isZero()) h.wallPairs.push_back({p.id[wc.particle], wc.wall, wc.history});
+    return h;
+}
+
+void NeighbourList::carryHistory(HistoryById h)
+{
+    pendingHistory_ = std::move(h);
+    carryById_ = true;
+    valid_ = false;
 }
 
 }

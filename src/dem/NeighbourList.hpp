@@ -8,6 +8,15 @@
 // reordering unchanged; at each build the history is carried over by matching
 // (id, id) pairs and (id, wall) pairs. Every `sortInterval` builds the
 // particles are reordered by cell for memory locality.
+//
+// With ghosts (Particles.hpp; a run distributed by space) only owned
+// particles have rows: a pair of an owned particle and a ghost is listed on
+// the rank that owns the smaller id, so each pair is computed once over all
+// ranks (its force on the ghost goes back to the owner), and particle-wall
+// contacts are those of owned particles. The list is built over owned
+// particles and ghosts; the rebuild criterion looks at owned particles only
+// (the ranks decide together, DomainCommunicator). After particles migrated
+// the list carries the histories handed to it by ids (carryHistory).
 #pragma once
 
 #include "dem/ContactHistory.hpp"
@@ -60,6 +69,14 @@ struct NeighbourListState
     std::vector<WallPair> wallPairs;
 };
 
+// Contact histories by ids, for a particle set that changed (migration):
+// the touching pairs of owned rows and the touching particle-wall contacts.
+struct HistoryById
+{
+    std::vector<NeighbourListState::Pair> pairs;
+    std::vector<NeighbourListState::WallPair> wallPairs;
+};
+
 class NeighbourList
 {
 public:
@@ -76,6 +93,15 @@ public:
 
     // Call after changing radii or teleporting particles or walls.
     void invalidate() { valid_ = false; }
+
+    // Whether update() would rebuild: an owned particle or a wall moved too far.
+    bool needsBuild(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls) const;
+
+    // Migration: the non-zero histories by ids (then the particle set may
+    // change), and the histories the next build carries over by ids instead
+    // of by the previous list (invalidates the list).
+    HistoryById historyById(const Particles& p) const;
+    void carryHistory(HistoryById h);
 
     std::size_t builds() const { return builds_; }
 
@@ -94,7 +120,6 @@ public:
     std::vector<WallContact> wallContacts;
 
 private:
-    bool needsBuild(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls) const;
     void build(Particles& p, const std::vector<std::unique_ptr<Wall>>& walls);
     void buildPairs(const Particles& p, const std::vector<std::size_t>& cellOf,
                     const std::vector<Index>& cellStart, const std::vector<Index>& cellParticles,
@@ -119,5 +144,8 @@ private:
     std::vector<Index> oldRowStart_, oldPartner_;
     std::vector<ContactHistory> oldHistory_;
     std::vector<ParticleId> oldId_;
+    // Histories handed over by carryHistory(), for the next build
+    bool carryById_ = false;
+    HistoryById pendingHistory_;
 };
 }

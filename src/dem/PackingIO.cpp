@@ -316,7 +316,11 @@ void writeHistory(std::ostream& out, const ContactHistory& h)
 
 void writeContactStates(const std::string& path, const World& world)
 {
-    const NeighbourListState s = world.neighbours().state(world.particles);
+    writeContactStates(path, world, world.neighbours().state(world.particles));
+}
+
+void writeContactStates(const std::string& path, const World& world, const NeighbourListState& s)
+{
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp);

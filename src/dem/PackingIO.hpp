@@ -63,6 +63,9 @@ struct ContactStateFile
     NeighbourListState neighbours;
 };
 void writeContactStates(const std::string& path, const World& world);
+// The same with another list state than the world's own (a distributed run's
+// whole state, Restart.cpp); time, step count and walls from `world`.
+void writeContactStates(const std::string& path, const World& world, const NeighbourListState& state);
 // Walls are matched by name to `walls`.
 ContactStateFile readContactStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls);
 }

@@ -29,6 +29,7 @@ std::size_t Particles::add(const Vec3& position, double r, double rho,
         fail("particle ", nextId_, ": density must be positive and finite, got ", rho);
     if (!position.allFinite())
         fail("particle ", nextId_, ": position is not finite");
+    if (ghostCount() != 0) fail("Particles::add: particle ", nextId_, " added while ghosts are present");
 
     x.push_back(position);
     v.push_back(velocity);
@@ -42,8 +43,60 @@ std::size_t Particles::add(const Vec3& position, double r, double rho,
     inertia.push_back(0.0);
     invInertia.push_back(0.0);
     id.push_back(nextId_++);
-    setRadius(size() - 1, r);
-    return size() - 1;
+    ++nOwned_;
+    setRadius(nOwned_ - 1, r);
+    return nOwned_ - 1;
+}
+
+std::size_t Particles::addGhost(ParticleId ghostId, const Vec3& position, const Vec3& velocity,
+                                const Vec3& angularVelocity, double r, double rho, double m, double i)
+{
+    x.push_back(position);
+    v.push_back(velocity);
+    omega.push_back(angularVelocity);
+    force.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    radius.push_back(r);
+    density.push_back(rho);
+    mass.push_back(m);
+    invMass.push_back(0.0);     // a ghost is not integrated here
+    inertia.push_back(i);
+    invInertia.push_back(0.0);
+    id.push_back(ghostId);
+    return x.size() - 1;
+}
+
+namespace
+{
+template<class T>
+void truncate(std::vector<T>& a, std::size_t n) { a.resize(n); }
+
+template<class T>
+void keepIf(std::vector<T>& a, const std::vector<bool>& keep)
+{
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (keep[i]) a[k++] = a[i];
+    a.resize(k);
+}
+}
+
+void Particles::removeGhosts()
+{
+    const std::size_t n = nOwned_;
+    truncate(x, n); truncate(v, n); truncate(omega, n); truncate(force, n); truncate(torque, n);
+    truncate(radius, n); truncate(density, n); truncate(mass, n); truncate(invMass, n);
+    truncate(inertia, n); truncate(invInertia, n); truncate(id, n);
+}
+
+void Particles::keepOwned(const std::vector<bool>& keep)
+{
+    if (ghostCount() != 0) fail("Particles::keepOwned: ghosts are present");
+    if (keep.size() != nOwned_) fail("Particles::keepOwned: mask has wrong size");
+    keepIf(x, keep); keepIf(v, keep); keepIf(omega, keep); keepIf(force, keep); keepIf(torque, keep);
+    keepIf(radius, keep); keepIf(density, keep); keepIf(mass, keep); keepIf(invMass, keep);
+    keepIf(inertia, keep); keepIf(invInertia, keep); keepIf(id, keep);
+    nOwned_ = x.size();
 }
 
 std::size_t Particles::addWithId(ParticleId newId, const Vec3& position, double r, double rho,
@@ -85,7 +138,7 @@ void Particles::setRadius(std::size_t i, double r)
 
 void Particles::reorder(const std::vector<std::size_t>& order)
 {
-    if (order.size() != size()) fail("Particles::reorder: permutation has wrong size");
+    if (order.size() != sizeWithGhosts()) fail("Particles::reorder: permutation has wrong size");
     permute(x, order); permute(v, order); permute(omega, order);
     permute(force, order); permute(torque, order);
     permute(radius, order); permute(density, order);
@@ -96,11 +149,11 @@ void Particles::reorder(const std::vector<std::size_t>& order)
 
 double Particles::maxRadius() const
 {
-    return radius.empty() ? 0.0 : *std::max_element(radius.begin(), radius.end());
+    return empty() ? 0.0 : *std::max_element(radius.begin(), radius.begin() + nOwned_);
 }
 
 double Particles::minMass() const
 {
-    return mass.empty() ? 0.0 : *std::min_element(mass.begin(), mass.end());
+    return empty() ? 0.0 : *std::min_element(mass.begin(), mass.begin() + nOwned_);
 }
 }

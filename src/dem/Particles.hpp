@@ -1,6 +1,9 @@
 // Spheres stored as a structure of arrays: one contiguous array per quantity,
-// so the hot loops stream through memory and the storage can later be split
-// into owned + ghost ranges for domain decomposition without a rewrite.
+// so the hot loops stream through memory. In a run distributed by space
+// (dem/DomainCommunicator.hpp) the arrays hold this rank's particles,
+// indices 0 .. size()-1, then ghosts, size() .. sizeWithGhosts()-1: copies of
+// other ranks' particles near this rank's sub-domain, which contacts see but
+// which are neither integrated nor written (a serial run has no ghosts).
 //
 // Every particle carries a global id that never changes; contact history is
 // keyed by ids, so particles may be reordered (spatial sorting, migration
@@ -30,8 +33,22 @@ public:
     std::size_t addWithId(ParticleId id, const Vec3& position, double radius, double density,
                           const Vec3& velocity, const Vec3& angularVelocity);
 
-    std::size_t size() const { return x.size(); }
-    bool empty() const { return x.empty(); }
+    // Particles owned here (a serial run: all of them); every loop over
+    // "the particles" runs to size().
+    std::size_t size() const { return nOwned_; }
+    bool empty() const { return nOwned_ == 0; }
+    // Owned particles and ghosts: the extent of the arrays.
+    std::size_t sizeWithGhosts() const { return x.size(); }
+    std::size_t ghostCount() const { return x.size() - nOwned_; }
+
+    // Ghosts (DomainCommunicator): appended after the owned particles with
+    // their owner's values; removed all at once before particles migrate.
+    std::size_t addGhost(ParticleId id, const Vec3& position, const Vec3& velocity, const Vec3& angularVelocity,
+                         double radius, double density, double mass, double inertia);
+    void removeGhosts();
+    // Keep the owned particles with keep[i] (in their order), drop the others
+    // (they migrated); no ghosts may be present.
+    void keepOwned(const std::vector<bool>& keep);
 
     // Freeze translation or rotation of one particle (zero inverse mass /
     // inertia); used by boundary particles and by analytic tests.
@@ -41,9 +58,11 @@ public:
     // Change a radius keeping the density (used by radius-growth packing).
     void setRadius(std::size_t i, double radius);
 
-    // Reorder all arrays so that new index k holds old particle order[k].
+    // Reorder all arrays so that new index k holds old particle order[k];
+    // owned particles must stay before ghosts.
     void reorder(const std::vector<std::size_t>& order);
 
+    // Over the owned particles (0 without particles).
     double maxRadius() const;
     double minMass() const;
 
@@ -55,7 +74,12 @@ public:
     std::vector<double> radius, density, mass, invMass, inertia, invInertia;
     std::vector<ParticleId> id;
 
+    // The id the next add() gives (ids stay unique over all ranks: every
+    // rank generates or reads the whole set, then keeps its part).
+    ParticleId nextId() const { return nextId_; }
+
 private:
     ParticleId nextId_ = 0;
+    std::size_t nOwned_ = 0;
 };
 }

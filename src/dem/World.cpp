@@ -33,15 +33,24 @@ double World::dampingRatio(const ContactModel& m, double mEff)
 double World::particleDampingRatio() const
 {
     const ContactModel& m = particleContact;
-    if (particles.empty() || m.normal == NormalType::none || !(m.kn > 0.0)) return 0.0;
-    return dampingRatio(m, 0.5*particles.minMass());
+    const double mMin = globalMinimum(particles.empty() ? std::numeric_limits<double>::infinity() : particles.minMass());
+    if (!std::isfinite(mMin) || m.normal == NormalType::none || !(m.kn > 0.0)) return 0.0;
+    return dampingRatio(m, 0.5*mMin);
+}
+
+double World::globalMinimum(double x) const
+{
+    return communicator_ ? communicator_->min(x) : x;
 }
 
 double World::criticalTimeStep() const
 {
-    if (particles.empty()) return std::numeric_limits<double>::infinity();
-    double mMin = particles.minMass();
-    double iMin = *std::min_element(particles.inertia.begin(), particles.inertia.end());
+    // (over all ranks: every rank takes the same step)
+    const double inf = std::numeric_limits<double>::infinity();
+    const double mMin = globalMinimum(particles.empty() ? inf : particles.minMass());
+    const double iMin = globalMinimum(particles.empty() ? inf :
+        *std::min_element(particles.inertia.begin(), particles.inertia.begin() + particles.size()));
+    if (!std::isfinite(mMin)) return inf;
     double kn = 0.0, ks = 0.0, kr = 0.0, zeta = 0.0;
     double rollingDashpotStep = std::numeric_limits<double>::infinity();
     auto consider = [&](const ContactModel& m, double mEff, double iEff) {
@@ -97,6 +106,21 @@ void World::step()
     advanceTime();
 }
 
+void World::step(Communicator& c)
+{
+    c.migrate(*this);
+    updateNeighbours();
+    c.exchangeGhostPositions(*this);
+    resetForces();
+    contactForces();
+    externalForces();
+    c.returnGhostForces(*this);
+    c.sumWallForces(*this);
+    controlWalls();
+    integrate();
+    advanceTime();
+}
+
 void World::updateNeighbours()
 {
     if (!(dt_ > 0.0)) fail("World::step: the time step has not been set");
@@ -109,6 +133,12 @@ void World::resetForces()
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.force[i] = p.mass[i]*gravity;
+        p.torque[i].setZero();
+    }
+    // ghosts collect only the contact forces that go back to their owners
+    for (std::size_t i = p.size(); i < p.sizeWithGhosts(); ++i)
+    {
+        p.force[i].setZero();
         p.torque[i].setZero();
     }
     for (auto& w : walls) w->resetForces();
@@ -400,7 +430,7 @@ void World::forEachContact(const std::function<void(const ContactRecord&)>& visi
     const Particles& p = particles;
     const NeighbourList& nl = neighbours_;
     const ContactModel& m = particleContact;
-    if (nl.rowStart.size() != p.size() + 1) return;  // no list yet: no contacts known
+    if (nl.rowStart.size() != p.sizeWithGhosts() + 1) return;  // no list yet: no contacts known
 
     for (std::size_t i = 0; i < p.size(); ++i)
         for (Index k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k)

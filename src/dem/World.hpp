@@ -14,6 +14,7 @@
 // OpenFOAM. Coupling layers add forces through ForceContributor.
 #pragma once
 
+#include "dem/Communicator.hpp"
 #include "dem/ContactKernel.hpp"
 #include "dem/NeighbourList.hpp"
 #include "dem/Particles.hpp"
@@ -83,15 +84,24 @@ public:
     // sqrt(m/k) over the smallest mass and the stiffest spring of any axis
     // (normal, tangential with the rotational coupling, rolling), times
     // sqrt(1 + zeta^2) - zeta for the largest normal damping ratio zeta.
+    // In a distributed run over all ranks (setCommunicator).
     double criticalTimeStep() const;
     void setTimeStep(double dt, bool force = false);
     double timeStep() const { return dt_; }
+
+    // The ranks of a distributed run, for the global quantities the World
+    // computes itself (the critical time step); null: serial. Not owned.
+    void setCommunicator(const Communicator* c) { communicator_ = c; }
+    const Communicator* communicator() const { return communicator_; }
 
     NeighbourList& neighbours() { return neighbours_; }
     const NeighbourList& neighbours() const { return neighbours_; }
 
     void step();
     void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
+    // step() with the communication points of a distributed run between its
+    // phases (Communicator.hpp; poroDem::simulation::step() adds the coupling).
+    void step(Communicator& c);
 
     // The phases of step(), in its order:
     // 1. the neighbour list (may reorder particles; history follows the ids);
@@ -126,7 +136,8 @@ public:
     Energies energies() const;
     void forEachContact(const std::function<void(const ContactRecord&)>& visit) const;
     // Number of touching contacts of each particle (particles and walls),
-    // the contacts forEachContact visits, without their forces.
+    // the contacts forEachContact visits, without their forces. Sized with
+    // the ghosts: a ghost's entry counts this rank's pairs with it only.
     std::vector<int> contactCounts() const;
 
     // Stop with a clear message if particles overlap each other or a wall by
@@ -140,7 +151,10 @@ private:
     void allWallContacts();
     void integrateParticles();
 
+    double globalMinimum(double x) const;
+
     NeighbourList neighbours_;
+    const Communicator* communicator_ = nullptr;
     std::vector<std::shared_ptr<ForceContributor>> contributors_;
     double dt_ = 0.0;
     double time_ = 0.0;

@@ -14,8 +14,8 @@ std::vector<int> World::contactCounts() const
 {
     const Particles& p = particles;
     const NeighbourList& nl = neighbours_;
-    std::vector<int> n(p.size(), 0);
-    if (nl.rowStart.size() != p.size() + 1) return n;  // no list yet: no contacts known
+    std::vector<int> n(p.sizeWithGhosts(), 0);
+    if (nl.rowStart.size() != p.sizeWithGhosts() + 1) return n;  // no list yet: no contacts known
 
     if (particleContact.normal != NormalType::none)
         for (std::size_t i = 0; i < p.size(); ++i)
@@ -50,7 +50,7 @@ Energies World::energies() const
         e.gravitational -= p.mass[i]*gravity.dot(p.x[i]);
     }
     const NeighbourList& nl = neighbours_;
-    if (nl.rowStart.size() == p.size() + 1)
+    if (nl.rowStart.size() == p.sizeWithGhosts() + 1)
         for (std::size_t i = 0; i < p.size(); ++i)
             for (Index k = nl.rowStart[i]; k < nl.rowStart[i + 1]; ++k)
             {

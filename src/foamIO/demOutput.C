@@ -4,6 +4,7 @@
 #include "IOField.H"
 #include "OSspecific.H"
 #include "passiveParticleCloud.H"
+#include "PstreamBuffers.H"
 
 #include "dem/PackingIO.hpp"
 #include "dem/Restart.hpp"
@@ -24,8 +25,20 @@ demOutput::demOutput(const Time& runTime, const dem::World& world, const polyMes
     cloudName_(cloudName),
     progressInterval_(max(progressInterval, label(1))),
     stepsAtStart_(label(world.stepCount())),
-    logDir_(runTime.path()/"postProcessing"/"dem"/runTime.timeName())
+    // (a parallel run: one log of the whole run, in the case, by the master)
+    logDir_(runTime.globalPath()/"postProcessing"/"dem"/runTime.timeName())
 {}
+
+
+namespace
+{
+// A parallel run's global quantities (the world's communicator; serial: x)
+double sumOverRanks(const dem::World& w, double x) { return w.communicator() ? w.communicator()->sum(x) : x; }
+double maxOverRanks(const dem::World& w, double x) { return w.communicator() ? w.communicator()->max(x) : x; }
+
+// One particle of the cloud: x, d, U, omega, F, demId, p
+constexpr label recordSize = 15;
+}
 
 
 void demOutput::openLog()
@@ -62,45 +75,92 @@ void demOutput::writeCloud(const polyMesh& cloudMesh) const
 
     // A lagrangian cloud: each particle must sit in a mesh cell. Particles
     // outside the mesh are left out of the cloud (but not of the text file).
+    // A parallel run: each processor's cloud holds the particles in its part
+    // of the mesh, wherever the DEM's decomposition put them (the two are
+    // not co-located), so that reconstructPar gives the serial cloud.
     const dem::Particles& p = world_.particles;
+    std::vector<double> pp;
+    const bool withPressure = particlePressure_ && particlePressure_(pp);
+    DynamicList<scalar> records(recordSize*label(p.size()));
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const dem::Vec3 &x = p.x[i], &v = p.v[i], &w = p.omega[i], &f = p.force[i];
+        for (const scalar a : {x.x(), x.y(), x.z(), 2*p.radius[i], v.x(), v.y(), v.z(), w.x(), w.y(), w.z(),
+                               f.x(), f.y(), f.z(), scalar(p.id[i]), withPressure ? pp[i] : 0.0})
+        {
+            records.append(a);
+        }
+    }
+
     // An empty cloud: the (mesh, name) constructor would read the cloud
     // already in this time directory (a rerun) and append to it.
     passiveParticleCloud cloud(*mesh, cloudName_, IDLList<passiveParticle>());
-    DynamicList<label> inCloud(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i)
+    DynamicList<scalar> inCloud, outside;
+    auto place = [&](const UList<scalar>& r)
     {
-        const vector x = toVector(p.x[i]);
-        const label celli = mesh->findCell(x);
-        if (celli < 0) continue;
-        cloud.addParticle(new passiveParticle(*mesh, x, celli));
-        inCloud.append(label(i));
+        for (label k = 0; k + recordSize <= r.size(); k += recordSize)
+        {
+            const vector x(r[k], r[k + 1], r[k + 2]);
+            const label celli = mesh->findCell(x);
+            if (celli < 0)
+            {
+                for (label j = 0; j < recordSize; ++j) outside.append(r[k + j]);
+                continue;
+            }
+            cloud.addParticle(new passiveParticle(*mesh, x, celli));
+            for (label j = 0; j < recordSize; ++j) inCloud.append(r[k + j]);
+        }
+    };
+    place(records);
+    if (Pstream::parRun())
+    {
+        // The particles outside this processor's mesh go to every other one,
+        // which keeps those inside its part.
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (label r = 0; r < Pstream::nProcs(); ++r)
+        {
+            if (r == Pstream::myProcNo()) continue;
+            UOPstream os(r, buffers);
+            os << outside;
+        }
+        buffers.finishedSends();
+        outside.clear();
+        for (label r = 0; r < Pstream::nProcs(); ++r)
+        {
+            if (r == Pstream::myProcNo()) continue;
+            UIPstream is(r, buffers);
+            const scalarList received(is);
+            place(received);
+        }
     }
-    if (inCloud.size() < label(p.size()))
+    const label nTotal = label(sumOverRanks(world_, scalar(p.size())));
+    const label nInCloud = returnReduce(label(inCloud.size()/recordSize), sumOp<label>());
+    if (nInCloud < nTotal)
     {
         WarningInFunction
-            << p.size() - inCloud.size() << " of " << p.size()
+            << nTotal - nInCloud << " of " << nTotal
             << " particles are outside the mesh and not in cloud " << cloudName_ << endl;
     }
 
-    IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), inCloud.size());
-    IOField<vector> U(cloud.fieldIOobject("U", IOobject::NO_READ), inCloud.size());
-    IOField<vector> omega(cloud.fieldIOobject("omega", IOobject::NO_READ), inCloud.size());
-    IOField<vector> F(cloud.fieldIOobject("F", IOobject::NO_READ), inCloud.size());
-    IOField<label> id(cloud.fieldIOobject("demId", IOobject::NO_READ), inCloud.size());
-    forAll(inCloud, k)
+    const label n = inCloud.size()/recordSize;
+    IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), n);
+    IOField<vector> U(cloud.fieldIOobject("U", IOobject::NO_READ), n);
+    IOField<vector> omega(cloud.fieldIOobject("omega", IOobject::NO_READ), n);
+    IOField<vector> F(cloud.fieldIOobject("F", IOobject::NO_READ), n);
+    IOField<label> id(cloud.fieldIOobject("demId", IOobject::NO_READ), n);
+    for (label k = 0; k < n; ++k)
     {
-        const label i = inCloud[k];
-        d[k] = 2*p.radius[i];
-        U[k] = toVector(p.v[i]);
-        omega[k] = toVector(p.omega[i]);
-        F[k] = toVector(p.force[i]);
-        id[k] = label(p.id[i]);
+        const scalar* r = inCloud.cdata() + recordSize*k;
+        d[k] = r[3];
+        U[k] = vector(r[4], r[5], r[6]);
+        omega[k] = vector(r[7], r[8], r[9]);
+        F[k] = vector(r[10], r[11], r[12]);
+        id[k] = label(r[13]);
     }
-    std::vector<double> pp;
-    if (particlePressure_ && particlePressure_(pp))
+    if (withPressure)
     {
-        IOField<scalar> pField(cloud.fieldIOobject("p", IOobject::NO_READ), inCloud.size());
-        forAll(inCloud, k) pField[k] = pp[inCloud[k]];
+        IOField<scalar> pField(cloud.fieldIOobject("p", IOobject::NO_READ), n);
+        for (label k = 0; k < n; ++k) pField[k] = inCloud[recordSize*k + 14];
         pField.write();
     }
     cloud.write();
@@ -116,11 +176,16 @@ void demOutput::writeLog()
 {
     const dem::Particles& p = world_.particles;
     double maxSpeed2 = 0;
-    for (const auto& v : p.v) maxSpeed2 = std::max(maxSpeed2, v.squaredNorm());
+    for (std::size_t i = 0; i < p.size(); ++i) maxSpeed2 = std::max(maxSpeed2, p.v[i].squaredNorm());
+    maxSpeed2 = maxOverRanks(world_, maxSpeed2);
     label nContacts = 0;
     world_.forEachContact([&](const dem::ContactRecord&) { ++nContacts; });
-    const dem::Energies e = world_.energies();
+    nContacts = label(sumOverRanks(world_, scalar(nContacts)));
+    dem::Energies e = world_.energies();
+    e.translational = sumOverRanks(world_, e.translational);
+    e.rotational = sumOverRanks(world_, e.rotational);
 
+    if (!Pstream::master()) return;
     if (!log_) openLog();
     OFstream& os = *log_;
     os << world_.time() << ' ' << label(world_.stepCount()) << ' '
@@ -140,9 +205,13 @@ void demOutput::progress(bool force) const
     const scalar fraction = (world_.time() - t0)/max(runTime_.endTime().value() - t0, SMALL);
     const scalar elapsed = clock_.elapsedTime();
     const scalar eta = fraction > 0 ? elapsed*(1 - fraction)/fraction : 0;
+    const dem::Particles& p = world_.particles;
     double maxSpeed2 = 0;
-    for (const auto& v : world_.particles.v) maxSpeed2 = std::max(maxSpeed2, v.squaredNorm());
-    const dem::Energies e = world_.energies();
+    for (std::size_t i = 0; i < p.size(); ++i) maxSpeed2 = std::max(maxSpeed2, p.v[i].squaredNorm());
+    maxSpeed2 = maxOverRanks(world_, maxSpeed2);
+    dem::Energies e = world_.energies();
+    e.translational = sumOverRanks(world_, e.translational);
+    e.rotational = sumOverRanks(world_, e.rotational);
 
     Info<< "Step " << step << "  t = " << world_.time() << " s  ("
         << label(100*fraction) << "%)  elapsed " << label(elapsed + 0.5) << " s  ETA "

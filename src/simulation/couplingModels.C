@@ -36,13 +36,16 @@ std::unique_ptr<lab::PorePressureCoupling> newMeshDarcy(const couplingInput& in)
 
 const std::vector<couplingModel>& couplingModels()
 {
-    //   name                needsFvMesh undrainedLoading create     connectOutput
+    // parallel: only none so far; constantVolume needs the laboratory's
+    // solid volume and strains reduced over the ranks, measurementSphere a
+    // halo of spheres, meshDarcy the co-located decomposition (doc/parallel.md)
+    //   name                needsFvMesh undrainedLoading parallel create  connectOutput
     static const std::vector<couplingModel> models
     {
-        {"none",              false, false, newNone,              nullptr},
-        {"constantVolume",    false, false, newConstantVolume,    nullptr},
-        {"measurementSphere", false, false, newMeasurementSphere, nullptr},
-        {"meshDarcy",         true,  true,  newMeshDarcy,         connectMeshDarcyOutput},
+        {"none",              false, false, true,  newNone,              nullptr},
+        {"constantVolume",    false, false, false, newConstantVolume,    nullptr},
+        {"measurementSphere", false, false, false, newMeasurementSphere, nullptr},
+        {"meshDarcy",         true,  true,  false, newMeshDarcy,         connectMeshDarcyOutput},
     };
     return models;
 }

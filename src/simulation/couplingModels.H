@@ -61,6 +61,9 @@ struct couplingModel
     //- The coupling is a lab::UndrainedLoading (isotropicConsolidation with
     //  drained no), for the message of a stage that needs one
     bool undrainedLoading;
+    //- It runs in a parallel run (poroDemFoam -parallel): its quantities are
+    //  local to each rank's particles or reduced over the ranks
+    bool parallel;
     //- Reads and checks its entries of dict, builds the coupling
     std::unique_ptr<lab::PorePressureCoupling> (*create)(const couplingInput&);
     //- Optional (null: none): the coupling's own output at write times

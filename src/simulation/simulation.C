@@ -3,6 +3,8 @@
 
 #include "fvMesh.H"
 #include "demGuard.H"
+#include "demDecomposition.H"
+#include "pstreamTransport.H"
 
 namespace Foam
 {
@@ -95,6 +97,8 @@ void simulation::writeOutput(const bool done)
     }
     if (runTime_.writeTime())
     {
+        // (a parallel run: the ghosts at the state written, for the contacts counted)
+        communicator_->exchangeGhostPositions(world_);
         output_->writeLog();
         output_->writeFields();
     }
@@ -301,6 +305,38 @@ void simulation::readScene()
     Info<< "DEM scene: " << label(world_.particles.size()) << " particles, "
         << label(world_.walls.size()) << " walls" << nl << endl;
     demIO::checkMotion(demProperties_, runTime_, world_);
+    if (Pstream::parRun()) distributeScene();
+}
+
+
+void simulation::distributeScene()
+{
+    const couplingModel& model = *couplingModel_;
+    if (!model.parallel)
+    {
+        FatalErrorInFunction
+            << "couplingModel " << model.name << " (constant/couplingProperties) runs serial only in this"
+            << " version: run poroDemFoam without -parallel (in parallel: couplingModel none)"
+            << exit(FatalError);
+    }
+    if (isFile(runTime_.globalPath()/runTime_.constant()/"loadingProperties"))
+    {
+        FatalErrorInFunction
+            << "The loading stages of constant/loadingProperties run serial only in this version (their"
+            << " measurements are not reduced over the ranks): run poroDemFoam without -parallel"
+            << exit(FatalError);
+    }
+    transport_.reset(new pstreamTransport);
+    auto comm = std::make_unique<dem::DomainCommunicator>(*transport_, readDemDecomposition(runTime_, world_));
+    demIO::guarded(demProperties_, [&] { comm->distribute(world_); });
+    world_.setCommunicator(comm.get());
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = label(world_.particles.size());
+    Pstream::gatherList(counts);
+    const auto& n = comm->decomposition().divisions();
+    Info<< "Parallel run: the particles in " << n[0] << " x " << n[1] << " x " << n[2]
+        << " boxes of their bounding box (system/decomposeParDict); particles per rank " << counts << nl << endl;
+    communicator_ = std::move(comm);
 }
 
 

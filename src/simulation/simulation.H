@@ -54,6 +54,7 @@ SourceFiles
 #include "couplingModels.H"
 
 #include "dem/Communicator.hpp"
+#include "dem/DomainCommunicator.hpp"
 #include "dem/PhaseTimers.hpp"
 #include "dem/World.hpp"
 #include "laboratory/Coupling.hpp"
@@ -80,6 +81,9 @@ class simulation
     autoPtr<polyMesh> mesh_;
     dem::World world_;
     demIO::demScene scene_;
+    //- A parallel run's MPI layer (null: serial), before the communicator
+    //  that uses it
+    std::unique_ptr<dem::Transport> transport_;
     std::unique_ptr<dem::Communicator> communicator_;
     std::shared_ptr<lab::PorePressureCoupling> coupling_;
     std::vector<std::unique_ptr<lab::Stage>> stages_;
@@ -112,6 +116,9 @@ class simulation
     //- Construction, in order: the scene, the coupling, the stages and a
     //  continued run's stage state (all checked), then the output
     void readScene();
+    //- A parallel run: the DEM decomposed by space (system/decomposeParDict),
+    //  each rank keeping its part of the whole set built by readScene()
+    void distributeScene();
     void readCoupling();
     void readStages();
     void readStageProgress();
