@@ -13,8 +13,9 @@
 // 1e-9 of the mean radius and forces within 1e-6 of the largest force after
 // 300 steps (measured: 2e-13 and 1e-11 on 2, 4 and 8 ranks: the printed figures);
 // a pair computed twice or lost, a ghost force not returned or a history
-// dropped at migration gives differences of order 1 (checked: the test
-// with returnGhostForces disabled fails by 1e-1).
+// dropped at migration gives differences of order 1 (checked by breaking
+// the code: returnGhostForces disabled, max |dx| = 3.6 r; the pair
+// histories of migrating particles dropped, 0.14 r).
 #include "dem/DomainCommunicator.hpp"
 #include "dem/Error.hpp"
 #include "dem/World.hpp"
