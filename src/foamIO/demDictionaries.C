@@ -143,7 +143,8 @@ void readParticles(const dictionary& dict, const Time& runTime, dem::World& worl
         const dictionary& c = coeffs(dict, type, {"file"});
         fileName path = c.get<fileName>("file");
         path.expand();
-        if (!path.isAbsolute()) path = runTime.path()/path;
+        // (the case, not processorN, in a parallel run)
+        if (!path.isAbsolute()) path = runTime.globalPath()/path;
         guarded(c, [&] { return dem::addPacking(world.particles, dem::readPacking(path), density); });
     }
     else

@@ -25,9 +25,10 @@ void simulation::step()
         // 1. stage pre-step: load ramps, servo targets
         if (stage_) stage_->beginStep();
         // 2. neighbour update (MPI: particles migrate to their owner, ghosts rebuilt)
-        { const auto t = timers_.time(tNeighbours_); communicator_->migrate(world_); world_.updateNeighbours(); }
+        { const auto t = timers_.time(tMigrate_); communicator_->migrate(world_); }
+        { const auto t = timers_.time(tNeighbours_); world_.updateNeighbours(); }
         // 3. ghost positions (serial: no-op)
-        communicator_->exchangeGhostPositions(world_);
+        { const auto t = timers_.time(tCommunication_); communicator_->exchangeGhostPositions(world_); }
         // 4. DEM forces: body force, particle and wall contacts
         { const auto t = timers_.time(tContacts_); world_.resetForces(); world_.contactForces(); }
         // 5. the coupling: its own update when it is due (a fluid step on the
@@ -35,10 +36,13 @@ void simulation::step()
         { const auto t = timers_.time(tCouplingUpdate_); coupling_->update(world_); }
         limitTimeStep();                            //    the coupling's limit, if it changed
         { const auto t = timers_.time(tCouplingForces_); coupling_->addForces(world_); world_.externalForces(); }
-        // 6. ghost forces back to their owners (serial: no-op)
-        communicator_->returnGhostForces(world_);
-        // 7. reduction point: wall forces, contacts, global quantities (serial: no-op)
-        communicator_->sumWallForces(world_);
+        {
+            const auto t = timers_.time(tCommunication_);
+            // 6. ghost forces back to their owners (serial: no-op)
+            communicator_->returnGhostForces(world_);
+            // 7. reduction point: wall forces, contacts, global quantities (serial: no-op)
+            communicator_->sumWallForces(world_);
+        }
         // 8. wall controllers and servos
         { const auto t = timers_.time(tWalls_); world_.controlWalls(); }
         // 9. integration of particles and walls, time

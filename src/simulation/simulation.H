@@ -97,7 +97,9 @@ class simulation
 
     //- The parts of a step (demProperties `timing yes`; off: one branch each)
     dem::PhaseTimers timers_;
+    const std::size_t tMigrate_ = timers_.add("step.migrate");
     const std::size_t tNeighbours_ = timers_.add("step.neighbours");
+    const std::size_t tCommunication_ = timers_.add("step.communication");
     const std::size_t tContacts_ = timers_.add("step.contacts");
     const std::size_t tCouplingUpdate_ = timers_.add("step.couplingUpdate");
     const std::size_t tCouplingForces_ = timers_.add("step.couplingForces");

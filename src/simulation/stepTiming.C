@@ -9,7 +9,9 @@ namespace poroDem
 
 void writeStepTiming(const Time& runTime, const dem::PhaseTimers& step, const dem::PhaseTimers* coupling)
 {
-    const fileName dir = runTime.path()/"postProcessing"/"timing"/Time::timeName(runTime.startTime().value());
+    // (a parallel run: the master's parts, in the case)
+    if (!Pstream::master()) return;
+    const fileName dir = runTime.globalPath()/"postProcessing"/"timing"/Time::timeName(runTime.startTime().value());
     mkDir(dir);
     OFstream os(dir/"timing.dat");
     os.precision(6);
