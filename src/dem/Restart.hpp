@@ -10,6 +10,13 @@
 // set up from the same input (walls, contact laws, time step, controllers),
 // restored with readRestart, continues bit-for-bit as the one that wrote
 // the files. Controllers and couplings keep their own state (laboratory).
+//
+// A distributed run (World::communicator(), DomainCommunicator.hpp) writes
+// the whole state, gathered over the ranks, as a serial run of the same
+// particles would: a serial run continues from it as from its own (the
+// runs then differ by the order of their force sums), a distributed one reads it
+// whole on every rank and keeps its part (DomainCommunicator::distribute,
+// contact histories carried by ids; the lists rebuild at the first step).
 #pragma once
 
 #include "dem/World.hpp"

@@ -57,7 +57,8 @@ label readCount(const dictionary& dict, const word& key, label minValue)
 
 autoPtr<IOdictionary> optionalDictionary(const Time& runTime, const word& name)
 {
-    const fileName path = runTime.path()/runTime.constant()/name;
+    // (the case's constant/, not processorN's, in a parallel run)
+    const fileName path = runTime.globalPath()/runTime.constant()/name;
     // exists() without the gzip check: a directory of that name counts too
     const bool plain = Foam::exists(path, false);
     if (!plain && !isFile(path + ".gz", false)) return nullptr;
