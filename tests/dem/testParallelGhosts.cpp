@@ -123,7 +123,10 @@ Result serialRun()
     return r;
 }
 
-Result distributedRun(const std::array<int, 3>& n)
+// The box decomposed is (lo, hi); by default the one whose cuts pass
+// through planes of the lattice, so that particles cross them back and forth.
+Result distributedRun(const std::array<int, 3>& n, bool allowEmptyRanks = false,
+                      Vec3 lo = Vec3::Zero(), Vec3 hi = Vec3::Constant(2*(1.2 + 3*1.9)*rMean))
 {
     const int ranks = n[0]*n[1]*n[2];
     demTest::ThreadHub hub(ranks);
@@ -131,9 +134,7 @@ Result distributedRun(const std::array<int, 3>& n)
     hub.run([&](int rank) {
         demTest::ThreadTransport transport(hub, rank);
         auto w = makeBox();  // every rank builds the whole set, then keeps its part
-        // cuts through a plane of the lattice: particles cross them back and forth
-        const double cut = (1.2 + 3*1.9)*rMean;
-        dem::DomainCommunicator comm(transport, dem::BoxDecomposition(Vec3::Zero(), Vec3::Constant(2*cut), n));
+        dem::DomainCommunicator comm(transport, dem::BoxDecomposition(lo, hi, n));
         comm.distribute(*w);
         w->setCommunicator(&comm);
         for (int k = 0; k < nSteps; ++k) w->step(comm);
@@ -162,12 +163,15 @@ Result distributedRun(const std::array<int, 3>& n)
             EXPECT_EQ(parts[r].wallForce[k], parts[0].wallForce[k]);
             EXPECT_EQ(parts[r].wallNormalForce[k], parts[0].wallNormalForce[k]);
         }
-        EXPECT_GT(parts[r].particles.size(), 0u) << "rank " << r << " has no particles";
+        if (!allowEmptyRanks)
+        {
+            EXPECT_GT(parts[r].particles.size(), 0u) << "rank " << r << " has no particles";
+        }
     }
     return all;
 }
 
-void compare(const Result& serial, const Result& par, const char* label)
+void compare(const Result& serial, const Result& par, const char* label, bool crossing = true)
 {
     ASSERT_EQ(par.particles.size(), serial.particles.size()) << "particles lost or duplicated";
     EXPECT_EQ(par.contacts, serial.contacts) << "touching contacts (each pair once over the ranks)";
@@ -197,8 +201,11 @@ void compare(const Result& serial, const Result& par, const char* label)
     EXPECT_LT(dx, 1e-9*rMean);
     EXPECT_LT(df, 1e-6*fMax);
     EXPECT_LT(dWall, 1e-6*wallMax);
-    EXPECT_GT(par.migrated, 20u) << "the test must move particles across the cuts";
-    EXPECT_GT(par.ghosts, 50u);
+    if (crossing)
+    {
+        EXPECT_GT(par.migrated, 20u) << "the test must move particles across the cuts";
+        EXPECT_GT(par.ghosts, 50u);
+    }
     EXPECT_GT(serial.contacts, 2*serial.particles.size());  // a dense bed
 }
 
@@ -220,9 +227,19 @@ TEST(ParallelGhosts, FourBoxesGiveTheSerialForces)
     compare(serial(), distributedRun({2, 2, 1}), "4 ranks (2 x 2 x 1)");
 }
 
-TEST(ParallelGhosts, EightBoxesWithEmptyCornersGiveTheSerialForces)
+TEST(ParallelGhosts, EightBoxesGiveTheSerialForces)
 {
+    // a particle near the centre is a ghost on up to seven ranks
     compare(serial(), distributedRun({2, 2, 2}), "8 ranks (2 x 2 x 2)");
+}
+
+TEST(ParallelGhosts, RanksWithoutParticlesTakePartInEveryExchange)
+{
+    // Three slabs along x, cuts at x = 0 and x = L: the outer two ranks own
+    // nothing (until a particle would leave the box) but take part in every
+    // collective call; the run is the serial one.
+    compare(serial(), distributedRun({3, 1, 1}, true, Vec3(-L, 0, 0), Vec3(2*L, L, L)), "3 ranks, 2 empty",
+            false);
 }
 
 TEST(ParallelGhosts, DecompositionMismatchIsRefused)
