@@ -3,6 +3,8 @@
 
 #include "fvMesh.H"
 #include "demGuard.H"
+#include "demDecomposition.H"
+#include "pstreamTransport.H"
 
 namespace Foam
 {
@@ -23,9 +25,10 @@ void simulation::step()
         // 1. stage pre-step: load ramps, servo targets
         if (stage_) stage_->beginStep();
         // 2. neighbour update (MPI: particles migrate to their owner, ghosts rebuilt)
-        { const auto t = timers_.time(tNeighbours_); communicator_->migrate(world_); world_.updateNeighbours(); }
+        { const auto t = timers_.time(tMigrate_); communicator_->migrate(world_); }
+        { const auto t = timers_.time(tNeighbours_); world_.updateNeighbours(); }
         // 3. ghost positions (serial: no-op)
-        communicator_->exchangeGhostPositions(world_);
+        { const auto t = timers_.time(tCommunication_); communicator_->exchangeGhostPositions(world_); }
         // 4. DEM forces: body force, particle and wall contacts
         { const auto t = timers_.time(tContacts_); world_.resetForces(); world_.contactForces(); }
         // 5. the coupling: its own update when it is due (a fluid step on the
@@ -33,10 +36,13 @@ void simulation::step()
         { const auto t = timers_.time(tCouplingUpdate_); coupling_->update(world_); }
         limitTimeStep();                            //    the coupling's limit, if it changed
         { const auto t = timers_.time(tCouplingForces_); coupling_->addForces(world_); world_.externalForces(); }
-        // 6. ghost forces back to their owners (serial: no-op)
-        communicator_->returnGhostForces(world_);
-        // 7. reduction point: wall forces, contacts, global quantities (serial: no-op)
-        communicator_->sumWallForces(world_);
+        {
+            const auto t = timers_.time(tCommunication_);
+            // 6. ghost forces back to their owners (serial: no-op)
+            communicator_->returnGhostForces(world_);
+            // 7. reduction point: wall forces, contacts, global quantities (serial: no-op)
+            communicator_->sumWallForces(world_);
+        }
         // 8. wall controllers and servos
         { const auto t = timers_.time(tWalls_); world_.controlWalls(); }
         // 9. integration of particles and walls, time
@@ -96,6 +102,8 @@ void simulation::writeOutput(const bool done)
     }
     if (runTime_.writeTime())
     {
+        // (a parallel run: the ghosts at the state written, for the contacts counted)
+        communicator_->exchangeGhostPositions(world_);
         output_->writeLog();
         output_->writeFields();
     }
@@ -305,6 +313,38 @@ void simulation::readScene()
     Info<< "DEM scene: " << label(world_.particles.size()) << " particles, "
         << label(world_.walls.size()) << " walls" << nl << endl;
     demIO::checkMotion(demProperties_, runTime_, world_);
+    if (Pstream::parRun()) distributeScene();
+}
+
+
+void simulation::distributeScene()
+{
+    const couplingModel& model = *couplingModel_;
+    if (!model.parallel)
+    {
+        FatalErrorInFunction
+            << "couplingModel " << model.name << " (constant/couplingProperties) runs serial only in this"
+            << " version: run poroDemFoam without -parallel (in parallel: couplingModel none)"
+            << exit(FatalError);
+    }
+    if (isFile(runTime_.globalPath()/runTime_.constant()/"loadingProperties"))
+    {
+        FatalErrorInFunction
+            << "The loading stages of constant/loadingProperties run serial only in this version (their"
+            << " measurements are not reduced over the ranks): run poroDemFoam without -parallel"
+            << exit(FatalError);
+    }
+    transport_.reset(new pstreamTransport);
+    auto comm = std::make_unique<dem::DomainCommunicator>(*transport_, readDemDecomposition(runTime_, world_));
+    demIO::guarded(demProperties_, [&] { comm->distribute(world_); });
+    world_.setCommunicator(comm.get());
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = label(world_.particles.size());
+    Pstream::gatherList(counts);
+    const auto& n = comm->decomposition().divisions();
+    Info<< "Parallel run: the particles in " << n[0] << " x " << n[1] << " x " << n[2]
+        << " boxes of their bounding box (system/decomposeParDict); particles per rank " << counts << nl << endl;
+    communicator_ = std::move(comm);
 }
 
 
