@@ -47,7 +47,7 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
     }
     if (rMax == updateRMax_) return;
     updateRMax_ = rMax;
-    for (std::vector<label>& c : candidates_) c.clear();
+    for (candidateList& c : candidates_) c = candidateList();
     std::fill(anchor_.begin(), anchor_.end(), point::uniform(GREAT));
 
     // H_c = support h_c, h_c = 2 R_c/sqrt(3): every point of a convex cell
@@ -114,11 +114,12 @@ void Foam::poroDem::solidVolumeKernel::collect
     const point& x,
     const scalar Hp,
     const scalar skin,
-    std::vector<label>& out
+    candidateList& out
 ) const
 {
     const vectorField& C = refC_;
-    out.clear();
+    std::vector<label>& cells = out.cells;
+    cells.clear();
     label k[3];
     for (direction d = 0; d < 3; ++d)
     {
@@ -135,10 +136,27 @@ void Foam::poroDem::solidVolumeKernel::collect
                 {
                     const label celli = binCells_[j];
                     const scalar H = max(H_[celli], Hp) + skin;
-                    if (magSqr(x - C[celli])/(H*H) < 1) out.push_back(celli);
+                    if (magSqr(x - C[celli])/(H*H) < 1) cells.push_back(celli);
                 }
             }
         }
+    }
+
+    // Their data, padded: centre 0, 1/H^2 1 (any finite q), volume 0
+    const std::size_t m = cells.size();
+    const std::size_t n = (m + padTo - 1)/padTo*padTo;
+    out.padded = n;
+    out.data.assign(5*n, 0.0);
+    double* __restrict d = out.data.data();
+    std::fill(d + 3*n, d + 4*n, 1.0);
+    for (std::size_t j = 0; j < m; ++j)
+    {
+        const label c = cells[j];
+        d[j] = C[c].x();
+        d[n + j] = C[c].y();
+        d[2*n + j] = C[c].z();
+        d[3*n + j] = invH2_[c];
+        d[4*n + j] = refV_[c];
     }
 }
 
@@ -146,30 +164,35 @@ void Foam::poroDem::solidVolumeKernel::collect
 namespace
 {
 // Wendland's C2 kernel psi = (1 - q)^4 (1 + 4q) (0 for q >= 1): the
-// unnormalised weights psi(q) V_c of the candidates (0 beyond the
-// support), branch-free so that it vectorises (a clone per instruction set:
-// no FMA in any of them, so every clone gives the same bits); their sum
+// unnormalised weights psi(q) V_c of the candidates (0 beyond the support
+// and for the padding), branch-free so that it vectorises (a clone per
+// instruction set: no FMA in any of them, so every clone gives the same
+// bits); the data contiguous and padded (n entries per block): no gathers,
+// no scalar remainder. Their sum over the first m.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 double kernelWeights
 (
     const double x0, const double x1, const double x2, const double invHp2,
-    const int* __restrict cand, const std::size_t m,
-    const double* __restrict C, const double* __restrict invH2, const double* __restrict V,
+    const double* __restrict data, const std::size_t n, const std::size_t m,
     double* __restrict w
 )
 {
-    for (std::size_t k = 0; k < m; ++k)
+    const double* __restrict cx = data;
+    const double* __restrict cy = data + n;
+    const double* __restrict cz = data + 2*n;
+    const double* __restrict invH2 = data + 3*n;
+    const double* __restrict V = data + 4*n;
+    for (std::size_t k = 0; k < n; ++k)
     {
-        const int c = cand[k];
-        const double d0 = x0 - C[3*c], d1 = x1 - C[3*c + 1], d2 = x2 - C[3*c + 2];
-        const double h = invH2[c] < invHp2 ? invH2[c] : invHp2;
+        const double d0 = x0 - cx[k], d1 = x1 - cy[k], d2 = x2 - cz[k];
+        const double h = invH2[k] < invHp2 ? invH2[k] : invHp2;
         double q2 = (d0*d0 + d1*d1 + d2*d2)*h;
         q2 = q2 < 1 ? q2 : 1;
         const double q = std::sqrt(q2);
         const double a = 1 - q;
-        w[k] = a*a*a*a*(1 + 4*q)*V[c];
+        w[k] = a*a*a*a*(1 + 4*q)*V[k];
     }
     // One sum in list order: the zeros of the cells beyond the support add
     // nothing exactly, so any candidate list (a restart builds its own)
@@ -181,25 +204,34 @@ double kernelWeights
 }
 
 
+Foam::scalar Foam::poroDem::solidVolumeKernel::rawWeights
+(
+    const point& x,
+    const scalar r,
+    const candidateList& candidates
+) const
+{
+    weights_.resize(candidates.padded);
+    return kernelWeights
+    (
+        x.x(), x.y(), x.z(), 1/sqr(particleSupport*r),
+        candidates.data.data(), candidates.padded, candidates.cells.size(),
+        weights_.data()
+    );
+}
+
+
 void Foam::poroDem::solidVolumeKernel::weighOver
 (
     const point& x,
     const scalar r,
     const label centreCell,
-    const std::vector<label>& candidates
+    const candidateList& candidates
 ) const
 {
     // Every candidate keeps its entry (weight 0 beyond the support: adding
-    // it deposits nothing)
-    cells_.assign(candidates.begin(), candidates.end());
-    weights_.resize(candidates.size());
-    const scalar sum = kernelWeights
-    (
-        x.x(), x.y(), x.z(), 1/sqr(particleSupport*r),
-        candidates.data(), candidates.size(),
-        reinterpret_cast<const double*>(refC_.cdata()), invH2_.cdata(),
-        refV_.cdata(), weights_.data()
-    );
+    // it deposits nothing); the padding does not
+    const scalar sum = rawWeights(x, r, candidates);
 
     if (!(sum > 0))
     {
@@ -208,6 +240,8 @@ void Foam::poroDem::solidVolumeKernel::weighOver
         weights_.assign(1, 1.0);
         return;
     }
+    cells_ = candidates.cells;
+    weights_.resize(cells_.size());
     const scalar inv = 1/sum;
     for (scalar& w : weights_)
     {
@@ -225,7 +259,7 @@ void Foam::poroDem::solidVolumeKernel::weigh
 {
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    std::vector<label> all;
+    candidateList all;
     collect(xr, particleSupport*rr, 0, all);
     weighOver(xr, rr, centreCell, all);
 }
@@ -245,20 +279,23 @@ void Foam::poroDem::solidVolumeKernel::sync(const std::vector<dem::ParticleId>& 
 {
     if (order_.sync(ids))
     {
-        order_.remap(candidates_, std::vector<label>());
+        order_.remap(candidates_, candidateList());
         order_.remap(anchor_, point::uniform(GREAT));
     }
 }
 
 
-void Foam::poroDem::solidVolumeKernel::weighParticle
+void Foam::poroDem::solidVolumeKernel::depositParticle
 (
     const std::size_t i,
     const point& x,
     const scalar r,
-    const label centreCell
+    const label centreCell,
+    const scalar Vp,
+    scalarField& Vs
 )
 {
+    // The candidates, rebuilt when the ball moved more than the skin
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
     const scalar skin = skinFactor*rr;
@@ -267,7 +304,20 @@ void Foam::poroDem::solidVolumeKernel::weighParticle
         collect(xr, particleSupport*rr, skin, candidates_[i]);
         anchor_[i] = xr;
     }
-    weighOver(xr, rr, centreCell, candidates_[i]);
+    const candidateList& candidates = candidates_[i];
+    const scalar sum = rawWeights(xr, rr, candidates);
+    if (!(sum > 0))
+    {
+        Vs[centreCell] += Vp*1.0;   // as weighOver's fallback
+        return;
+    }
+    // Vp times the normalised weight, as weighOver and the mapping's loop
+    const scalar inv = 1/sum;
+    const std::vector<label>& cells = candidates.cells;
+    for (std::size_t j = 0; j < cells.size(); ++j)
+    {
+        Vs[cells[j]] += Vp*(weights_[j]*inv);
+    }
 }
 
 

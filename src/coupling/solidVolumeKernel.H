@@ -81,19 +81,35 @@ class solidVolumeKernel
         return refIdentity_ ? x : refOffset_ + point(cmptMultiply(refScale_, x));
     }
 
+    //- A ball's candidate cells and, contiguous for the weights' loop
+    //  (no gathers), their centres, 1/H_c^2 and volumes: five blocks of
+    //  `padded` entries (x, y, z, 1/H^2, V), padded with zero volumes to a
+    //  multiple of padTo (the avx512 loop takes 16 per iteration: no
+    //  scalar remainder), whose weights are exactly 0
+    struct candidateList
+    {
+        std::vector<label> cells;
+        std::vector<double> data;
+        std::size_t padded = 0;
+    };
+    static constexpr std::size_t padTo = 16;
+
     // Per particle (by id): the cells within its support plus a skin
     // around the position it had then (candidates_, anchor_), so that a
     // ball that moved less than the skin weighs only those, in the order
     // of the bin scan (the same sums as a full scan)
     dem::IdOrder order_;
-    std::vector<std::vector<label>> candidates_;
+    std::vector<candidateList> candidates_;
     std::vector<point> anchor_;
 
     //- The cells in reach of x within H + skin, in bin-scan order (skin 0:
-    //  exactly those with q < 1)
-    void collect(const point& x, scalar Hp, scalar skin, std::vector<label>& out) const;
+    //  exactly those with q < 1), with their data
+    void collect(const point& x, scalar Hp, scalar skin, candidateList& out) const;
+    //- The unnormalised weights over a candidate list into weights_
+    //  (padded size); their sum over the real candidates
+    scalar rawWeights(const point& x, scalar r, const candidateList& candidates) const;
     //- The weights over a candidate list
-    void weighOver(const point& x, scalar r, label centreCell, const std::vector<label>& candidates) const;
+    void weighOver(const point& x, scalar r, label centreCell, const candidateList& candidates) const;
 
 public:
 
@@ -123,12 +139,17 @@ public:
     //  stretch), so that moving the mesh does not move its solid volume.
     void setReferenceFrame(const vector& scale, const vector& offset);
 
-    //- The candidates follow the particles' ids (call before weighParticle)
+    //- The candidates follow the particles' ids (call before depositParticle)
     void sync(const std::vector<dem::ParticleId>& ids);
 
-    //- weigh() of particle i, over its candidates (rebuilt when it moved
-    //  more than skinFactor r since they were found)
-    void weighParticle(std::size_t i, const point& x, scalar r, label centreCell);
+    //- Vs[c] += Vp w_c for particle i: the weights of weigh(), over its
+    //  candidates (rebuilt when it moved more than skinFactor r since they
+    //  were found; the same sums as over all cells), added as Vp*weight
+    //  (call sync() first)
+    void depositParticle
+    (
+        std::size_t i, const point& x, scalar r, label centreCell, scalar Vp, scalarField& Vs
+    );
 
     //- The skin of the candidates as a fraction of the ball's radius
     static const scalar skinFactor;

@@ -294,13 +294,7 @@ void Foam::poroDem::solidVolumeMap::solidVolume
         }
         if (method_ == mappingMethod::kernel)
         {
-            kernel_.weighParticle(i, centre, r, celli);
-            const std::vector<label>& cells = kernel_.cells();
-            const std::vector<scalar>& weights = kernel_.weights();
-            for (std::size_t j = 0; j < cells.size(); ++j)
-            {
-                Vs[cells[j]] += Vp*weights[j];
-            }
+            kernel_.depositParticle(i, centre, r, celli, Vp, Vs);
             continue;
         }
 
