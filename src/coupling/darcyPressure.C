@@ -3,6 +3,9 @@
 #include "fvm.H"
 #include <cmath>
 #include "fvMatrices.H"
+#include "fvc.H"
+#include "linear.H"
+#include "pointIOField.H"
 #include "zeroGradientFvPatchFields.H"
 
 namespace Foam
@@ -94,7 +97,8 @@ darcyPressure::darcyPressure(const fvMesh& mesh)
         mesh,
         dimensionedScalar(dimless/dimTime, Zero),
         zeroGradientFvPatchScalarField::typeName
-    )
+    ),
+    laplacian_(laplacianScheme())
 {
     checkDimensions(p_, dimPressure);
     checkDimensions(porosity_, dimless);
@@ -159,6 +163,116 @@ void darcyPressure::checkPorosity() const
 }
 
 
+Foam::label darcyPressure::pointsEvent() const
+{
+    // polyMesh::movePoints gives its points a new event number
+    const pointIOField* points = mesh_.cfindObject<pointIOField>("points");
+    return points ? points->eventNo() : -1;
+}
+
+
+darcyPressure::laplacianKind darcyPressure::laplacianScheme() const
+{
+    // Gauss <interpolation of Dp: unused, Dp is uniform> <snGrad>
+    const ITstream& is = mesh_.laplacianScheme("laplacian(" + Dp_.name() + ',' + p_.name() + ')');
+    if (is.size() == 3 && is[0].isWord() && is[0].wordToken() == "Gauss" && is[2].isWord())
+    {
+        if (is[2].wordToken() == "corrected") return laplacianKind::corrected;
+        if (is[2].wordToken() == "uncorrected") return laplacianKind::uncorrected;
+    }
+    return laplacianKind::general;
+}
+
+
+const volVectorField& darcyPressure::gradP() const
+{
+    const label points = pointsEvent();
+    if (!gradP_.valid() || points < 0 || points != gradPPoints_ || p_.eventNo() != gradPField_)
+    {
+        gradP_.reset(fvc::grad(p_).ptr());
+        // Ours, not the registry's (fvc::grad registers each new one)
+        gradP_->checkOut();
+        gradPField_ = p_.eventNo();
+        gradPPoints_ = points;
+    }
+    return gradP_();
+}
+
+
+tmp<fvScalarMatrix> darcyPressure::laplacianMatrix()
+{
+    // gaussLaplacianScheme<scalar, scalar>::fvmLaplacian with a uniform
+    // gamma (fvm::laplacian(Dp_, p_)): the same operations in the same
+    // order, the mesh-only ones done once per mesh
+    const label points = pointsEvent();
+    if (points < 0 || points != laplacianPoints_ || !gammaMagSf_.valid())
+    {
+        const surfaceScalarField Gamma
+        (
+            IOobject(Dp_.name(), p_.instance(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false),
+            mesh_,
+            Dp_
+        );
+        gammaMagSf_.reset(new surfaceScalarField(Gamma*mesh_.magSf()));
+        gammaMagSf_->checkOut();
+        lduMatrix m(mesh_);
+        m.upper() = mesh_.nonOrthDeltaCoeffs().primitiveField()*gammaMagSf_().primitiveField();
+        m.negSumDiag();
+        laplacianUpper_ = m.upper();
+        laplacianDiag_ = m.diag();
+        laplacianPoints_ = points;
+    }
+    const surfaceScalarField& gammaMagSf = gammaMagSf_();
+    const surfaceScalarField& deltaCoeffs = mesh_.nonOrthDeltaCoeffs();
+
+    tmp<fvScalarMatrix> tfvm
+    (
+        new fvScalarMatrix(p_, deltaCoeffs.dimensions()*gammaMagSf.dimensions()*p_.dimensions())
+    );
+    fvScalarMatrix& fvm = tfvm.ref();
+    fvm.upper() = laplacianUpper_;
+    fvm.diag() = laplacianDiag_;
+
+    // fvmLaplacianUncorrected's boundary coefficients (they follow p's
+    // patch values)
+    forAll(p_.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pvf = p_.boundaryField()[patchi];
+        const fvsPatchScalarField& pGamma = gammaMagSf.boundaryField()[patchi];
+        const fvsPatchScalarField& pDeltaCoeffs = deltaCoeffs.boundaryField()[patchi];
+        if (pvf.coupled())
+        {
+            fvm.internalCoeffs()[patchi] = pGamma*pvf.gradientInternalCoeffs(pDeltaCoeffs);
+            fvm.boundaryCoeffs()[patchi] = -pGamma*pvf.gradientBoundaryCoeffs(pDeltaCoeffs);
+        }
+        else
+        {
+            fvm.internalCoeffs()[patchi] = pGamma*pvf.gradientInternalCoeffs();
+            fvm.boundaryCoeffs()[patchi] = -pGamma*pvf.gradientBoundaryCoeffs();
+        }
+    }
+
+    if (laplacian_ == laplacianKind::corrected)
+    {
+        // correctedSnGrad<scalar>::fullGradCorrection with gradP()
+        tmp<surfaceScalarField> tcorr
+        (
+            linear<vector>(mesh_).dotInterpolate(mesh_.nonOrthCorrectionVectors(), gradP())
+        );
+        if (mesh_.fluxRequired(p_.name()))
+        {
+            fvm.faceFluxCorrectionPtr() = new surfaceScalarField(gammaMagSf*tcorr());
+            fvm.source() -= mesh_.V()*fvc::div(*fvm.faceFluxCorrectionPtr())().primitiveField();
+        }
+        else
+        {
+            fvm.source() -= mesh_.V()*fvc::div(gammaMagSf*tcorr())().primitiveField();
+        }
+    }
+    return tfvm;
+}
+
+
 solverPerformance darcyPressure::solve(const scalar deltaT)
 {
     if (!(deltaT > 0))
@@ -178,7 +292,8 @@ solverPerformance darcyPressure::solve(const scalar deltaT)
 
     fvScalarMatrix pEqn
     (
-        fvm::Sp(storage, p_) - fvm::laplacian(Dp_, p_)
+        fvm::Sp(storage, p_)
+      - (laplacian_ == laplacianKind::general ? fvm::laplacian(Dp_, p_) : laplacianMatrix())
      ==
         storage*pOld - epsilonDot_()
     );

@@ -21,6 +21,16 @@ Description
     call. The Laplacian uses system/fvSchemes (`laplacian(Dp,p)`), the
     linear solver system/fvSolution's `p`.
 
+    Cost (issue 17): with the scheme `Gauss <interpolation> corrected` or
+    `uncorrected` (the tutorials'), the Laplacian's implicit part (face
+    coefficients and diagonal) is kept while the mesh points do not move
+    (their event number: fvMesh::movePoints), and its non-orthogonal
+    correction takes gradP(), the gradient of p that the coupling's forces
+    computed after the last solve (kept while neither p nor the points
+    changed: their event numbers, as OpenFOAM's own gradient cache). The
+    matrix is the one fvm::laplacian assembles, bit for bit; any other
+    scheme is assembled by fvm::laplacian at every solve.
+
     constant/transportProperties (all required, unknown entries are errors):
     \verbatim
     permeability        1e-6;   // k [m/s], 0 <= k <= 1e3 (0: undrained)
@@ -47,8 +57,10 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 #include "IOdictionary.H"
 #include "SolverPerformance.H"
+#include "fvMatricesFwd.H"
 #include "waterProperties.H"
 
 namespace Foam
@@ -72,6 +84,34 @@ class darcyPressure
     volScalarField p_;
     volScalarField porosity_;
     volScalarField epsilonDot_;
+
+    //- The Laplacian's scheme, `Gauss <interpolation> uncorrected` or
+    //  `corrected`: assembled here (general: by fvm::laplacian)
+    enum class laplacianKind { general, uncorrected, corrected };
+    laplacianKind laplacian_;
+
+    //- Its implicit part on the mesh of points event laplacianPoints_
+    //  (Dp |Sf|, its face coefficients and diagonal)
+    label laplacianPoints_ = -1;
+    autoPtr<surfaceScalarField> gammaMagSf_;
+    scalarField laplacianUpper_;
+    scalarField laplacianDiag_;
+
+    //- fvc::grad(p) of p's event gradPField_ on the points' event
+    //  gradPPoints_
+    mutable autoPtr<volVectorField> gradP_;
+    mutable label gradPField_ = -1;
+    mutable label gradPPoints_ = -1;
+
+    //- The event number of the mesh points (-1: not found, never cached)
+    label pointsEvent() const;
+
+    //- The scheme of laplacian(Dp,p) in system/fvSchemes
+    laplacianKind laplacianScheme() const;
+
+    //- -fvm::laplacian's matrix of Dp and p, bit for bit: the implicit part
+    //  kept per mesh, the correction from gradP()
+    tmp<fvScalarMatrix> laplacianMatrix();
 
     //- Stop (naming the cell) unless 0 < n <= 1 everywhere
     void checkPorosity() const;
@@ -118,6 +158,10 @@ public:
     {
         return conductivity()*water_.fluidBulkModulus/n;
     }
+
+    //- fvc::grad(p) of the current p and mesh (kept until either changes:
+    //  the forces' gradient is the next solve's)
+    const volVectorField& gradP() const;
 
     //- Advance p over deltaT (> 0) with the current porosity and
     //  epsilonDot; returns the linear solver's performance

@@ -102,6 +102,7 @@ void fluidLoads::compute
     const dem::World& world,
     const particleMeshMap& map,
     const volScalarField& p,
+    const volVectorField& gradP,
     const volScalarField& porosity
 )
 {
@@ -144,7 +145,7 @@ void fluidLoads::compute
         loads_[w].force *= area/patchArea;
         loads_[w].normal = normal*area/patchArea;
     }
-    map.fluidForces(p, porosity, world.particles, scratch_);
+    map.fluidForces(p, gradP, porosity, world.particles, scratch_);
     particleForces_.hold(scratch_, world.particles.id);
 }
 

@@ -71,12 +71,14 @@ public:
     //  static scene (patches named like plane walls)
     fluidLoads(const fvMesh& mesh, const dem::World& world, const lab::TriaxialCell* cell);
 
-    //- The loads of the current p and porosity
+    //- The loads of the current p (its gradient gradP = fvc::grad(p))
+    //  and porosity
     void compute
     (
         const dem::World& world,
         const particleMeshMap& map,
         const volScalarField& p,
+        const volVectorField& gradP,
         const volScalarField& porosity
     );
 

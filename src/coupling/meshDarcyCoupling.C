@@ -241,7 +241,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     p.correctBoundaryConditions();
     fluid_.epsilonDot().primitiveFieldRef() = 0;
     fluid_.epsilonDot().correctBoundaryConditions();
-    loads_.compute(world, map_, fluid_.p(), fluid_.porosity());
+    loads_.compute(world, map_, fluid_.p(), fluid_.gradP(), fluid_.porosity());
 
     const scalar Vmesh = gSum(storage_.V());
     const scalar Vvoid = storage_.voidVolume();
@@ -364,7 +364,7 @@ void meshDarcyCoupling::fluidStep(dem::World& world)
     ++fluidSteps_;
     {
         const auto t = timers_.time(tForces_);
-        loads_.compute(world, map_, fluid_.p(), fluid_.porosity());
+        loads_.compute(world, map_, fluid_.p(), fluid_.gradP(), fluid_.porosity());
     }
     if (table_.opened()) writeRow(world);
 }

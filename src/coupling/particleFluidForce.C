@@ -63,6 +63,24 @@ void Foam::poroDem::particleFluidForce::fluidForces
     std::vector<dem::Vec3>& F
 ) const
 {
+    if (force_ == forceModel::none || particles.empty())
+    {
+        F.assign(particles.size(), dem::Vec3::Zero());
+        return;
+    }
+    fluidForces(p, fvc::grad(p)(), porosity, particles, F);
+}
+
+
+void Foam::poroDem::particleFluidForce::fluidForces
+(
+    const volScalarField& p,
+    const volVectorField& gradP,
+    const volScalarField& porosity,
+    const dem::Particles& particles,
+    std::vector<dem::Vec3>& F
+) const
+{
     F.assign(particles.size(), dem::Vec3::Zero());
     if (force_ == forceModel::none || particles.empty())
     {
@@ -71,8 +89,6 @@ void Foam::poroDem::particleFluidForce::fluidForces
 
     locator_.locateAllCentres(particles);
 
-    const tmp<volVectorField> tgradP(fvc::grad(p));
-    const volVectorField& gradP = tgradP();
     autoPtr<interpolationCellPoint<vector>> interp;
     tmp<surfaceScalarField> tsn;
     if (interpolation_ == interpolationMethod::cellPoint)

@@ -112,6 +112,17 @@ public:
         std::vector<dem::Vec3>& F
     ) const;
 
+    //- The same with gradP = fvc::grad(p) given (meshDarcy: the one the
+    //  next solve's non-orthogonal correction reuses, darcyPressure::gradP)
+    void fluidForces
+    (
+        const volScalarField& p,
+        const volVectorField& gradP,
+        const volScalarField& porosity,
+        const dem::Particles& particles,
+        std::vector<dem::Vec3>& F
+    ) const;
+
     //- Pressure force of the fluid on the wall behind patch patchi:
     //  sum over its faces p_f Sf (Sf out of the fluid, into the wall)
     static vector patchForce(const volScalarField& p, label patchi);

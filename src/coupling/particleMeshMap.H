@@ -174,6 +174,19 @@ public:
             force_.fluidForces(p, porosity, particles, F);
         }
 
+        //- The same with gradP = fvc::grad(p) given
+        void fluidForces
+        (
+            const volScalarField& p,
+            const volVectorField& gradP,
+            const volScalarField& porosity,
+            const dem::Particles& particles,
+            std::vector<dem::Vec3>& F
+        ) const
+        {
+            force_.fluidForces(p, gradP, porosity, particles, F);
+        }
+
         //- fluidForces added to particles.force
         void addParticleForces
         (
