@@ -5,7 +5,7 @@
 #include "fvMatrices.H"
 #include "fvc.H"
 #include "linear.H"
-#include "pointIOField.H"
+#include "meshPointsEvent.H"
 #include "zeroGradientFvPatchFields.H"
 
 namespace Foam
@@ -163,14 +163,6 @@ void darcyPressure::checkPorosity() const
 }
 
 
-Foam::label darcyPressure::pointsEvent() const
-{
-    // polyMesh::movePoints gives its points a new event number
-    const pointIOField* points = mesh_.cfindObject<pointIOField>("points");
-    return points ? points->eventNo() : -1;
-}
-
-
 darcyPressure::laplacianKind darcyPressure::laplacianScheme() const
 {
     // Gauss <interpolation of Dp: unused, Dp is uniform> <snGrad>
@@ -186,7 +178,7 @@ darcyPressure::laplacianKind darcyPressure::laplacianScheme() const
 
 const volVectorField& darcyPressure::gradP() const
 {
-    const label points = pointsEvent();
+    const label points = meshPointsEvent(mesh_);
     if (!gradP_.valid() || points < 0 || points != gradPPoints_ || p_.eventNo() != gradPField_)
     {
         gradP_.reset(fvc::grad(p_).ptr());
@@ -204,7 +196,7 @@ tmp<fvScalarMatrix> darcyPressure::laplacianMatrix()
     // gaussLaplacianScheme<scalar, scalar>::fvmLaplacian with a uniform
     // gamma (fvm::laplacian(Dp_, p_)): the same operations in the same
     // order, the mesh-only ones done once per mesh
-    const label points = pointsEvent();
+    const label points = meshPointsEvent(mesh_);
     if (points < 0 || points != laplacianPoints_ || !gammaMagSf_.valid())
     {
         const surfaceScalarField Gamma

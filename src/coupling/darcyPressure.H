@@ -91,6 +91,7 @@ class darcyPressure
     laplacianKind laplacian_;
 
     //- Its implicit part on the mesh of points event laplacianPoints_
+    //  (meshPointsEvent; -1: never reused)
     //  (Dp |Sf|, its face coefficients and diagonal)
     label laplacianPoints_ = -1;
     autoPtr<surfaceScalarField> gammaMagSf_;
@@ -102,9 +103,6 @@ class darcyPressure
     mutable autoPtr<volVectorField> gradP_;
     mutable label gradPField_ = -1;
     mutable label gradPPoints_ = -1;
-
-    //- The event number of the mesh points (-1: not found, never cached)
-    label pointsEvent() const;
 
     //- The scheme of laplacian(Dp,p) in system/fvSchemes
     laplacianKind laplacianScheme() const;

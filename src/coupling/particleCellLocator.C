@@ -1,5 +1,6 @@
 #include "particleCellLocator.H"
 #include "demVectors.H"
+#include "meshPointsEvent.H"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,8 @@ Foam::poroDem::particleCellLocator::particleCellLocator(const fvMesh& mesh)
 void Foam::poroDem::particleCellLocator::beginSearch() const
 {
     treeChecked_ = false;
+    const label event = meshPointsEvent(mesh_);
+    if (event >= 0 && event == centrePointsEvent_) return;
     const pointField& points = mesh_.points();
     if (centrePoints_.size() != points.size() || centrePoints_ != points)
     {
@@ -32,6 +35,7 @@ void Foam::poroDem::particleCellLocator::beginSearch() const
         tets_.reset();
         centrePoints_ = points;
     }
+    centrePointsEvent_ = event;
 }
 
 
@@ -92,12 +96,19 @@ Foam::label Foam::poroDem::particleCellLocator::globalFind(const point& pt) cons
     if (!treeChecked_)
     {
         // Once per public call: rebuild the octree if the mesh has moved
+        const label event = meshPointsEvent(mesh_);
         const pointField& points = mesh_.points();
-        if (!search_.valid() || treePoints_.size() != points.size() || treePoints_ != points)
+        if
+        (
+            !search_.valid()
+         || ((event < 0 || event != treePointsEvent_)
+          && (treePoints_.size() != points.size() || treePoints_ != points))
+        )
         {
             search_.reset(new meshSearch(mesh_, polyMesh::CELL_TETS));
             treePoints_ = points;
         }
+        treePointsEvent_ = event;
         treeChecked_ = true;
     }
     ++stats_.globalSearches;

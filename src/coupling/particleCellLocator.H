@@ -67,8 +67,10 @@ private:
     //- The centre each hint was found for: the same position is in the same
     //  cell without a walk (the map and the forces of one fluid step)
     mutable dem::HeldById<dem::Vec3> centreAt_;
-    //- The mesh points those were found on (moved: walk again)
+    //- The mesh points those were found on (moved: walk again), and their
+    //  event (meshPointsEvent: unchanged, not moved)
     mutable pointField centrePoints_;
+    mutable label centrePointsEvent_ = -1;
     //- Each centre's cellPoint tet and its coordinates there: a centre
     //  still in its tet is in its cell (no walk)
     mutable particleTets tets_;
@@ -78,6 +80,7 @@ private:
     // Octree fallback, rebuilt when the points differ from treePoints_
     mutable autoPtr<meshSearch> search_;
     mutable pointField treePoints_;
+    mutable label treePointsEvent_ = -1;
     mutable bool treeChecked_;
 
     mutable searchStatistics stats_;
@@ -121,12 +124,35 @@ public:
     //- The cell of particle i's centre found last
     label centreCell(std::size_t i) const { return centreCell_[i]; }
 
-    //- cellPoint interpolation (cellPointWeight's) at particle i's centre
-    //  as located last
+    //- interpolationCellPoint with its point values at hand, so that the
+    //  located tets' point labels are used without tetIndices::faceTriIs
     template<class Type>
-    Type interpolate(const interpolationCellPoint<Type>& interp, std::size_t i) const
+    class cellPointValues
+    :
+        public interpolationCellPoint<Type>
     {
-        return interp.interpolate(bary_[i], tets_.tet(i));
+    public:
+        using interpolationCellPoint<Type>::interpolationCellPoint;
+        const GeometricField<Type, pointPatchField, pointMesh>& pointValues() const
+        {
+            return this->psip_;
+        }
+    };
+
+    //- cellPoint interpolation (cellPointWeight's) at particle i's centre
+    //  as located last: interpolationCellPoint::interpolate's sum, in its
+    //  order
+    template<class Type>
+    Type interpolate(const cellPointValues<Type>& interp, std::size_t i) const
+    {
+        const barycentric& w = bary_[i];
+        const triFace& t = tets_.tri(i);
+        const GeometricField<Type, pointPatchField, pointMesh>& psip = interp.pointValues();
+        return
+            interp.psi()[tets_.tet(i).cell()]*w[0]
+          + psip[t[0]]*w[1]
+          + psip[t[1]]*w[2]
+          + psip[t[2]]*w[3];
     }
 
     //- Distance from pt to the nearest face plane of celli (> 0 inside)

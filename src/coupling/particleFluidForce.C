@@ -47,7 +47,7 @@ void Foam::poroDem::particleFluidForce::particlePressure
         return;
     }
 
-    const interpolationCellPoint<scalar> interp(p);
+    const particleCellLocator::cellPointValues<scalar> interp(p);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         pp[i] = locator_.interpolate(interp, i);
@@ -89,11 +89,11 @@ void Foam::poroDem::particleFluidForce::fluidForces
 
     locator_.locateAllCentres(particles);
 
-    autoPtr<interpolationCellPoint<vector>> interp;
+    autoPtr<particleCellLocator::cellPointValues<vector>> interp;
     tmp<surfaceScalarField> tsn;
     if (interpolation_ == interpolationMethod::cellPoint)
     {
-        interp.reset(new interpolationCellPoint<vector>(gradP));
+        interp.reset(new particleCellLocator::cellPointValues<vector>(gradP));
     }
     else if (interpolation_ == interpolationMethod::faceGradient)
     {

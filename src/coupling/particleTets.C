@@ -15,6 +15,7 @@ void particleTets::cache(cachedTet& t) const
     const tensor m(e0.x(), e1.x(), e2.x(), e0.y(), e1.y(), e2.y(), e0.z(), e1.z(), e2.z());
     const scalar detT = det(m);
     t.d = tp.d();
+    t.tri = t.tet.faceTriIs(mesh_);
     t.usable =
         !(mag(detT) < SMALL)
      && mag(detT/mesh_.cellVolumes()[t.tet.cell()]) > cellPointWeight::tol;

@@ -24,6 +24,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "tetIndices.H"
+#include "triFace.H"
 #include "barycentric.H"
 #include "tensor.H"
 
@@ -44,6 +45,7 @@ public:
     struct cachedTet
     {
         tetIndices tet;
+        triFace tri;                //!< its face triangle's points (tetIndices::faceTriIs)
         point d = Zero;             //!< the tet's fourth point
         tensor inverse = Zero;      //!< inv of the edge matrix (a - d, b - d, c - d)
         //- cellPointWeight's determinant test passed (else: not reused)
@@ -82,6 +84,9 @@ public:
 
     //- Particle i's tet (after holds() or locate())
     const tetIndices& tet(std::size_t i) const { return tets_[i].tet; }
+
+    //- Its face triangle's points (found once per tet, not per interpolation)
+    const triFace& tri(std::size_t i) const { return tets_[i].tri; }
 };
 
 } // End namespace poroDem
