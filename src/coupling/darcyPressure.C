@@ -193,6 +193,13 @@ const volVectorField& darcyPressure::gradP() const
 
 tmp<fvScalarMatrix> darcyPressure::laplacianMatrix()
 {
+    if (laplacian_ == laplacianKind::general) return fvm::laplacian(Dp_, p_);
+    return assembledLaplacian();
+}
+
+
+tmp<fvScalarMatrix> darcyPressure::assembledLaplacian()
+{
     // gaussLaplacianScheme<scalar, scalar>::fvmLaplacian with a uniform
     // gamma (fvm::laplacian(Dp_, p_)): the same operations in the same
     // order, the mesh-only ones done once per mesh
@@ -285,7 +292,7 @@ solverPerformance darcyPressure::solve(const scalar deltaT)
     fvScalarMatrix pEqn
     (
         fvm::Sp(storage, p_)
-      - (laplacian_ == laplacianKind::general ? fvm::laplacian(Dp_, p_) : laplacianMatrix())
+      - laplacianMatrix()
      ==
         storage*pOld - epsilonDot_()
     );

@@ -107,9 +107,8 @@ class darcyPressure
     //- The scheme of laplacian(Dp,p) in system/fvSchemes
     laplacianKind laplacianScheme() const;
 
-    //- -fvm::laplacian's matrix of Dp and p, bit for bit: the implicit part
-    //  kept per mesh, the correction from gradP()
-    tmp<fvScalarMatrix> laplacianMatrix();
+    //- The Laplacian of a corrected or uncorrected scheme
+    tmp<fvScalarMatrix> assembledLaplacian();
 
     //- Stop (naming the cell) unless 0 < n <= 1 everywhere
     void checkPorosity() const;
@@ -160,6 +159,12 @@ public:
     //- fvc::grad(p) of the current p and mesh (kept until either changes:
     //  the forces' gradient is the next solve's)
     const volVectorField& gradP() const;
+
+    //- fvm::laplacian(Dp, p)'s matrix, bit for bit, as solve() takes it:
+    //  for `Gauss <interpolation> corrected | uncorrected` the implicit part
+    //  kept per mesh and the correction from gradP(); any other scheme
+    //  fvm::laplacian itself (Test-particleMeshMap compares the two)
+    tmp<fvScalarMatrix> laplacianMatrix();
 
     //- Advance p over deltaT (> 0) with the current porosity and
     //  epsilonDot; returns the linear solver's performance

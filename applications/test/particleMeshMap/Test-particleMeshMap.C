@@ -38,6 +38,10 @@ Description
         solidVolumeKernel (weights >= 0, sum 1, within the supports),
         solidVolumeMap and particleFluidForce give exactly what
         particleMeshMap gives (all mappings; darcy x every interpolation).
+    (g) darcyPressure's Laplacian (kept per mesh, corrected with the
+        forces' gradient) = fvm::laplacian's matrix bit for bit, and
+        gradP() = fvc::grad(p), for a nonlinear p with a fixedValue patch,
+        after p changes, after a mesh motion and after solves.
     Timing per call for 500 and 20000 particles (printed, not asserted;
     asserted: no octree search in warm calls).
 
@@ -78,6 +82,7 @@ int main(int argc, char *argv[])
     compression(c);
     errors(c);
     parts(c);
+    laplacian(c);
     timing(c);
 
     Info<< nl << "Test-particleMeshMap: " << nChecks << " checks, " << nFailed

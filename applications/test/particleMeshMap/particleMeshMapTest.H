@@ -245,6 +245,7 @@ void conservation(context&);
 void smoothness(context&);
 void linearPressure(context&);
 void compression(context&);
+void laplacian(context&);
 void errors(context&);
 void parts(context&);
 void timing(context&);
