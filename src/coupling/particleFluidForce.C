@@ -80,7 +80,7 @@ void Foam::poroDem::particleFluidForce::particlePressure
         return;
     }
 
-    const interpolationCellPoint<scalar> interp(p);
+    const particleCellLocator::cellPointValues<scalar> interp(p);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         pp[i] = locator_.interpolate(interp, i);
@@ -91,6 +91,32 @@ void Foam::poroDem::particleFluidForce::particlePressure
 void Foam::poroDem::particleFluidForce::fluidForces
 (
     const volScalarField& p,
+    const volScalarField& porosity,
+    const dem::Particles& particles,
+    std::vector<dem::Vec3>& F
+) const
+{
+    if (force_ == forceModel::none || particles.empty())
+    {
+        F.assign(particles.size(), dem::Vec3::Zero());
+        return;
+    }
+    if (interpolation_ == interpolationMethod::kernel)
+    {
+        // the kernel interpolant's own gradient: no fvc::grad
+        F.assign(particles.size(), dem::Vec3::Zero());
+        locator_.locateAllCentres(particles);
+        kernelForces(p, porosity, particles, F);
+        return;
+    }
+    fluidForces(p, fvc::grad(p)(), porosity, particles, F);
+}
+
+
+void Foam::poroDem::particleFluidForce::fluidForces
+(
+    const volScalarField& p,
+    const volVectorField& gradP,
     const volScalarField& porosity,
     const dem::Particles& particles,
     std::vector<dem::Vec3>& F
@@ -110,13 +136,11 @@ void Foam::poroDem::particleFluidForce::fluidForces
         return;
     }
 
-    const tmp<volVectorField> tgradP(fvc::grad(p));
-    const volVectorField& gradP = tgradP();
-    autoPtr<interpolationCellPoint<vector>> interp;
+    autoPtr<particleCellLocator::cellPointValues<vector>> interp;
     tmp<surfaceScalarField> tsn;
     if (interpolation_ == interpolationMethod::cellPoint)
     {
-        interp.reset(new interpolationCellPoint<vector>(gradP));
+        interp.reset(new particleCellLocator::cellPointValues<vector>(gradP));
     }
     else if (interpolation_ == interpolationMethod::faceGradient)
     {

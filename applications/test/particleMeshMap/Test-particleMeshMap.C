@@ -43,6 +43,10 @@ Description
         respect to each centre (central differences, 1e-5), a linear p
         gives -V_p G/(1 - n) to the kernel's first-moment error (10 %
         on cells of equal volume, 25 % graded), refused without mapping kernel.
+    (h) darcyPressure's Laplacian (kept per mesh, corrected with the
+        forces' gradient) = fvm::laplacian's matrix bit for bit, and
+        gradP() = fvc::grad(p), for a nonlinear p with a fixedValue patch,
+        after p changes, after a mesh motion and after solves.
     Timing per call for 500 and 20000 particles (printed, not asserted;
     asserted: no octree search in warm calls).
 
@@ -84,6 +88,7 @@ int main(int argc, char *argv[])
     errors(c);
     parts(c);
     kernelAdjoint(c);
+    laplacian(c);
     timing(c);
 
     Info<< nl << "Test-particleMeshMap: " << nChecks << " checks, " << nFailed
