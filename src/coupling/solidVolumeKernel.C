@@ -274,7 +274,8 @@ void Foam::poroDem::solidVolumeKernel::weighWithGradients
 {
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    collect(xr, particleSupport*rr, 0, cells_);
+    collect(xr, particleSupport*rr, 0, scanScratch_);
+    cells_.assign(scanScratch_.cells.begin(), scanScratch_.cells.end());
     const scalar invHp2 = 1/sqr(particleSupport*rr);
     const label m = cells_.size();
     weights_.resize(m);

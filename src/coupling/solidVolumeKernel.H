@@ -102,6 +102,8 @@ class solidVolumeKernel
     dem::IdOrder order_;
     std::vector<candidateList> candidates_;
     std::vector<point> anchor_;
+    //- weighWithGradients' scan (kept to avoid reallocation)
+    mutable candidateList scanScratch_;
 
     //- The cells in reach of x within H + skin, in bin-scan order (skin 0:
     //  exactly those with q < 1), with their data
