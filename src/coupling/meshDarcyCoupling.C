@@ -9,6 +9,7 @@
 #include "meshDarcyState.H"
 #include "waterStiffenedServo.H"
 #include "meshFramePositions.H"
+#include "locallyUndrainedCells.H"
 
 #include "dem/World.hpp"
 #include "laboratory/Servo.hpp"
@@ -448,37 +449,8 @@ void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
     }
     Info<< "meshDarcy: fluid step " << couplingInterval_*dtNow << " s = "
         << couplingInterval_ << " DEM steps" << nl;
-    warnIfLocallyUndrained(s, couplingInterval_*dtNow);
+    warnIfLocallyUndrained(mesh_, fluid_, map_.pressureInterpolation(), s, couplingInterval_*dtNow);
 }
-
-
-void meshDarcyCoupling::warnIfLocallyUndrained(const fluidStiffness& s, const scalar fluidStep) const
-{
-    // The cells are undrained on their own when the pore pressure of a cell
-    // relaxes (t_c = h^2/c_v, c_v = k Kf/(rhoW g n)) over many fluid steps;
-    // if the water is also stiffer than the contacts (the cell mode above
-    // the contact frequency), nothing damps the cell-scale pressure modes
-    // of the mapping that an interpolated gradient does not see: measured at
-    // Kf 2.1e8 and 2.1e9 Pa, k 1e-7 m/s (doc/meshDarcy.md, "k -> 0")
-    if (map_.pressureInterpolation() == particleMeshMap::interpolationMethod::kernel) return;
-    const scalar h = Foam::cbrt(gAverage(mesh_.V()));
-    const scalar n = max(gAverage(fluid_.porosity().primitiveField()), SMALL);
-    const scalar tc = sqr(h)/fluid_.consolidationCoefficient(n);
-    if (tc > 100*fluidStep && s.cellOmega > s.contactOmega)
-    {
-        WarningInFunction
-            << "the cells are undrained on their own (pressure relaxation time of a cell h^2/c_v = "
-            << tc << " s = " << tc/fluidStep << " fluid steps, h = " << h << " m, c_v = k Kf/(rhoW g n) = "
-            << fluid_.consolidationCoefficient(n) << " m2/s) and the water is stiffer than the contacts "
-            << "(cell mode " << s.cellOmega << " 1/s, contacts " << s.contactOmega << " 1/s): with "
-            << "pressureInterpolation " << particleMeshMap::interpolationMethodNames[map_.pressureInterpolation()]
-            << " the cell-scale pressure modes of the mapping are not resisted and the specimen drifts "
-            << "(dilation, large suction). Use pressureInterpolation kernel in constant/couplingProperties "
-            << "meshDarcyCoeffs (the adjoint of the mapping; doc/meshDarcy.md)" << endl;
-    }
-}
-
-// ---------------------------------------------------------------------------
 
 
 // * * * * * * * * * * * * * * * Walls, output * * * * * * * * * * * * * * * //

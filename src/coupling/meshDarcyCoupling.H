@@ -207,10 +207,6 @@ class meshDarcyCoupling
     //- The stability limits of a coupled start: print them, lower the
     //  couplingInterval (the coupling's own), and leave the DEM step they
     //  allow in pendingTimeStep_ for the solver (maxTimeStep)
-    //- Warn when the cells are locally undrained and the water stiffer than
-    //  the contacts but the force does not use the mapping's adjoint
-    void warnIfLocallyUndrained(const fluidStiffness& s, scalar fluidStep) const;
-
     void applyLimits(dem::World& world, const fluidStiffness& s);
 
     //- The DEM step the fluid allows (or a restart's): the solver sets it
