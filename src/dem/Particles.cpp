@@ -31,25 +31,14 @@ std::size_t Particles::add(const Vec3& position, double r, double rho,
         fail("particle ", nextId_, ": position is not finite");
     if (ghostCount() != 0) fail("Particles::add: particle ", nextId_, " added while ghosts are present");
 
-    x.push_back(position);
-    v.push_back(velocity);
-    omega.push_back(angularVelocity);
-    force.push_back(Vec3::Zero());
-    torque.push_back(Vec3::Zero());
-    radius.push_back(r);
-    density.push_back(rho);
-    mass.push_back(0.0);
-    invMass.push_back(0.0);
-    inertia.push_back(0.0);
-    invInertia.push_back(0.0);
-    id.push_back(nextId_++);
+    append(nextId_++, position, velocity, angularVelocity, r, rho, 0.0, 0.0);
     ++nOwned_;
     setRadius(nOwned_ - 1, r);
     return nOwned_ - 1;
 }
 
-std::size_t Particles::addGhost(ParticleId ghostId, const Vec3& position, const Vec3& velocity,
-                                const Vec3& angularVelocity, double r, double rho, double m, double i)
+void Particles::append(ParticleId newId, const Vec3& position, const Vec3& velocity,
+                       const Vec3& angularVelocity, double r, double rho, double m, double i)
 {
     x.push_back(position);
     v.push_back(velocity);
@@ -59,10 +48,16 @@ std::size_t Particles::addGhost(ParticleId ghostId, const Vec3& position, const 
     radius.push_back(r);
     density.push_back(rho);
     mass.push_back(m);
-    invMass.push_back(0.0);     // a ghost is not integrated here
+    invMass.push_back(0.0);     // owned: set by setRadius; a ghost is not integrated here
     inertia.push_back(i);
     invInertia.push_back(0.0);
-    id.push_back(ghostId);
+    id.push_back(newId);
+}
+
+std::size_t Particles::addGhost(ParticleId ghostId, const Vec3& position, const Vec3& velocity,
+                                const Vec3& angularVelocity, double r, double rho, double m, double i)
+{
+    append(ghostId, position, velocity, angularVelocity, r, rho, m, i);
     return x.size() - 1;
 }
 

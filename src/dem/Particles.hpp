@@ -79,6 +79,10 @@ public:
     ParticleId nextId() const { return nextId_; }
 
 private:
+    // One particle's entries appended to every array (owned or ghost alike)
+    void append(ParticleId newId, const Vec3& position, const Vec3& velocity,
+                const Vec3& angularVelocity, double r, double rho, double m, double i);
+
     ParticleId nextId_ = 0;
     std::size_t nOwned_ = 0;
 };
