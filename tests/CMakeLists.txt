@@ -273,3 +273,11 @@ add_test(NAME app.poroDemFoam.parallelSettling
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelSettling "${tutorials}/dem/settlingBox" "${scratch}/parallelSettling")
 set_tests_properties(app.poroDemFoam.parallelSettling PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "parallelSettling: all checks passed")
+# The laboratory in parallel: the constant-volume triaxial tutorial to 0.5 %
+# serial and with mpirun -np 2 (measurements summed over the ranks, the
+# master's postProcessing/triaxial), a parallel restart from the end of
+# consolidation (tolerances in the script).
+add_test(NAME app.poroDemFoam.parallelTriaxial
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelTriaxial "${tutorials}/triaxialConstantVolume" "${scratch}/parallelTriaxial")
+set_tests_properties(app.poroDemFoam.parallelTriaxial PROPERTIES TIMEOUT 240
+    PASS_REGULAR_EXPRESSION "parallelTriaxial: all checks passed")

@@ -37,6 +37,8 @@ public:
     virtual void returnGhostForces(World&) {}
     virtual void sumWallForces(World&) {}
     virtual double sum(double x) const { return x; }
+    // Element-wise sums over all ranks, in place (one exchange for several)
+    virtual void sumEach(std::vector<double>&) const {}
     virtual double max(double x) const { return x; }
     double min(double x) const { return -max(-x); }
     // Every rank's `values` one after the other in rank order, on every rank

@@ -288,6 +288,11 @@ double DomainCommunicator::sum(double x) const
     return scratch_[0];
 }
 
+void DomainCommunicator::sumEach(std::vector<double>& values) const
+{
+    transport_.sum(values);
+}
+
 double DomainCommunicator::max(double x) const
 {
     return transport_.max(x);

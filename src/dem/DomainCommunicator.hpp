@@ -63,6 +63,7 @@ public:
     void returnGhostForces(World& world) override;
     void sumWallForces(World& world) override;
     double sum(double x) const override;
+    void sumEach(std::vector<double>& values) const override;
     double max(double x) const override;
     void gather(std::vector<double>& values) const override;
     int ranks() const override { return transport_.ranks(); }

@@ -43,6 +43,11 @@ double World::globalMinimum(double x) const
     return communicator_ ? communicator_->min(x) : x;
 }
 
+std::size_t World::globalParticleCount() const
+{
+    return static_cast<std::size_t>(sumOverRanks(static_cast<double>(particles.size())) + 0.5);
+}
+
 double World::criticalTimeStep() const
 {
     // (over all ranks: every rank takes the same step)

@@ -93,6 +93,13 @@ public:
     // computes itself (the critical time step); null: serial. Not owned.
     void setCommunicator(const Communicator* c) { communicator_ = c; }
     const Communicator* communicator() const { return communicator_; }
+    // Sums and maxima of per-rank values (the owned particles' share) over
+    // all ranks; the value itself in serial. Collective: every rank calls.
+    double sumOverRanks(double x) const { return communicator_ ? communicator_->sum(x) : x; }
+    void sumOverRanks(std::vector<double>& x) const { if (communicator_) communicator_->sumEach(x); }
+    double maxOverRanks(double x) const { return communicator_ ? communicator_->max(x) : x; }
+    // The number of owned particles over all ranks
+    std::size_t globalParticleCount() const;
 
     NeighbourList& neighbours() { return neighbours_; }
     const NeighbourList& neighbours() const { return neighbours_; }

@@ -32,10 +32,6 @@ demOutput::demOutput(const Time& runTime, const dem::World& world, const polyMes
 
 namespace
 {
-// A parallel run's global quantities (the world's communicator; serial: x)
-double sumOverRanks(const dem::World& w, double x) { return w.communicator() ? w.communicator()->sum(x) : x; }
-double maxOverRanks(const dem::World& w, double x) { return w.communicator() ? w.communicator()->max(x) : x; }
-
 // One particle of the cloud: x, d, U, omega, F, demId, p
 constexpr label recordSize = 15;
 }
@@ -133,7 +129,7 @@ void demOutput::writeCloud(const polyMesh& cloudMesh) const
             place(received);
         }
     }
-    const label nTotal = label(sumOverRanks(world_, scalar(p.size())));
+    const label nTotal = label(world_.sumOverRanks(scalar(p.size())));
     const label nInCloud = returnReduce(label(inCloud.size()/recordSize), sumOp<label>());
     if (nInCloud < nTotal)
     {
@@ -177,13 +173,13 @@ void demOutput::writeLog()
     const dem::Particles& p = world_.particles;
     double maxSpeed2 = 0;
     for (std::size_t i = 0; i < p.size(); ++i) maxSpeed2 = std::max(maxSpeed2, p.v[i].squaredNorm());
-    maxSpeed2 = maxOverRanks(world_, maxSpeed2);
+    maxSpeed2 = world_.maxOverRanks(maxSpeed2);
     label nContacts = 0;
     world_.forEachContact([&](const dem::ContactRecord&) { ++nContacts; });
-    nContacts = label(sumOverRanks(world_, scalar(nContacts)));
+    nContacts = label(world_.sumOverRanks(scalar(nContacts)));
     dem::Energies e = world_.energies();
-    e.translational = sumOverRanks(world_, e.translational);
-    e.rotational = sumOverRanks(world_, e.rotational);
+    e.translational = world_.sumOverRanks(e.translational);
+    e.rotational = world_.sumOverRanks(e.rotational);
 
     if (!Pstream::master()) return;
     if (!log_) openLog();
@@ -208,10 +204,10 @@ void demOutput::progress(bool force) const
     const dem::Particles& p = world_.particles;
     double maxSpeed2 = 0;
     for (std::size_t i = 0; i < p.size(); ++i) maxSpeed2 = std::max(maxSpeed2, p.v[i].squaredNorm());
-    maxSpeed2 = maxOverRanks(world_, maxSpeed2);
+    maxSpeed2 = world_.maxOverRanks(maxSpeed2);
     dem::Energies e = world_.energies();
-    e.translational = sumOverRanks(world_, e.translational);
-    e.rotational = sumOverRanks(world_, e.rotational);
+    e.translational = world_.sumOverRanks(e.translational);
+    e.rotational = world_.sumOverRanks(e.rotational);
 
     Info<< "Step " << step << "  t = " << world_.time() << " s  ("
         << label(100*fraction) << "%)  elapsed " << label(elapsed + 0.5) << " s  ETA "

@@ -21,10 +21,13 @@ namespace
 void checkStressOverlap(const dictionary& s, const char* key, scalar sigma, const dem::World& world)
 {
     const dem::ContactModel& m = world.particleContact;
-    if (world.particles.empty() || m.normal != dem::NormalType::linear || !(m.kn > 0)) return;
-    scalar rSum = 0;
-    for (const double r : world.particles.radius) rSum += r;
-    const scalar d = 2*rSum/world.particles.size();
+    if (m.normal != dem::NormalType::linear || !(m.kn > 0)) return;
+    // (every rank takes part in the sums, owning particles or not)
+    std::vector<double> sums{0.0, double(world.particles.size())};
+    for (std::size_t i = 0; i < world.particles.size(); ++i) sums[0] += world.particles.radius[i];
+    world.sumOverRanks(sums);
+    if (sums[1] == 0) return;
+    const scalar d = 2*sums[0]/sums[1];
     const scalar overlap = sigma*d*d/m.kn;
     if (overlap > 0.1*d)
     {

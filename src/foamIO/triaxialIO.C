@@ -152,9 +152,10 @@ bool readStageProgress(const fileName& uniformDir, stageProgress& p)
 triaxialOutput::triaxialOutput(const Time& runTime, label keepRows)
 :
     runTime_(runTime),
-    dir_(runTime.path()/"postProcessing"/"triaxial")
+    dir_(runTime.globalPath()/"postProcessing"/"triaxial"),
+    writes_(Pstream::master())
 {
-    mkDir(dir_/"0");
+    if (writes_) mkDir(dir_/"0");
     const fileName path = dir_/"0"/"triaxial.dat";
 
     // A continued run: the rows written before the restart time (those
@@ -210,7 +211,7 @@ triaxialOutput::~triaxialOutput()
 
 void triaxialOutput::openTable() const
 {
-    if (table_) return;
+    if (table_ || !writes_) return;
     table_.reset(new OFstream(dir_/"0"/"triaxial.dat"));
     *table_
         << "# time axialStrain volumetricStrain voidRatio sigma1 sigma3 sigma1Eff"
@@ -236,7 +237,7 @@ void triaxialOutput::writeConsolidation
 )
 {
     openTable();
-    if (!consolidation_)
+    if (!consolidation_ && writes_)
     {
         consolidation_.reset(new OFstream(dir_/"0"/"consolidation.dat"));
         *consolidation_
@@ -246,7 +247,8 @@ void triaxialOutput::writeConsolidation
             << " compression positive, TOTAL when the coupling loads the walls;"
             << " porePressure the coupling's mean excess pressure (0 when drained)" << endl;
     }
-    const scalar V = cell.volume(), Vs = lab::solidVolume(cell.world());
+    const scalar V = cell.volume(), Vs = lab::solidVolume(cell.world());  // (collective)
+    if (!writes_) return;
     OFstream& os = *consolidation_;
     os.precision(12);
     os  << stage << ' ' << cell.world().time() << ' ' << V << ' ' << Vs << ' '
@@ -260,6 +262,7 @@ void triaxialOutput::write(const lab::TriaxialState& s)
 {
     openTable();
     history_.push_back(s);
+    if (!writes_) return;
     OFstream& os = *table_;
     os  << s.time << ' ' << s.axialStrain << ' ' << s.volumetricStrain << ' '
         << s.voidRatio << ' ' << s.sigma1 << ' ' << s.sigma3 << ' '
@@ -275,6 +278,7 @@ void triaxialOutput::writeCycles(const lab::CyclicTriaxialStage& stage, const bo
     const std::size_t n = stage.cycles().cycles().size();
     if (!final && n == cyclesWritten_) return;
     cyclesWritten_ = n;
+    if (!writes_) return;
     const std::vector<lab::CycleRecord> rows = final ? stage.allCycles() : stage.cycles().cycles();
     OFstream os(dir_/"0"/"cycles.dat");
     os  << "# cycle complete startTime endTime qMax qMin strainMax strainMin doubleAmplitudeStrain"
@@ -368,6 +372,7 @@ void triaxialOutput::writeSummary
     scalar wallClockShear
 ) const
 {
+    if (!writes_) return;
     openTable();
     OFstream os(dir_/"summary");
     os  << "// poroDEM triaxial test summary (stresses in Pa, angles in degrees;"

@@ -133,11 +133,17 @@ bool readStageProgress(const fileName& uniformDir, stageProgress& p);
 //- postProcessing/triaxial: the table of the shearing stage and the summary.
 //  A run that continues from a written time keeps the first keepRows rows
 //  of 0/triaxial.dat (those written before that time; keepRows >= 0) and
-//  appends to it, so the table stays one file over restarts.
+//  appends to it, so the table stays one file over restarts. In a parallel
+//  run the master writes the files of the case (as OpenFOAM's function
+//  objects do); the measurements written are already global.
 class triaxialOutput
 {
     const Time& runTime_;
+    //- <case>/postProcessing/triaxial, also in a parallel run
     fileName dir_;
+    //- Only the master writes (every rank keeps the history: the stages'
+    //  state and the restart's row count are the same on every rank)
+    const bool writes_;
     mutable autoPtr<OFstream> table_;
     autoPtr<OFstream> consolidation_;
     std::vector<lab::TriaxialState> history_;

@@ -3,6 +3,7 @@
 #include "dem/Error.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace lab
 {
@@ -10,22 +11,26 @@ using dem::pi;
 
 double solidVolume(const dem::World& world)
 {
+    // (the owned particles: the arrays hold the ghosts after them)
+    const std::vector<double>& radius = world.particles.radius;
     double v = 0.0;
-    for (const double r : world.particles.radius) v += r*r*r;
-    return 4.0/3.0*pi*v;
+    for (std::size_t i = 0; i < world.particles.size(); ++i) v += radius[i]*radius[i]*radius[i];
+    return 4.0/3.0*pi*world.sumOverRanks(v);
 }
 
 // Touching particle-particle pairs (overlap > 0) as seen through the
-// neighbour list; each pair once, so Z = 2 contacts / N.
+// neighbour list; each pair once (in a distributed run by the rank that
+// owns the smaller id), so Z = 2 contacts / N.
 double coordinationNumber(const dem::World& world)
 {
-    const std::size_t n = world.particles.size();
-    if (n == 0) return 0.0;
     std::size_t contacts = 0;
     world.forEachContact([&](const dem::ContactRecord& c) {
         if (!c.wall) ++contacts;
     });
-    return 2.0*static_cast<double>(contacts)/static_cast<double>(n);
+    std::vector<double> sums{static_cast<double>(contacts), static_cast<double>(world.particles.size())};
+    world.sumOverRanks(sums);
+    if (sums[1] == 0.0) return 0.0;
+    return 2.0*sums[0]/sums[1];
 }
 
 // Mean |net force| over the free particles (the force array holds the forces
@@ -49,8 +54,10 @@ double unbalancedForceRatio(const dem::World& world)
         sumContact += c.force.norm();
         ++nContacts;
     });
-    if (nFree == 0 || nContacts == 0 || !(sumContact > 0.0)) return 0.0;
-    return (sumNet/static_cast<double>(nFree))/(sumContact/static_cast<double>(nContacts));
+    std::vector<double> sums{sumNet, static_cast<double>(nFree), sumContact, static_cast<double>(nContacts)};
+    world.sumOverRanks(sums);
+    if (sums[1] == 0.0 || sums[3] == 0.0 || !(sums[2] > 0.0)) return 0.0;
+    return (sums[0]/sums[1])/(sums[2]/sums[3]);
 }
 
 // sigma = -(1/V) sum_particles sum_contacts f_c (x) (x_c - x_a), symmetrised.
@@ -66,6 +73,9 @@ Eigen::Matrix3d loveWeberStress(const dem::World& world, double volume)
         const dem::Vec3 branch = c.wall ? dem::Vec3(c.contactPoint - p.x[c.a]) : dem::Vec3(p.x[c.b] - p.x[c.a]);
         s.noalias() += c.force*branch.transpose();
     });
+    std::vector<double> sums(s.data(), s.data() + 9);
+    world.sumOverRanks(sums);
+    s = Eigen::Map<const Eigen::Matrix3d>(sums.data());
     const Eigen::Matrix3d symmetric = -0.5*(s + s.transpose())/volume;  // no aliasing: s.transpose() into s
     return symmetric;
 }

@@ -109,7 +109,7 @@ void StressServo::update(dem::Wall& wall, double, double dt)
 double maxParticleMass(const dem::World& world)
 {
     const auto& m = world.particles.mass;
-    return m.empty() ? 0.0 : *std::max_element(m.begin(), m.end());
+    return world.maxOverRanks(m.empty() ? 0.0 : *std::max_element(m.begin(), m.end()));
 }
 
 // ---------------------------------------------------------------- DeviatorServo

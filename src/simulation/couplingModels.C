@@ -36,14 +36,14 @@ std::unique_ptr<lab::PorePressureCoupling> newMeshDarcy(const couplingInput& in)
 
 const std::vector<couplingModel>& couplingModels()
 {
-    // parallel: only none so far; constantVolume needs the laboratory's
-    // solid volume and strains reduced over the ranks, measurementSphere a
-    // halo of spheres, meshDarcy the co-located decomposition (doc/parallel.md)
+    // parallel: none and constantVolume (the laboratory's measurements are
+    // reduced over the ranks); measurementSphere needs a halo of spheres,
+    // meshDarcy the co-located decomposition (doc/parallel.md)
     //   name                needsFvMesh undrainedLoading parallel create  connectOutput
     static const std::vector<couplingModel> models
     {
         {"none",              false, false, true,  newNone,              nullptr},
-        {"constantVolume",    false, false, false, newConstantVolume,    nullptr},
+        {"constantVolume",    false, false, true,  newConstantVolume,    nullptr},
         {"measurementSphere", false, false, false, newMeasurementSphere, nullptr},
         {"meshDarcy",         true,  true,  false, newMeshDarcy,         connectMeshDarcyOutput},
     };

@@ -237,7 +237,7 @@ void simulation::end()
     {
         triaxial_->writeSummary
         (
-            label(world_.particles.size()),
+            label(world_.globalParticleCount()),
             progress_.voidRatioPacked,
             progress_.voidRatioInitial,
             coupling_->type(),
@@ -325,13 +325,6 @@ void simulation::distributeScene()
         FatalErrorInFunction
             << "couplingModel " << model.name << " (constant/couplingProperties) runs serial only in this"
             << " version: run poroDemFoam without -parallel (in parallel: couplingModel none)"
-            << exit(FatalError);
-    }
-    if (isFile(runTime_.globalPath()/runTime_.constant()/"loadingProperties"))
-    {
-        FatalErrorInFunction
-            << "The loading stages of constant/loadingProperties run serial only in this version (their"
-            << " measurements are not reduced over the ranks): run poroDemFoam without -parallel"
             << exit(FatalError);
     }
     transport_.reset(new pstreamTransport);
