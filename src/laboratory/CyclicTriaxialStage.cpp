@@ -237,13 +237,7 @@ bool CyclicTriaxialStage::endStep()
 
 TriaxialState CyclicTriaxialStage::state() const
 {
-    const double u = coupling_.porePressure(cell_);
-    if (coupling_.wallStressesAreTotal()) return measurement_.measure(cell_, u);
-    TriaxialState s = measurement_.measure(cell_, 0.0);
-    s.porePressure = u;
-    s.sigma1 = s.sigma1Eff + u;
-    s.sigma3 = s.sigma3Eff + u;
-    return s;
+    return shearState(measurement_, cell_, coupling_);
 }
 
 std::vector<CycleRecord> CyclicTriaxialStage::allCycles() const

@@ -358,16 +358,22 @@ bool ShearStage::endStep()
     return axialStrain() >= spec_.maxAxialStrain;
 }
 
-TriaxialState ShearStage::state() const
+TriaxialState shearState(const TriaxialMeasurement& measurement, const TriaxialCell& cell,
+                         const PorePressureCoupling& coupling)
 {
-    const double u = coupling_.porePressure(cell_);
-    if (coupling_.wallStressesAreTotal()) return measurement_.measure(cell_, u);
+    const double u = coupling.porePressure(cell);
+    if (coupling.wallStressesAreTotal()) return measurement.measure(cell, u);
     // The walls feel the contacts only: their stresses are effective.
-    TriaxialState s = measurement_.measure(cell_, 0.0);
+    TriaxialState s = measurement.measure(cell, 0.0);
     s.porePressure = u;
     s.sigma1 = s.sigma1Eff + u;
     s.sigma3 = s.sigma3Eff + u;
     return s;
+}
+
+TriaxialState ShearStage::state() const
+{
+    return shearState(measurement_, cell_, coupling_);
 }
 
 std::string ShearStage::status() const

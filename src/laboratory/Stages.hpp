@@ -229,4 +229,12 @@ private:
 // Throws dem::Error when the cell's volume is not above solidVolume (void
 // ratio <= 0): checked by the stages after every step.
 void checkVoidRatio(const TriaxialCell& cell, double solidVolume, const char* stage);
+
+// The state of a shearing stage (ShearStage, CyclicTriaxialStage) with the
+// coupling's pore pressure u: when the walls feel the water
+// (coupling.wallStressesAreTotal()) their stresses are total and effective =
+// total - u; otherwise the walls feel the contacts only, their stresses are
+// effective and total = effective + u.
+TriaxialState shearState(const TriaxialMeasurement& measurement, const TriaxialCell& cell,
+                         const PorePressureCoupling& coupling);
 }
