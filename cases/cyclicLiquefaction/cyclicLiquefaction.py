@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """cyclicLiquefaction: liquefaction resistance curves (issue 21).
 
-    Allrun [-quick | -tiny] [-work DIR] [-clean] [-only run|report]
+    Allrun [-quick | -tiny | -seeds] [-work DIR] [-clean] [-only run|report] [-noReadme]
 
 Runs tutorials/cyclicTriaxial (its generation, isotropic consolidation to
 20 kPa, stress-controlled sine of period 0.1 s, stop at r_u 0.95, DA 5 % or
@@ -15,6 +15,11 @@ time, then writes into <work>/results:
   csrNL.png       CSR against N_L, one line per density and coupling
   permeability.dat/.png  (full set) N_L against the hydraulic conductivity
                   (meshDarcy with the top drained, p = 0) at one CSR
+  measured.md     the table of the runs (N_L, r_u max, stop, class, servo
+                  error, wall clock) and the fits; for the quick and the
+                  full set (default work directory, no -noReadme) also
+                  written into README.md between its markers
+                  "<!-- measured <set>: begin ... -->" and "... end -->"
 Sets:
   -tiny    the loose specimen, constantVolume, CSR 0.2 0.3 (~10 s, CTest)
   -quick   the loose specimen, constantVolume, CSR 0.15 0.2 0.3 (~1 min)
@@ -41,26 +46,75 @@ DENSITIES = {"loose": 0.85, "medium": 0.80}
 MAX_CYCLES = 40
 
 
-def runsOf(quick, tiny=False):
-    runs = []
+# Real water: meshDarcy with Kf 2.1e9 Pa (realWater), else the tutorial's
+# reduced modulus 2.1e6 Pa. controlDict's deltaT stays at 6e-6 s, so that
+# the generation and consolidation (dry) make the same specimen as the
+# constantVolume runs; meshDarcy lowers the DEM step to its stable one
+# (~1.6e-6 s) when it switches the water on at the start of the cyclic
+# stage. (Generated and consolidated at deltaT 1.5e-6 s the loose specimen
+# is another one: it flows in its first cycle even at CSR 0.15, measured.)
+KF_RW = 2.1e9
+SHEAR_DT_RW = 1.6e-6    # meshDarcy's stable step with real water: 1.599e-6 s (its log)
+SWEEP_K = (1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-2, 1.0)
+SWEEP_CYCLES = 10
+
+
+class Run:
+    """One test: density, coupling (constantVolume, meshDarcy = closed,
+    meshDarcyDrainedTop = p = 0 on the top), k [m/s] (meshDarcy), CSR,
+    realWater (meshDarcy: Kf 2.1e9 Pa, else the tutorial's 2.1e6 Pa), seed,
+    maxCycles. All at the tutorial's period 0.1 s and deltaT 6e-6 s."""
+
+    def __init__(self, density, coupling, csr, k=None, realWater=False, seed=1, maxCycles=None, shearDeltaT=None):
+        self.density, self.coupling, self.csr, self.k = density, coupling, csr, k
+        self.realWater, self.seed = realWater, seed
+        self.maxCycles = maxCycles or MAX_CYCLES
+        # constantVolume with the cyclic stage at this DEM step (the step
+        # real water gives meshDarcy), the generation and consolidation at
+        # deltaT 6e-6 s as always: the run stops at the end of the
+        # consolidation (the time of the same specimen's plain run, which
+        # must come first in the set) and continues with this deltaT
+        self.shearDeltaT = shearDeltaT
+
+    def period(self):
+        return 0.1
+
+    def name(self):
+        return "%s%s_%s%s_csr%g%s" % (self.density, "_seed%d" % self.seed if self.seed != 1 else "",
+                                      self.coupling, "_k%g" % self.k if self.k else "", self.csr,
+                                      "_rw" if self.realWater and self.coupling != "constantVolume" else "") \
+            + ("_dt%g" % self.shearDeltaT if self.shearDeltaT else "")
+
+
+def runsOf(quick, tiny=False, seeds=False):
+    if seeds:
+        # The density order (README): both specimens, constantVolume, the
+        # tutorial's settings, seeds 1-4, CSR 0.2 and 0.3
+        return [Run(d, "constantVolume", csr, seed=seed) for d in DENSITIES for csr in (0.2, 0.3)
+                for seed in (1, 2, 3, 4)]
     if tiny:
-        return [("loose", "constantVolume", None, csr) for csr in (0.2, 0.3)]
+        return [Run("loose", "constantVolume", csr) for csr in (0.2, 0.3)]
+    runs = []
     if quick:
-        for csr in (0.15, 0.2, 0.3):
-            runs.append(("loose", "constantVolume", None, csr))
+        runs += [Run("loose", "constantVolume", csr) for csr in (0.15, 0.2, 0.3)]
+        # real water: the closed meshDarcy specimen against constantVolume,
+        # and three conductivities of the sweep (top drained)
+        runs += [Run("loose", "constantVolume", 0.3, shearDeltaT=SHEAR_DT_RW),
+                 Run("loose", "meshDarcy", 0.3, 1e-3, True, maxCycles=4)]
+        runs += [Run("loose", "meshDarcyDrainedTop", 0.3, k, True, maxCycles=3) for k in (1e-8, 1e-6, 1.0)]
         return runs
     for density in DENSITIES:
-        for coupling in ("constantVolume", "meshDarcy"):
-            for csr in (0.15, 0.2, 0.25, 0.3, 0.4):
-                runs.append((density, coupling, None, csr))
-    for k in (1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0):
-        runs.append(("loose", "meshDarcyDrainedTop", k, 0.2))
+        for csr in (0.15, 0.2, 0.25, 0.3, 0.4):
+            runs.append(Run(density, "constantVolume", csr))
+            runs.append(Run(density, "constantVolume", csr, shearDeltaT=SHEAR_DT_RW))
+            runs.append(Run(density, "meshDarcy", csr, 1e-3, True))
+    for k in SWEEP_K:
+        runs.append(Run("loose", "meshDarcyDrainedTop", 0.3, k, True, maxCycles=SWEEP_CYCLES))
     return runs
 
 
 def name(run):
-    density, coupling, k, csr = run
-    return "%s_%s%s_csr%g" % (density, coupling, "_k%g" % k if k else "", csr)
+    return run.name()
 
 
 def sub(path, pattern, repl):
@@ -72,22 +126,34 @@ def sub(path, pattern, repl):
 
 
 def setUp(case, run):
-    density, coupling, k, csr = run
     if os.path.isdir(case):
         shutil.rmtree(case)
     shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns("postProcessing", "log.*", "[1-9]*", "0.[0-9]*"))
-    sub(case + "/constant/demProperties", r"packedVoidRatio\s+[0-9.]+;", "packedVoidRatio %g;" % DENSITIES[density])
+    D = case + "/constant/demProperties"
+    sub(D, r"packedVoidRatio\s+[0-9.]+;", "packedVoidRatio %g;" % DENSITIES[run.density])
+    sub(D, r"^(\s*)seed\s+[0-9]+;", r"\g<1>seed %d;" % run.seed)
     L = case + "/constant/loadingProperties"
-    sub(L, r"^(\s*)csr\s+[0-9.]+;", r"\g<1>csr %g;" % csr)
-    sub(L, r"^(\s*)maxCycles\s+[0-9]+;", r"\g<1>maxCycles %d;" % MAX_CYCLES)
-    if coupling.startswith("meshDarcy"):
+    sub(L, r"^(\s*)csr\s+[0-9.]+;", r"\g<1>csr %g;" % run.csr)
+    sub(L, r"^(\s*)maxCycles\s+[0-9]+;", r"\g<1>maxCycles %d;" % run.maxCycles)
+    if run.coupling.startswith("meshDarcy"):
         for f in ("blockMeshDict", "fvSchemes", "fvSolution"):
             shutil.copy(os.path.join(DARCY, "system", f), case + "/system/")
         for f in ("couplingProperties", "transportProperties"):
             shutil.copy(os.path.join(DARCY, "constant", f), case + "/constant/")
         shutil.copytree(os.path.join(DARCY, "0.orig"), case + "/0")
-        if k:
-            sub(case + "/constant/transportProperties", r"^permeability\s+\S+;", "permeability %g;" % k)
+        T = case + "/constant/transportProperties"
+        if run.k:
+            sub(T, r"^permeability\s+\S+;", "permeability %g;" % run.k)
+        if run.realWater:
+            sub(T, r"^fluidBulkModulus\s+\S+;", "fluidBulkModulus %g;" % KF_RW)
+            # With real water and a small k each cell's water is stiffer than
+            # the contacts: the ball pressure from the kernel (the mapping's
+            # adjoint), as meshDarcy's locally-undrained warning asks (with
+            # the default cellPoint a closed specimen at k = 1e-7 m/s drifts
+            # to u = -190 kPa in 0.002 s, measured)
+            sub(case + "/constant/couplingProperties", r"^(\s*)mapping(\s+)kernel;",
+                r"\g<1>pressureInterpolation kernel;\n\g<1>mapping\g<2>kernel;")
+        if run.coupling == "meshDarcyDrainedTop":
             sub(case + "/0/p", r"top\s*\{[^}]*\}", "top { type fixedValue; value uniform 0; }")
     subprocess.run(["blockMesh", "-case", case], stdout=open(case + "/log.blockMesh", "w"),
                    stderr=subprocess.STDOUT, check=True)
@@ -105,6 +171,37 @@ def summary(case):
     return d if "cyclicBehaviour" in d else None
 
 
+def consolidationEnd(case):
+    """The start of the cyclic stage: the first row of triaxial.dat."""
+    for line in open(case + "/postProcessing/triaxial/0/triaxial.dat"):
+        if not line.startswith("#"):
+            return line.split()[0]
+    sys.exit("cyclicLiquefaction: no rows in %s/postProcessing/triaxial/0/triaxial.dat" % case)
+
+
+def runSolver(work, case, run):
+    def solve(log):
+        with open(case + "/" + log, "w") as f:
+            return subprocess.run(["poroDemFoam", "-case", case], stdout=f, stderr=subprocess.STDOUT).returncode == 0
+    if not run.shearDeltaT:
+        return solve("log.poroDemFoam")
+    plain = Run(run.density, run.coupling, run.csr, run.k, run.realWater, run.seed, run.maxCycles)
+    if summary(os.path.join(work, plain.name())) is None:
+        sys.exit("cyclicLiquefaction: %s needs %s first" % (run.name(), plain.name()))
+    t0 = consolidationEnd(os.path.join(work, plain.name()))
+    C = case + "/system/controlDict"
+    sub(C, r"^endTime\s+\S+;", "endTime         %s;" % t0)
+    if not solve("log.poroDemFoam.consolidation"):
+        return False
+    log = open(case + "/log.poroDemFoam.consolidation").read()
+    if "before stage 2 (cyclicTriaxial) finished: cycle 1 (0.000 cycles)" not in log:
+        sys.exit("cyclicLiquefaction: %s did not stop at the start of the cyclic stage (t0 %s)" % (run.name(), t0))
+    sub(C, r"^endTime\s+\S+;", "endTime         20;")
+    sub(C, r"^startFrom\s+\S+;", "startFrom       latestTime;")
+    sub(C, r"^deltaT\s+\S+;", "deltaT          %g;" % run.shearDeltaT)
+    return solve("log.poroDemFoam")
+
+
 def runAll(work, runs):
     t0, done = time.time(), 0
     todo = [r for r in runs if summary(os.path.join(work, name(r))) is None]
@@ -113,8 +210,7 @@ def runAll(work, runs):
         case = os.path.join(work, name(run))
         t1 = time.time()
         setUp(case, run)
-        with open(case + "/log.poroDemFoam", "w") as log:
-            ok = subprocess.run(["poroDemFoam", "-case", case], stdout=log, stderr=subprocess.STDOUT).returncode == 0
+        ok = runSolver(work, case, run)
         done += 1
         elapsed = time.time() - t0
         eta = elapsed/done*(len(todo) - done)
@@ -142,7 +238,7 @@ def fit(points):
     return math.exp(my - slope*mx), -slope
 
 
-def report(work, runs):
+def report(work, runs, setName=None):
     out = os.path.join(work, "results")
     os.makedirs(out, exist_ok=True)
     rows = []
@@ -151,15 +247,19 @@ def report(work, runs):
         if s:
             rows.append((run, nL(s), s["stopCriterion"], s["cyclicBehaviour"]))
     with open(out + "/csrNL.dat", "w") as f:
-        f.write("# density coupling k csr N_L stop behaviour\n"
-                "# N_L: cycles (fractional) to r_u >= 0.95 or DA 5 %%, the first met; -1: not within %d cycles;"
-                " period 0.1 s, sigma'3 20 kPa; k [m/s] (meshDarcyDrainedTop only)\n" % MAX_CYCLES)
-        for (density, coupling, k, csr), n, stop, beh in rows:
-            f.write("%s %s %g %g %.4f %s %s\n" % (density, coupling, k or 0, csr, n, stop, beh))
+        f.write("# density seed coupling k csr realWater period N_L stop behaviour\n"
+                "# N_L: cycles (fractional) to r_u >= 0.95 or DA 5 %, the first met; -1: not within maxCycles;"
+                " sigma'3 20 kPa; k [m/s] (meshDarcy); realWater 1: Kf 2.1e9 Pa"
+                " (meshDarcy; else Kf 2.1e6 Pa); period [s]\n")
+        for r, n, stop, beh in rows:
+            f.write("%s %d %s %g %g %d %g %.4f %s %s\n" % (r.density, r.seed, r.coupling, r.k or 0, r.csr,
+                                                        r.realWater, r.period(), n, stop, beh))
     groups = {}
-    for (density, coupling, k, csr), n, _, _ in rows:
-        if not k:
-            groups.setdefault((density, coupling), []).append((n, csr))
+    for r, n, _, _ in rows:
+        if r.coupling != "meshDarcyDrainedTop" and r.seed == 1 and not r.shearDeltaT:
+            key = (r.density, r.coupling + (" (real water)" if r.realWater and r.coupling != "constantVolume"
+                                            else ""))
+            groups.setdefault(key, []).append((n, r.csr))
     fits = {}
     with open(out + "/fits.dat", "w") as f:
         f.write("# density coupling a b CRR15 points: CSR = a N_L^-b on the liquefied runs, CRR15 = a 15^-b\n")
@@ -198,40 +298,131 @@ def report(work, runs):
         ax.set_title("liquefaction resistance (open: not liquefied in %d cycles)" % MAX_CYCLES, fontsize=9)
         fig.tight_layout()
         fig.savefig(out + "/csrNL.png", dpi=120)
-        perm = [(k, n) for (d, c, k, csr), n, _, _ in rows if k]
+        perm = [(r.k, n, r.csr, r.maxCycles) for r, n, _, _ in rows if r.coupling == "meshDarcyDrainedTop"]
         if perm:
             with open(out + "/permeability.dat", "w") as f:
-                f.write("# k N_L (loose, meshDarcy, top drained p = 0, CSR 0.2; -1: not liquefied)\n")
-                for k, n in sorted(perm):
-                    f.write("%g %.4f\n" % (k, n))
+                f.write("# k N_L csr maxCycles (loose, meshDarcy, real water, top drained p = 0; -1: not"
+                        " liquefied within maxCycles)\n")
+                for k, n, csr, mc in sorted(perm):
+                    f.write("%g %.4f %g %d\n" % (k, n, csr, mc))
             fig, ax = plt.subplots(figsize=(6, 4.5))
-            ax.semilogx([k for k, _ in sorted(perm)], [n if n > 0 else MAX_CYCLES for _, n in sorted(perm)], "o-")
+            ax.semilogx([p[0] for p in sorted(perm)], [p[1] if p[1] > 0 else p[3] for p in sorted(perm)], "o-")
             ax.set_xlabel("hydraulic conductivity k [m/s]")
-            ax.set_ylabel("N_L (%d: not liquefied)" % MAX_CYCLES)
+            ax.set_ylabel("N_L (at maxCycles: not liquefied)")
             ax.grid(alpha=0.3, which="both")
             fig.tight_layout()
             fig.savefig(out + "/permeability.png", dpi=120)
     except ImportError:
         print("cyclicLiquefaction: no matplotlib, no PNGs")
+    table = measuredTable(work, runs, fits)
+    open(out + "/measured.md", "w").write(table)
+    if setName and setName != "tiny":
+        writeReadmeBlock(setName, table)
     print("cyclicLiquefaction: wrote %s (%d runs)" % (out, len(rows)))
     for line in open(out + "/fits.dat"):
         print("  " + line.rstrip())
 
 
+def gitDescribe():
+    try:
+        return subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def measuredTable(work, runs, fits):
+    """The Markdown table of the runs done (README's "Measured" block)."""
+    lines = ["| density (seed) | e0 | coupling | k [m/s] | water | CSR | N_L | r_u max | DA max [%] | stop"
+             " | class | peak q error mean / worst [%] | wall clock [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    done = 0
+    for run in runs:
+        density, coupling, k, csr = run.density, run.coupling, run.k, run.csr
+        density += " (%d)" % run.seed
+        if run.shearDeltaT:
+            coupling += " (cyclic stage at deltaT %g s)" % run.shearDeltaT
+        water = ("real" if run.realWater else "Kf 2.1e6") if coupling.startswith("meshDarcy") else "—"
+        case = os.path.join(work, name(run))
+        s = summary(case)
+        if not s:
+            lines.append("| %s | | %s | %s | %s | %g | not run | | | | | | |"
+                         % (density, coupling, "%g" % k if k else "—", water, csr))
+            continue
+        done += 1
+        n = nL(s)
+        lines.append("| %s | %.3f | %s | %s | %s | %g | %s | %.3f | %.3f | %s | %s | %.2f / %.2f | %s |" % (
+            density, float(s["voidRatioInitial"]), coupling, "%g" % k if k else "—", water, csr,
+            "%.2f" % n if n > 0 else "— (%d cycles)" % int(s["cyclesFinished"]),
+            float(s["porePressureRatioMax"]), 100*float(s["doubleAmplitudeStrainMax"]), s["stopCriterion"],
+            s["cyclicBehaviour"], 100*float(s["peakDeviatorErrorMean"]), 100*float(s["peakDeviatorErrorWorst"]),
+            s["wallClockTotal"]))
+        if int(s["cyclesFinished"]) == 0:
+            lines[-1] = lines[-1].replace("| 0.00 / 0.00 |", "| — (no full cycle) |")
+    # Several seeds of one density and CSR: the median N_L over the seeds
+    bySeeds = {}
+    for run in runs:
+        s = summary(os.path.join(work, name(run)))
+        if s and not run.shearDeltaT:
+            n = nL(s)
+            bySeeds.setdefault((run.density, run.coupling, run.k, run.csr), []).append(
+                (n if n > 0 else float("inf"), run.seed))
+    multi = {key: v for key, v in bySeeds.items() if len(v) > 1}
+    if multi:
+        lines.append("")
+        lines.append("Over the seeds (a run not liquefied counts as N_L > maxCycles):")
+        lines.append("")
+        for (density, coupling, k, csr), v in sorted(multi.items()):
+            ns = sorted(n for n, _ in v)
+            m = len(ns)
+            med = ns[m//2] if m % 2 else 0.5*(ns[m//2 - 1] + ns[m//2])
+            lines.append("- %s, %s, CSR %g: median N_L %s over %d seeds (%s)" % (
+                density, coupling, csr, "> maxCycles" if med == float("inf") else "%.2f" % med, m,
+                ", ".join("seed %d: %s" % (sd, "—" if n == float("inf") else "%.2f" % n) for n, sd in sorted(v, key=lambda t: t[1]))))
+    lines.append("")
+    lines.append("Fits (seed 1) CSR = a N_L^−b on the liquefied runs of each density and coupling (CRR15 = a 15^−b):")
+    lines.append("")
+    for key, p in sorted(fits.items()):
+        if p:
+            lines.append("- %s, %s: CSR = %.3g N_L^−%.3g, CRR15 = %.3g" % (key + (p[0], p[1], p[0]*15**-p[1])))
+        else:
+            lines.append("- %s, %s: fewer than two liquefied runs, no fit" % key)
+    lines.append("")
+    lines.append("(%d of %d runs; %s, %s, code %s)" % (done, len(runs), os.uname().nodename,
+                                                      time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+                                                      gitDescribe()))
+    return "\n".join(lines) + "\n"
+
+
+def writeReadmeBlock(setName, table):
+    """Replace README.md's block between the markers of this set by the table."""
+    readme = os.path.join(HERE, "README.md")
+    begin = "<!-- measured %s: begin (written by Allrun, do not edit) -->" % setName
+    end = "<!-- measured %s: end -->" % setName
+    s = open(readme).read()
+    i, j = s.find(begin), s.find(end)
+    if i < 0 or j < i:
+        print("cyclicLiquefaction: no block '%s' in README.md, not written" % begin)
+        return
+    open(readme, "w").write(s[:i + len(begin)] + "\n" + table + s[j:])
+    print("cyclicLiquefaction: README.md block '%s' written" % setName)
+
+
 def main(argv):
-    quick, tiny = "-quick" in argv, "-tiny" in argv
-    work = os.path.join(ROOT, "build", "cyclicLiquefaction", "tiny" if tiny else "quick" if quick else "full")
+    quick, tiny, seeds = "-quick" in argv, "-tiny" in argv, "-seeds" in argv
+    setName = "seeds" if seeds else "tiny" if tiny else "quick" if quick else "full"
+    work = os.path.join(ROOT, "build", "cyclicLiquefaction", setName)
     if "-work" in argv:
         work = os.path.abspath(argv[argv.index("-work") + 1])
     only = argv[argv.index("-only") + 1] if "-only" in argv else None
     if "-clean" in argv and os.path.isdir(work):
         shutil.rmtree(work)
     os.makedirs(work, exist_ok=True)
-    runs = runsOf(quick, tiny)
+    runs = runsOf(quick, tiny, seeds)
     if only != "report":
         runAll(work, runs)
     if only != "run":
-        report(work, runs)
+        report(work, runs, None if "-work" in argv or "-noReadme" in argv else setName)
 
 
 if __name__ == "__main__":
