@@ -273,3 +273,11 @@ add_test(NAME app.poroDemFoam.parallelSettling
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelSettling "${tutorials}/dem/settlingBox" "${scratch}/parallelSettling")
 set_tests_properties(app.poroDemFoam.parallelSettling PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "parallelSettling: all checks passed")
+
+# cyclic2
+# Issue 21, the plate servo with stiff water (tests/foam/cyclicStiffWater):
+# meshDarcy, closed, k = 1e-7 m/s, pressureInterpolation kernel: every peak
+# of two cycles within 5 % (cellPoint's figures printed for comparison).
+add_test(NAME app.poroDemFoam.cyclicStiffWater
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicStiffWater "${tutorials}" "${scratch}/cyclicStiffWater")
+set_tests_properties(app.poroDemFoam.cyclicStiffWater PROPERTIES TIMEOUT 300)

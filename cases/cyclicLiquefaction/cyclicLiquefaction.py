@@ -315,12 +315,69 @@ def report(work, runs, setName=None):
     except ImportError:
         print("cyclicLiquefaction: no matplotlib, no PNGs")
     table = measuredTable(work, runs, fits)
+    result = checks(work, runs)
+    if result:
+        table += "\nChecks (cyclicLiquefaction.py, checks()):\n\n" + "".join(
+            "- %s: %s\n" % ("ok" if ok else "FAILED", text) for text, ok in result)
+    for text, ok in result:
+        print(("ok:     " if ok else "FAILED: ") + text)
     open(out + "/measured.md", "w").write(table)
     if setName and setName != "tiny":
         writeReadmeBlock(setName, table)
     print("cyclicLiquefaction: wrote %s (%d runs)" % (out, len(rows)))
     for line in open(out + "/fits.dat"):
         print("  " + line.rstrip())
+    return all(ok for _, ok in result)
+
+
+# The checks of the series (issue 21), stated tolerances:
+#   real water, closed, k 1e-3 m/s (the water equalises over the specimen in
+#   ~1e-4 s) against constantVolume on the same specimen with its cyclic
+#   stage at the same DEM step: N_L within NL_TOL, r_u max of each full
+#   cycle within RU_TOL (relative)
+#   the k sweep (top drained): N_L does not fall as k grows (a run not
+#   liquefied counts as N_L > maxCycles), the largest k does not liquefy and
+#   its r_u max stays below DRAINED_RU (drained), the smallest liquefies
+NL_TOL, RU_TOL, DRAINED_RU = 0.05, 0.10, 0.05
+
+
+def cyclesOf(case):
+    rows = [l.split() for l in open(case + "/postProcessing/triaxial/0/cycles.dat") if not l.startswith("#")]
+    return [(int(r[0]), int(r[1]), float(r[10])) for r in rows]  # cycle, complete, ruMax
+
+
+def checks(work, runs):
+    """[(text, ok)] of the checks above for the runs of the set that are done."""
+    out = []
+    for r in runs:
+        if r.coupling != "meshDarcy" or not r.realWater or r.k != 1e-3:
+            continue
+        cv = Run(r.density, "constantVolume", r.csr, seed=r.seed, shearDeltaT=SHEAR_DT_RW)
+        a, b = summary(os.path.join(work, r.name())), summary(os.path.join(work, cv.name()))
+        if not (a and b):
+            continue
+        na, nb = nL(a), nL(b)
+        out.append(("%s CSR %g: real water closed (k 1e-3) N_L %.3f vs constantVolume (same DEM step) %.3f,"
+                    " within %g %%" % (r.density, r.csr, na, nb, 100*NL_TOL),
+                    na > 0 and nb > 0 and abs(na - nb) <= NL_TOL*nb))
+        ca = [c for c in cyclesOf(os.path.join(work, r.name())) if c[1]]
+        cb = [c for c in cyclesOf(os.path.join(work, cv.name())) if c[1]]
+        m = min(len(ca), len(cb))
+        out.append(("%s CSR %g: r_u max per full cycle %s, within %g %%" % (
+            r.density, r.csr, ", ".join("%.3f/%.3f" % (x[2], y[2]) for x, y in zip(ca[:m], cb[:m])), 100*RU_TOL),
+            m > 0 and all(abs(x[2] - y[2]) <= RU_TOL*y[2] for x, y in zip(ca[:m], cb[:m]))))
+    sweep = sorted((r for r in runs if r.coupling == "meshDarcyDrainedTop"), key=lambda r: r.k)
+    done = [(r, summary(os.path.join(work, r.name()))) for r in sweep]
+    if sweep and all(s for _, s in done):
+        ns = [nL(s) if nL(s) > 0 else float("inf") for _, s in done]
+        text = ", ".join("k %g: %s" % (r.k, "%.2f" % n if n < float("inf") else "—") for (r, _), n in zip(done, ns))
+        out.append(("k sweep (top drained, CSR %g): N_L does not fall as k grows (%s)" % (sweep[0].csr, text),
+                    all(x <= y for x, y in zip(ns, ns[1:]))))
+        out.append(("k sweep: the smallest k liquefies", ns[0] < float("inf")))
+        ru = float(done[-1][1]["porePressureRatioMax"])
+        out.append(("k sweep: k %g behaves as drained (not liquefied, r_u max %.4f < %g)"
+                    % (sweep[-1].k, ru, DRAINED_RU), ns[-1] == float("inf") and ru < DRAINED_RU))
+    return out
 
 
 def gitDescribe():
@@ -333,9 +390,9 @@ def gitDescribe():
 
 def measuredTable(work, runs, fits):
     """The Markdown table of the runs done (README's "Measured" block)."""
-    lines = ["| density (seed) | e0 | coupling | k [m/s] | water | CSR | N_L | r_u max | DA max [%] | stop"
+    lines = ["| density (seed) | e0 | σ′3,0 [kPa] | coupling | k [m/s] | water | CSR | N_L | r_u max | DA max [%] | stop"
              " | class | peak q error mean / worst [%] | wall clock [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     done = 0
     for run in runs:
         density, coupling, k, csr = run.density, run.coupling, run.k, run.csr
@@ -346,13 +403,13 @@ def measuredTable(work, runs, fits):
         case = os.path.join(work, name(run))
         s = summary(case)
         if not s:
-            lines.append("| %s | | %s | %s | %s | %g | not run | | | | | | |"
+            lines.append("| %s | | | %s | %s | %s | %g | not run | | | | | | |"
                          % (density, coupling, "%g" % k if k else "—", water, csr))
             continue
         done += 1
         n = nL(s)
-        lines.append("| %s | %.3f | %s | %s | %s | %g | %s | %.3f | %.3f | %s | %s | %.2f / %.2f | %s |" % (
-            density, float(s["voidRatioInitial"]), coupling, "%g" % k if k else "—", water, csr,
+        lines.append("| %s | %.3f | %.2f | %s | %s | %s | %g | %s | %.3f | %.3f | %s | %s | %.2f / %.2f | %s |" % (
+            density, float(s["voidRatioInitial"]), 1e-3*float(s["sigma3Eff0"]), coupling, "%g" % k if k else "—", water, csr,
             "%.2f" % n if n > 0 else "— (%d cycles)" % int(s["cyclesFinished"]),
             float(s["porePressureRatioMax"]), 100*float(s["doubleAmplitudeStrainMax"]), s["stopCriterion"],
             s["cyclicBehaviour"], 100*float(s["peakDeviatorErrorMean"]), 100*float(s["peakDeviatorErrorWorst"]),
@@ -422,7 +479,8 @@ def main(argv):
     if only != "report":
         runAll(work, runs)
     if only != "run":
-        report(work, runs, None if "-work" in argv or "-noReadme" in argv else setName)
+        if not report(work, runs, None if "-work" in argv or "-noReadme" in argv else setName):
+            sys.exit(1)
 
 
 if __name__ == "__main__":
