@@ -20,12 +20,20 @@ time, then writes into <work>/results:
                   full set (default work directory, no -noReadme) also
                   written into README.md between its markers
                   "<!-- measured <set>: begin ... -->" and "... end -->"
-Sets:
+Sets (README.md):
   -tiny    the loose specimen, constantVolume, CSR 0.2 0.3 (~10 s, CTest)
-  -quick   the loose specimen, constantVolume, CSR 0.15 0.2 0.3 (~1 min)
-  (full)   loose (packed e 0.85) and medium (packed e 0.80), constantVolume
-           and meshDarcy (closed specimen, Kf 2.1e6 Pa), CSR 0.15 0.2 0.25
-           0.3 0.4, and the k sweep 1e-5 ... 1 m/s at CSR 0.2 (~10 min)
+  -quick   the loose specimen, constantVolume CSR 0.15 0.2 0.3; at CSR 0.3
+           real water (meshDarcy, Kf 2.1e9) closed at k 1e-3 and 1e-7 m/s,
+           constantVolume at the real-water DEM step, and the k sweep (top
+           drained) reduced to 1e-8, 1e-6, 1 m/s
+  -seeds   loose and medium, seeds 1-4, CSR 0.2 0.3, constantVolume
+  (full)   loose (packed e 0.85) and medium (packed e 0.80), CSR 0.15 0.2
+           0.25 0.3 0.4: constantVolume, constantVolume at the real-water
+           step, meshDarcy real water closed (k 1e-3); the sweep k 1e-8 ... 1
+           m/s at CSR 0.3
+The report checks the real-water pair (N_L within 5 %, r_u max per cycle
+within 10 %), the real-water servo peaks (5 %) and the sweep (N_L does not
+fall as k grows, the largest k drained), and exits 1 if one fails.
 A run whose summary exists is skipped (resumable); progress lines
 "[k/n] name: ..., elapsed, ETA". -work: the run directories (default
 build/cyclicLiquefaction/<set> of this checkout); -clean: remove it first.
@@ -100,7 +108,8 @@ def runsOf(quick, tiny=False, seeds=False):
         # real water: the closed meshDarcy specimen against constantVolume,
         # and three conductivities of the sweep (top drained)
         runs += [Run("loose", "constantVolume", 0.3, shearDeltaT=SHEAR_DT_RW),
-                 Run("loose", "meshDarcy", 0.3, 1e-3, True, maxCycles=4)]
+                 Run("loose", "meshDarcy", 0.3, 1e-3, True, maxCycles=4),
+                 Run("loose", "meshDarcy", 0.3, 1e-7, True, maxCycles=3)]
         runs += [Run("loose", "meshDarcyDrainedTop", 0.3, k, True, maxCycles=3) for k in (1e-8, 1e-6, 1.0)]
         return runs
     for density in DENSITIES:
@@ -108,6 +117,7 @@ def runsOf(quick, tiny=False, seeds=False):
             runs.append(Run(density, "constantVolume", csr))
             runs.append(Run(density, "constantVolume", csr, shearDeltaT=SHEAR_DT_RW))
             runs.append(Run(density, "meshDarcy", csr, 1e-3, True))
+    runs.append(Run("loose", "meshDarcy", 0.3, 1e-7, True, maxCycles=3))
     for k in SWEEP_K:
         runs.append(Run("loose", "meshDarcyDrainedTop", 0.3, k, True, maxCycles=SWEEP_CYCLES))
     return runs
@@ -149,8 +159,8 @@ def setUp(case, run):
             # With real water and a small k each cell's water is stiffer than
             # the contacts: the ball pressure from the kernel (the mapping's
             # adjoint), as meshDarcy's locally-undrained warning asks (with
-            # the default cellPoint a closed specimen at k = 1e-7 m/s drifts
-            # to u = -190 kPa in 0.002 s, measured)
+            # the default cellPoint a closed specimen at k = 1e-7 m/s drifts to a
+            # large suction in its first cycle)
             sub(case + "/constant/couplingProperties", r"^(\s*)mapping(\s+)kernel;",
                 r"\g<1>pressureInterpolation kernel;\n\g<1>mapping\g<2>kernel;")
         if run.coupling == "meshDarcyDrainedTop":
@@ -257,7 +267,7 @@ def report(work, runs, setName=None):
     groups = {}
     for r, n, _, _ in rows:
         if r.coupling != "meshDarcyDrainedTop" and r.seed == 1 and not r.shearDeltaT:
-            key = (r.density, r.coupling + (" (real water)" if r.realWater and r.coupling != "constantVolume"
+            key = (r.density, r.coupling + ("RealWater_k%g" % r.k if r.realWater and r.coupling != "constantVolume"
                                             else ""))
             groups.setdefault(key, []).append((n, r.csr))
     fits = {}
@@ -366,6 +376,14 @@ def checks(work, runs):
         out.append(("%s CSR %g: r_u max per full cycle %s, within %g %%" % (
             r.density, r.csr, ", ".join("%.3f/%.3f" % (x[2], y[2]) for x, y in zip(ca[:m], cb[:m])), 100*RU_TOL),
             m > 0 and all(abs(x[2] - y[2]) <= RU_TOL*y[2] for x, y in zip(ca[:m], cb[:m]))))
+    for r in runs:
+        # the plate servo with real water (the 5 % criterion on the
+        # mean over the full cycles, and here every peak)
+        s = summary(os.path.join(work, r.name()))
+        if r.realWater and s and int(s["cyclesFinished"]) > 0:
+            mean, worst = float(s["peakDeviatorErrorMean"]), float(s["peakDeviatorErrorWorst"])
+            out.append(("%s: peak deviators of %s full cycles within 5 %% of q_cyc (mean %.2f %%, worst %.2f %%)"
+                        % (r.name(), s["cyclesFinished"], 100*mean, 100*worst), abs(mean) <= 0.05 and abs(worst) <= 0.05))
     sweep = sorted((r for r in runs if r.coupling == "meshDarcyDrainedTop"), key=lambda r: r.k)
     done = [(r, summary(os.path.join(work, r.name()))) for r in sweep]
     if sweep and all(s for _, s in done):
