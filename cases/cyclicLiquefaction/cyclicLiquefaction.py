@@ -419,6 +419,9 @@ def checks(work, runs):
         if sref:
             out.append(("k sweep: the closed specimen (k %g, same water) liquefies, N_L %.2f" % (ref[0].k, nL(sref)),
                         nL(sref) > 0))
+            # closed is the limit k -> 0: drainage must not hasten liquefaction
+            out.append(("k sweep: N_L of the smallest k (%.2f) not below the closed specimen's (%.2f)"
+                        % (ns[0], nL(sref)), nL(sref) > 0 and ns[0] >= nL(sref)))
         ru = float(done[-1][1]["porePressureRatioMax"])
         out.append(("k sweep: k %g behaves as drained (not liquefied, r_u max %.4f < %g)"
                     % (sweep[-1].k, ru, DRAINED_RU), ns[-1] == float("inf") and ru < DRAINED_RU))
