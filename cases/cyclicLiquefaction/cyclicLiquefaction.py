@@ -471,14 +471,14 @@ def measuredTable(work, runs, fits):
         s = summary(os.path.join(work, name(run)))
         if s and not run.shearDeltaT:
             n = nL(s)
-            bySeeds.setdefault((run.density, run.coupling, run.k, run.csr), []).append(
+            bySeeds.setdefault((run.density, run.coupling, run.k, run.csr, run.realWater, run.kf), []).append(
                 (n if n > 0 else float("inf"), run.seed))
     multi = {key: v for key, v in bySeeds.items() if len(v) > 1}
     if multi:
         lines.append("")
         lines.append("Over the seeds (a run not liquefied counts as N_L > maxCycles):")
         lines.append("")
-        for (density, coupling, k, csr), v in sorted(multi.items()):
+        for (density, coupling, k, csr, _, _), v in sorted(multi.items(), key=lambda t: str(t[0])):
             ns = sorted(n for n, _ in v)
             m = len(ns)
             med = ns[m//2] if m % 2 else 0.5*(ns[m//2 - 1] + ns[m//2])
