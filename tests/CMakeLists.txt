@@ -281,3 +281,11 @@ add_test(NAME app.poroDemFoam.parallelTriaxial
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelTriaxial "${tutorials}/triaxialConstantVolume" "${scratch}/parallelTriaxial")
 set_tests_properties(app.poroDemFoam.parallelTriaxial PROPERTIES TIMEOUT 240
     PASS_REGULAR_EXPRESSION "parallelTriaxial: all checks passed")
+
+# cyclic2
+# Issue 21, the plate servo with stiff water (tests/foam/cyclicStiffWater):
+# meshDarcy, closed, k = 1e-7 m/s, pressureInterpolation kernel: every peak
+# of two cycles within 5 % (cellPoint's figures printed for comparison).
+add_test(NAME app.poroDemFoam.cyclicStiffWater
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicStiffWater "${tutorials}" "${scratch}/cyclicStiffWater")
+set_tests_properties(app.poroDemFoam.cyclicStiffWater PROPERTIES TIMEOUT 300)
