@@ -47,6 +47,28 @@ Foam::poroDem::particleFluidForce::readyKernel() const
 }
 
 
+void Foam::poroDem::particleFluidForce::weighWithGradients
+(
+    const solidVolumeKernel& kernel,
+    const bool kept,
+    const dem::Particles& particles,
+    const std::size_t i
+) const
+{
+    // The candidates the mapping kept for ball i (the particles in the order
+    // of its last deposit), or a scan (the same weights bit for bit)
+    const point x = demIO::toVector(particles.x[i]);
+    if (kept)
+    {
+        kernel.weighWithGradients(i, x, particles.radius[i], locator_.centreCell(i));
+    }
+    else
+    {
+        kernel.weighWithGradients(x, particles.radius[i], locator_.centreCell(i));
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::poroDem::particleFluidForce::particlePressure
@@ -70,9 +92,10 @@ void Foam::poroDem::particleFluidForce::particlePressure
     if (interpolation_ == interpolationMethod::kernel)
     {
         const solidVolumeKernel& kernel = readyKernel();
+        const bool kept = kernel.synced(particles.id);
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
-            kernel.weighWithGradients(demIO::toVector(particles.x[i]), particles.radius[i], locator_.centreCell(i));
+            weighWithGradients(kernel, kept, particles, i);
             scalar v = 0;
             forAll(kernel.cells(), k) v += kernel.weights()[k]*p[kernel.cells()[k]];
             pp[i] = v;
@@ -96,20 +119,18 @@ void Foam::poroDem::particleFluidForce::fluidForces
     std::vector<dem::Vec3>& F
 ) const
 {
-    if (force_ == forceModel::none || particles.empty())
+    // Only cell and cellPoint read grad(p) (kernel: the interpolant's own
+    // gradient; faceGradient: snGrad)
+    const bool needsGradient =
+        force_ != forceModel::none && !particles.empty()
+     && (interpolation_ == interpolationMethod::cell || interpolation_ == interpolationMethod::cellPoint);
+    if (!needsGradient)
     {
-        F.assign(particles.size(), dem::Vec3::Zero());
+        forces(p, nullptr, porosity, particles, F);
         return;
     }
-    if (interpolation_ == interpolationMethod::kernel)
-    {
-        // the kernel interpolant's own gradient: no fvc::grad
-        F.assign(particles.size(), dem::Vec3::Zero());
-        locator_.locateAllCentres(particles);
-        kernelForces(p, porosity, particles, F);
-        return;
-    }
-    fluidForces(p, fvc::grad(p)(), porosity, particles, F);
+    const tmp<volVectorField> tgradP(fvc::grad(p));
+    forces(p, &tgradP(), porosity, particles, F);
 }
 
 
@@ -117,6 +138,19 @@ void Foam::poroDem::particleFluidForce::fluidForces
 (
     const volScalarField& p,
     const volVectorField& gradP,
+    const volScalarField& porosity,
+    const dem::Particles& particles,
+    std::vector<dem::Vec3>& F
+) const
+{
+    forces(p, &gradP, porosity, particles, F);
+}
+
+
+void Foam::poroDem::particleFluidForce::forces
+(
+    const volScalarField& p,
+    const volVectorField* gradP,
     const volScalarField& porosity,
     const dem::Particles& particles,
     std::vector<dem::Vec3>& F
@@ -140,7 +174,7 @@ void Foam::poroDem::particleFluidForce::fluidForces
     tmp<surfaceScalarField> tsn;
     if (interpolation_ == interpolationMethod::cellPoint)
     {
-        interp.reset(new particleCellLocator::cellPointValues<vector>(gradP));
+        interp.reset(new particleCellLocator::cellPointValues<vector>(*gradP));
     }
     else if (interpolation_ == interpolationMethod::faceGradient)
     {
@@ -154,7 +188,7 @@ void Foam::poroDem::particleFluidForce::fluidForces
         const vector g =
             tsn.valid() ? faceGradient(tsn(), demIO::toVector(particles.x[i]), celli)
           : interp.valid() ? locator_.interpolate(interp(), i)
-          : gradP[celli];
+          : (*gradP)[celli];
 
         scalar factor = 1;
         if (force_ == forceModel::darcy)
@@ -180,10 +214,11 @@ void Foam::poroDem::particleFluidForce::kernelForces
 ) const
 {
     const solidVolumeKernel& kernel = readyKernel();
+    const bool kept = kernel.synced(particles.id);
     const bool scaled = gradientScale_ != vector::one;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        kernel.weighWithGradients(demIO::toVector(particles.x[i]), particles.radius[i], locator_.centreCell(i));
+        weighWithGradients(kernel, kept, particles, i);
         const std::vector<label>& cells = kernel.cells();
         vector g = Zero;
         scalar n = 0;

@@ -85,6 +85,23 @@ private:
     //- The kernel, which must have mapped once (FatalError otherwise)
     const solidVolumeKernel& readyKernel() const;
 
+    //- The kernel's weights and gradients of ball i (kept: kernel.synced)
+    void weighWithGradients
+    (
+        const solidVolumeKernel& kernel, bool kept, const dem::Particles& particles, std::size_t i
+    ) const;
+
+    //- Both fluidForces: gradP is read only by cell and cellPoint (may be
+    //  null otherwise)
+    void forces
+    (
+        const volScalarField& p,
+        const volVectorField* gradP,
+        const volScalarField& porosity,
+        const dem::Particles& particles,
+        std::vector<dem::Vec3>& F
+    ) const;
+
     //- fluidForces with pressureInterpolation kernel
     void kernelForces
     (

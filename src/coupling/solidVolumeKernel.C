@@ -250,6 +250,22 @@ void Foam::poroDem::solidVolumeKernel::weighOver
 }
 
 
+const Foam::poroDem::solidVolumeKernel::candidateList&
+Foam::poroDem::solidVolumeKernel::scan
+(
+    const point& x,
+    const scalar r,
+    point& xr,
+    scalar& rr
+) const
+{
+    xr = toRef(x);
+    rr = r*radiusScale_;
+    collect(xr, particleSupport*rr, 0, scanScratch_);
+    return scanScratch_;
+}
+
+
 void Foam::poroDem::solidVolumeKernel::weigh
 (
     const point& x,
@@ -257,10 +273,9 @@ void Foam::poroDem::solidVolumeKernel::weigh
     const label centreCell
 ) const
 {
-    const point xr = toRef(x);
-    const scalar rr = r*radiusScale_;
-    candidateList all;
-    collect(xr, particleSupport*rr, 0, all);
+    point xr;
+    scalar rr;
+    const candidateList& all = scan(x, r, xr, rr);
     weighOver(xr, rr, centreCell, all);
 }
 
@@ -272,27 +287,75 @@ void Foam::poroDem::solidVolumeKernel::weighWithGradients
     const label centreCell
 ) const
 {
+    point xr;
+    scalar rr;
+    const candidateList& all = scan(x, r, xr, rr);
+    gradientsOver(xr, rr, centreCell, all);
+}
+
+
+bool Foam::poroDem::solidVolumeKernel::synced(const std::vector<dem::ParticleId>& ids) const
+{
+    return ids == order_.ids() && candidates_.size() == ids.size();
+}
+
+
+void Foam::poroDem::solidVolumeKernel::weighWithGradients
+(
+    const std::size_t i,
+    const point& x,
+    const scalar r,
+    const label centreCell
+) const
+{
+    // Its kept candidates while it is within their skin (as depositParticle
+    // decides), a fresh scan otherwise
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
+    const scalar skin = skinFactor*rr;
+    if (i < candidates_.size() && magSqr(xr - anchor_[i]) <= skin*skin)
+    {
+        gradientsOver(xr, rr, centreCell, candidates_[i]);
+        return;
+    }
     collect(xr, particleSupport*rr, 0, scanScratch_);
-    cells_.assign(scanScratch_.cells.begin(), scanScratch_.cells.end());
+    gradientsOver(xr, rr, centreCell, scanScratch_);
+}
+
+
+void Foam::poroDem::solidVolumeKernel::gradientsOver
+(
+    const point& xr,
+    const scalar rr,
+    const label centreCell,
+    const candidateList& candidates
+) const
+{
+    cells_.assign(candidates.cells.begin(), candidates.cells.end());
     const scalar invHp2 = 1/sqr(particleSupport*rr);
-    const label m = cells_.size();
+    const std::size_t m = cells_.size(), n = candidates.padded;
     weights_.resize(m);
     gradients_.resize(m);
+    const double* __restrict cx = candidates.data.data();
+    const double* __restrict cy = cx + n;
+    const double* __restrict cz = cx + 2*n;
+    const double* __restrict invH2 = cx + 3*n;
+    const double* __restrict V = cx + 4*n;
     // psi = (1 - q)^4 (1 + 4q), dpsi/dq = -20 q (1 - q)^3 and
-    // dq/dx = h d/q (q^2 = |d|^2 h): grad psi = -20 (1 - q)^3 h d, regular at q = 0
+    // dq/dx = h d/q (q^2 = |d|^2 h): grad psi = -20 (1 - q)^3 h d, regular
+    // at q = 0. A candidate beyond the support (a = 0) weighs 0 with a zero
+    // gradient: it adds nothing to the sums (a kept list gives the bits of
+    // a scan)
     scalar sum = 0;
     vector gradSum = Zero;
-    for (label k = 0; k < m; ++k)
+    for (std::size_t k = 0; k < m; ++k)
     {
-        const label c = cells_[k];
-        const vector d = xr - refC_[c];
-        const scalar h = min(invH2_[c], invHp2);
+        const vector d(xr.x() - cx[k], xr.y() - cy[k], xr.z() - cz[k]);
+        const scalar h = min(invH2[k], invHp2);
         const scalar q = std::sqrt(min(magSqr(d)*h, scalar(1)));
         const scalar a = 1 - q;
-        weights_[k] = a*a*a*a*(1 + 4*q)*refV_[c];
-        gradients_[k] = (-20*a*a*a*h*refV_[c])*d;
+        weights_[k] = a*a*a*a*(1 + 4*q)*V[k];
+        gradients_[k] = (-20*a*a*a*h*V[k])*d;
         sum += weights_[k];
         gradSum += gradients_[k];
     }
@@ -305,7 +368,7 @@ void Foam::poroDem::solidVolumeKernel::weighWithGradients
     }
     // w = W/S: grad w = (grad W - w grad S)/S, then d x_ref/d x = refScale
     const scalar inv = 1/sum;
-    for (label k = 0; k < m; ++k)
+    for (std::size_t k = 0; k < m; ++k)
     {
         weights_[k] *= inv;
         gradients_[k] = cmptMultiply(refScale_, (gradients_[k] - weights_[k]*gradSum)*inv);

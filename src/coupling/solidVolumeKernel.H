@@ -102,8 +102,16 @@ class solidVolumeKernel
     dem::IdOrder order_;
     std::vector<candidateList> candidates_;
     std::vector<point> anchor_;
-    //- weighWithGradients' scan (kept to avoid reallocation)
+    //- The scans of weigh and weighWithGradients (kept to avoid reallocation)
     mutable candidateList scanScratch_;
+
+    //- The prologue of weigh and weighWithGradients: x and r in the
+    //  kernel's frame (xr, rr) and the cells within its support, scanned
+    //  into scanScratch_
+    const candidateList& scan(const point& x, scalar r, point& xr, scalar& rr) const;
+    //- The weights and gradients over a candidate list (xr, rr in the
+    //  kernel's frame) into cells_, weights_, gradients_
+    void gradientsOver(const point& xr, scalar rr, label centreCell, const candidateList& candidates) const;
 
     //- The cells in reach of x within H + skin, in bin-scan order (skin 0:
     //  exactly those with q < 1), with their data
@@ -171,6 +179,16 @@ public:
     //  -V sum p_c grad w_c is minus the derivative of sum p_c Vs_c)
     void weighWithGradients(const point& x, scalar r, label centreCell) const;
     const std::vector<vector>& gradients() const { return gradients_; }
+
+    //- The candidates are those of these ids (the last sync(), in this order)
+    bool synced(const std::vector<dem::ParticleId>& ids) const;
+
+    //- weighWithGradients for particle i of the last sync() (check synced()
+    //  first) over the candidates its last deposit kept, while it is within
+    //  their skin (a fresh scan otherwise): the same weights and gradients
+    //  bit for bit (the same sums in the same order), and the candidates
+    //  beyond the support listed with weight and gradient 0
+    void weighWithGradients(std::size_t i, const point& x, scalar r, label centreCell) const;
 
     //- update() has been called (the supports and bins exist)
     bool ready() const { return updateRMax_ >= 0; }
