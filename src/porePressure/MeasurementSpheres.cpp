@@ -14,9 +14,6 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__GNUC__) && defined(__x86_64__)
-#include <immintrin.h>
-#endif
 
 namespace porePressure
 {
@@ -219,70 +216,20 @@ void MeasurementSpheres::updateCandidates(const dem::Particles& particles,
         buildCutCandidates(particles, walls);
 }
 
-namespace
-{
-// inv[k] = 1/sqrt(L2[k]) for k < n (n a multiple of 8; the padding holds
-// 1): a correctly rounded square root and division in every lane, so every
-// width gives the same bits as the scalar 1.0/std::sqrt(L2). The widest the
-// processor has (checked once); the library is built for baseline x86-64.
-#if defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx512f"))) void inverseSqrtAvx512(const double* L2, double* inv, std::size_t n)
-{
-    const __m512d one = _mm512_set1_pd(1.0);
-    for (std::size_t k = 0; k < n; k += 8)
-        _mm512_storeu_pd(inv + k, _mm512_div_pd(one, _mm512_sqrt_pd(_mm512_loadu_pd(L2 + k))));
-}
-__attribute__((target("avx2"))) void inverseSqrtAvx2(const double* L2, double* inv, std::size_t n)
-{
-    const __m256d one = _mm256_set1_pd(1.0);
-    for (std::size_t k = 0; k < n; k += 4)
-        _mm256_storeu_pd(inv + k, _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_loadu_pd(L2 + k))));
-}
-#endif
-void inverseSqrtBase(const double* L2, double* inv, std::size_t n)
-{
-#if defined(__SSE2__)
-    const __m128d one = _mm_set1_pd(1.0);
-    for (std::size_t k = 0; k < n; k += 2)
-        _mm_storeu_pd(inv + k, _mm_div_pd(one, _mm_sqrt_pd(_mm_loadu_pd(L2 + k))));
-#else
-    for (std::size_t k = 0; k < n; ++k) inv[k] = 1.0/std::sqrt(L2[k]);
-#endif
-}
-void inverseSqrt(const double* L2, double* inv, std::size_t n)
-{
-#if defined(__GNUC__) && defined(__x86_64__)
-    static const int level = __builtin_cpu_supports("avx512f") ? 2 : __builtin_cpu_supports("avx2") ? 1 : 0;
-    if (level == 2) return inverseSqrtAvx512(L2, inv, n);
-    if (level == 1) return inverseSqrtAvx2(L2, inv, n);
-#endif
-    inverseSqrtBase(L2, inv, n);
-}
-}
-
 void MeasurementSpheres::findPairs(const dem::Particles& particles)
 {
     // The pairs of the candidates now in reach, in the candidates' order; per
     // sphere the sum of its conductances (stableTimeStep) in the same order
-    // as a loop over the pairs. Three passes: the squared distances of all
-    // candidates; their L and 1/L, a vector of them at a time (in or out of
-    // reach: the square roots and divisions of one candidate do not wait on
-    // the pair bookkeeping of another); then every pair written to the next
-    // slot, kept (m advances) when in reach: no data-dependent branch.
+    // as a loop over the pairs. L and 1/L of two candidates at a time (one
+    // square root and one division for both), in or out of reach, and every
+    // pair written to the next slot, kept (m advances) when in reach: no
+    // data-dependent branch (a mispredicted branch would expose the latency
+    // of the square root and the division).
     const std::size_t n = particles.size();
     conductanceSum_.assign(n, 0.0);
     const dem::Vec3* x = particles.x.data();
     const Candidate* cand = candidateList_.data();
     const std::size_t nc = candidateList_.size();
-    const std::size_t padded = (nc + 7)/8*8;
-    distance2_.resize(padded);
-    inverseDistance_.resize(padded);
-    double* L2 = distance2_.data();
-    for (std::size_t k = 0; k < nc; ++k) L2[k] = (x[cand[k].b] - x[cand[k].a]).squaredNorm();
-    for (std::size_t k = nc; k < padded; ++k) L2[k] = 1.0;
-    inverseSqrt(L2, inverseDistance_.data(), padded);
-    const double* invL = inverseDistance_.data();
-
     Pair* out = pairs_.data();
     ElementPair* elements = elementPairs_.data();
     double* csum = conductanceSum_.data();
@@ -291,14 +238,11 @@ void MeasurementSpheres::findPairs(const dem::Particles& particles)
     // register for its run (a pair of the run adds to b > a only)
     std::uint32_t runA = nc > 0 ? cand[0].a : 0;
     double sumA = 0.0;
-    for (std::size_t k = 0; k < nc; ++k)
+    const auto keep = [&](const Candidate& q, const dem::Vec3& d, double L2, double invL)
     {
-        const Candidate& q = cand[k];
         const std::uint32_t a = q.a, b = q.b;
-        const dem::Vec3 d = x[b] - x[a];  // the bits of the first pass
-        const double l2 = L2[k];
-        const bool in = (l2 < q.reach2) & (l2 > 0.0);  // coincident centres: no direction, no gradient
-        const double c = in ? q.conductance*invL[k] : 0.0;
+        const bool in = (L2 < q.reach2) & (L2 > 0.0);  // coincident centres: no direction, no gradient
+        const double c = in ? q.conductance*invL : 0.0;
         Pair& o = out[m];
         o.a = a;
         o.b = b;
@@ -315,11 +259,35 @@ void MeasurementSpheres::findPairs(const dem::Particles& particles)
         ElementPair& e = elements[me];
         e.a = a;
         e.b = b;
-        e.bInA = l2 < q.inA2;
-        e.aInB = l2 < q.inB2;
-        e.inverseDistance = invL[k];
+        e.bInA = L2 < q.inA2;
+        e.aInB = L2 < q.inB2;
+        e.inverseDistance = invL;
         e.d = d;
         me += in & (e.bInA | e.aInB);
+    };
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128d one = _mm_set1_pd(1.0);
+    for (; k + 1 < nc; k += 2)
+    {
+        const Candidate& q0 = cand[k];
+        const Candidate& q1 = cand[k + 1];
+        const dem::Vec3 d0 = x[q0.b] - x[q0.a];
+        const dem::Vec3 d1 = x[q1.b] - x[q1.a];
+        const double L20 = d0.squaredNorm(), L21 = d1.squaredNorm();
+        alignas(16) double invL[2];
+        // (an out-of-reach or coincident lane gives a value never used)
+        _mm_store_pd(invL, _mm_div_pd(one, _mm_sqrt_pd(_mm_set_pd(L21, L20))));
+        keep(q0, d0, L20, invL[0]);
+        keep(q1, d1, L21, invL[1]);
+    }
+#endif
+    for (; k < nc; ++k)
+    {
+        const Candidate& q = cand[k];
+        const dem::Vec3 d = x[q.b] - x[q.a];
+        const double L2 = d.squaredNorm();
+        keep(q, d, L2, 1.0/std::sqrt(L2));
     }
     if (nc > 0) csum[runA] = sumA;
     nPairs_ = m;

@@ -229,7 +229,6 @@ private:
     std::size_t nElementPairs_ = 0;
     std::vector<double> conductanceSum_;       // per sphere: sum of c over its pairs
     std::vector<Candidate> candidateList_;
-    std::vector<double> distance2_, inverseDistance_;  // findPairs scratch, per candidate (padded)
     std::vector<Cut> cuts_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> cutCandidates_;  // (wall, sphere), sorted
     std::vector<const dem::Wall*> cutWalls_;  // the walls at their build

@@ -117,6 +117,32 @@ void kernelAdjoint(context& c)
         check(err < tol, "kernel, linear p, interior balls: F = -V_p G/(1 - n) (max relative error)", err, tol);
     }
 
+    // The forces and pressures over the candidates the deposit kept (the
+    // balls where they were mapped) are those of a fresh scan bit for bit
+    // (the same map after a deposit of the balls moved beyond the skin, 0.3 r)
+    {
+        forAll(p, celli) p[celli] = 1e5*(2*c.u01(c.rng) - 1);
+        forAll(n, celli) n[celli] = 0.3 + 0.2*c.u01(c.rng);
+        dem::Particles inner = randomParticles(mesh, c.rng, 30, r, 3*hMax), moved = inner;
+        for (dem::Vec3& x : moved.x) x += dem::Vec3(0.3*r, -0.3*r, 0.3*r)/std::sqrt(3.0);
+        particleMeshMap map(mesh, mapDict("kernel", "darcy", "kernel"));
+        scalarField Vs;
+        std::vector<dem::Vec3> Fkept, Fscan;
+        std::vector<double> pkept, pscan;
+        map.solidVolume(inner, Vs);
+        map.fluidForces(p, n, inner, Fkept);
+        map.particlePressure(p, inner, pkept);
+        map.solidVolume(moved, Vs);
+        map.fluidForces(p, n, inner, Fscan);
+        map.particlePressure(p, inner, pscan);
+        label differ = 0;
+        for (std::size_t i = 0; i < inner.size(); ++i)
+        {
+            differ += !(Fkept[i] == Fscan[i]) || !(pkept[i] == pscan[i]);
+        }
+        check(differ == 0, "kernel: forces and pressures over the kept candidates = a fresh scan, bit for bit (balls differing)", differ, 0);
+    }
+
     // Only with the kernel mapping
     {
         std::string msg;
