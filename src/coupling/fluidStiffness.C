@@ -2,6 +2,7 @@
 
 #include "dem/ContactKernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace Foam
@@ -21,7 +22,10 @@ long couplingLimits::stableInterval(const double dt) const
 
 double fluidStiffness::couplingStepLimit() const
 {
-    const double w = omega();
+    // The exchange held over a fluid step still sees the undrained cell
+    // mode: measured at Kf 2.1e9, k 1e-3 (doc/meshDarcy.md, "Real water"),
+    // a fluid step of 3 DEM steps of 6e-6 s lets sigma3 run away, 1 holds it
+    const double w = std::max(omega(), drainedCellOmega);
     if (!(w > 0)) return couplingLimits::none;
     const double a = 1/w, b = 2*dampingRatio*contactOmega/(w*w);
     return a < b ? a : b;

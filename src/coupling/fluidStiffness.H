@@ -6,7 +6,9 @@ Description
     The stability of meshDarcy's explicit exchange (doc/meshDarcy.md): the
     water acts as an extra spring on the solid, of angular frequency omega_f
     (the larger of the measured one-ball stiffness sqrt(k_f/m) and the cell
-    mode 2 sqrt(Kf/(n rho_s))/h; measured by stabilityEstimate). Held over a
+    mode 2 sqrt(Kf/(n rho_s))/h of the cells that cannot drain within it,
+    omega h^2/c_v >= 1; measured by stabilityEstimate; the fluid step
+    keeps the cell mode of all cells, drained or not). Held over a
     fluid step T it adds a negative damping ~ k_f T/4 m; the stable fluid
     step is taken as
         T_max = min(1/omega_f, 2 zeta omega_c/omega_f^2)
@@ -51,7 +53,8 @@ struct fluidStiffness
     double particleStiffness = 0;   //!< largest measured k_f of a ball [N/m]
     double particleOmega = 0;       //!< its sqrt(k_f/m) [1/s]
     long sampled = 0;               //!< balls measured
-    double cellOmega = 0;           //!< 2 sqrt(Kf/(n rho_s))/h, largest over cells [1/s]
+    double cellOmega = 0;           //!< 2 sqrt(Kf/(n rho_s))/h, largest over the cells that cannot drain within it [1/s]
+    double drainedCellOmega = 0;    //!< the cell mode over all cells, drained or not: the fluid step's limit, not the DEM step's
     double contactOmega = 0;        //!< 1/World::criticalTimeStep() [1/s]
     double dampingRatio = 0;        //!< of the particle contacts
 

@@ -403,7 +403,12 @@ void meshDarcyCoupling::applyLimits(dem::World& world, const fluidStiffness& s)
     const scalar dtMax = limits.timeStep;
     Info<< "meshDarcy: fluid stiffness k_f " << s.particleStiffness << " N/m per ball ("
         << label(s.sampled) << " balls probed: omega " << s.particleOmega << " 1/s; cell mode "
-        << s.cellOmega << " 1/s; contacts " << s.contactOmega << " 1/s, damping ratio "
+        << s.cellOmega << " 1/s";
+    if (s.drainedCellOmega > s.cellOmega)
+    {
+        Info<< " (" << s.drainedCellOmega << " 1/s undrained, overdamped by the cells' drainage)";
+    }
+    Info<< "; contacts " << s.contactOmega << " 1/s, damping ratio "
         << s.dampingRatio << ")" << nl
         << "meshDarcy: stable coupling step " << T << " s, DEM step limit with the fluid "
         << dtMax << " s (DEM step " << dt << " s, couplingInterval " << couplingInterval_

@@ -28,7 +28,15 @@ fluidStiffness stabilityEstimate::stiffness(const dem::World& world, const darcy
     const scalarField& V = mesh_.V().field();
     const scalarField& n = fluid.porosity().primitiveField();
 
-    // Cell mode: neighbouring cells' solid moving against each other.
+    // Cell mode: neighbouring cells' solid moving against each other, a
+    // mode only where the cell cannot drain within it: its pressure relaxes
+    // to the neighbours in t_c = h^2/c_v (c_v = k Kf/(rhoW g n)); with
+    // omega t_c < 1 the water leaves the cell before the solid swings back
+    // (overdamped, no spring at the cell's scale). Measured at Kf 2.1e9 Pa,
+    // k 1e-3 m/s (omega t_c 0.15): the DEM step of the dry specimen (6e-6 s,
+    // 3.8x the undrained cell mode's limit) holds sigma3 to 0.005 % and
+    // keeps u within 1.5 % of constantVolume (doc/meshDarcy.md, "Real water").
+    const scalar D = fluid.conductivity();
     const scalar rhoS = *std::max_element(P.density.begin(), P.density.end());
     const cellList& cf = mesh_.cells();
     const scalarField& magSf = mesh_.magSf().primitiveField();
@@ -46,7 +54,10 @@ fluidStiffness stabilityEstimate::stiffness(const dem::World& world, const darcy
             }
         }
         const scalar h = V[celli]/aMax;
-        s.cellOmega = max(s.cellOmega, 2*std::sqrt(Kf/(n[celli]*rhoS))/h);
+        const scalar omega = 2*std::sqrt(Kf/(n[celli]*rhoS))/h;
+        const scalar tc = sqr(h)*n[celli]/max(D*Kf, VSMALL);
+        s.drainedCellOmega = max(s.drainedCellOmega, omega);
+        if (omega*tc >= 1) s.cellOmega = max(s.cellOmega, omega);
     }
 
     // One ball displaced by +-delta along x, y, z: the solid it moves across
