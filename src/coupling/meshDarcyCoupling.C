@@ -98,6 +98,31 @@ std::function<double()> waterKappa
     };
 }
 
+// The water a wall of area A compresses on its own within a DEM step dt
+// (undrainedWalls::setLocalKappa): that of the layer the pressure spreads
+// over in one implicit step, l = sqrt(c_v dt) (at least one cell, h = cbrt
+// of the mean cell volume), w Kf/min(Vvoid, n A l); kappa when the whole
+// water is within reach. Measured (doc/meshDarcy.md, "Real water")
+std::function<double(double, double)> localWaterKappa
+(
+    const darcyPressure& fluid,
+    const storageSource& storage,
+    const std::function<double()>& kappa
+)
+{
+    return [&fluid, &storage, kappa](const double A, const double dt)
+    {
+        const scalar k = kappa();
+        const scalar V = storage.voidVolume();
+        if (!(k > 0) || !(V > 0)) return 0.0;
+        const scalar Vmesh = gSum(storage.V());
+        const scalar n = V/max(Vmesh, VSMALL);
+        const scalar h = std::cbrt(Vmesh/max(returnReduce(storage.V().size(), sumOp<label>()), 1));
+        const scalar l = max(std::sqrt(fluid.consolidationCoefficient(n)*dt), h);
+        return double(k*V/min(V, n*A*l));
+    };
+}
+
 // The controller of a stress-controlled wall of the cell with the water in
 // it (one undrainedWalls group per stage)
 std::shared_ptr<dem::WallController> waterServo
@@ -218,6 +243,7 @@ void meshDarcyCoupling::waterStiffenWalls(lab::TriaxialCell& cell)
     // The stage's stress servos (it keeps them: targets, errors, restart
     // state) solved together with the water (waterStiffenedServo.H)
     auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
+    walls->setLocalKappa(localWaterKappa(fluid_, storage_, waterKappa(fluid_, storage_, cell, active_)));
     for (dem::Wall* w : {static_cast<dem::Wall*>(&cell.bottom()), static_cast<dem::Wall*>(&cell.top()),
                          static_cast<dem::Wall*>(&cell.cylinder())})
     {
@@ -471,6 +497,7 @@ std::shared_ptr<dem::WallController> meshDarcyCoupling::radialController
     auto servo = std::dynamic_pointer_cast<lab::StressServo>(radialStressServo(cell, confiningStress));
     if (!servo) return radialStressServo(cell, confiningStress);
     auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
+    walls->setLocalKappa(localWaterKappa(fluid_, storage_, waterKappa(fluid_, storage_, cell, active_)));
     const lab::TriaxialCell* c = &cell;
     auto plateArea = [c] { return constant::mathematical::pi*sqr(c->radius()); };
     walls->addMovingWall(cell.bottom(), 1, plateArea);

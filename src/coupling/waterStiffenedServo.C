@@ -47,6 +47,34 @@ double undrainedWalls::compression(const std::size_t i, const double time, const
 }
 
 
+void undrainedWalls::setLocalKappa(std::function<double(double, double)> localKappa)
+{
+    localKappa_ = std::move(localKappa);
+}
+
+
+namespace
+{
+// (diag(c) + kappa 1 A^T) x = r: Sherman-Morrison, diag(c) > 0
+//   x = r/c - (kappa sum_l A_l r_l/c_l)/(1 + kappa sum_l A_l/c_l) / c
+void shermanMorrison
+(
+    const std::vector<double>& c, const std::vector<double>& A, const std::vector<double>& r,
+    const double kappa, std::vector<double>& x
+)
+{
+    double num = 0, den = 1;
+    for (std::size_t j = 0; j < c.size(); ++j)
+    {
+        num += kappa*A[j]*r[j]/c[j];
+        den += kappa*A[j]/c[j];
+    }
+    const double common = num/den;
+    for (std::size_t j = 0; j < c.size(); ++j) x[j] = (r[j] - common)/c[j];
+}
+}
+
+
 void undrainedWalls::solve(const double dt)
 {
     const std::size_t m = servos_.size();
@@ -57,7 +85,7 @@ void undrainedWalls::solve(const double dt)
     double D = 0;
     for (const movingWall& w : moving_) D += w.inward*w.wall->rate()*dt*w.area();
 
-    std::vector<double> A(m), c(m), r(m);
+    std::vector<double> A(m), c(m), cl(m), rff(m), rfb(m), xff(m), xfb(m);
     double Aservo = 0;
     for (std::size_t j = 0; j < m; ++j)
     {
@@ -65,20 +93,23 @@ void undrainedWalls::solve(const double dt)
         A[j] = s.servo->area();
         Aservo += A[j];
         c[j] = double(std::max<std::size_t>(s.wall->contacts, 1))*s.servo->contactStiffness(*s.wall, dt)/A[j];
-        r[j] = -s.servo->alpha()*(s.servo->measuredStress() - s.servo->target()) - kappa*D;
+        // The water a wall compresses on its own within one step: that of
+        // the layer it drains over, not all of it (the feedback's stiffness)
+        const double lk = localKappa_ && kappa > 0 ? localKappa_(A[j], dt) : 0.0;
+        if (!std::isfinite(lk)) dem::fail("undrainedWalls: the local water stiffness is not finite: ", lk);
+        servos_[j].local = std::max(lk - kappa, 0.0)*A[j];
+        cl[j] = c[j] + servos_[j].local;
+        rff[j] = -kappa*D;
+        rfb[j] = -s.servo->alpha()*(s.servo->measuredStress() - s.servo->target());
     }
-    for (std::size_t j = 0; j < m; ++j) servos_[j].share = c[j]/(c[j] + kappa*Aservo);
+    for (std::size_t j = 0; j < m; ++j) servos_[j].share = c[j]/(cl[j] + kappa*Aservo);
 
-    // (diag(c) + kappa 1 A^T) x = r: Sherman-Morrison, diag(c) > 0
-    //   x = r/c - (kappa sum_l A_l r_l/c_l)/(1 + kappa sum_l A_l/c_l) / c
-    double num = 0, den = 1;
-    for (std::size_t j = 0; j < m; ++j)
-    {
-        num += kappa*A[j]*r[j]/c[j];
-        den += kappa*A[j]/c[j];
-    }
-    const double common = num/den;
-    for (std::size_t j = 0; j < m; ++j) servos_[j].x = (r[j] - common)/c[j];
+    // The feedforward (the plates' volume: the mesh stretch spreads it over
+    // every cell, the whole water takes it) on the contacts and the water;
+    // the feedback (the errors) with each wall's local water added
+    shermanMorrison(c, A, rff, kappa, xff);
+    shermanMorrison(cl, A, rfb, kappa, xfb);
+    for (std::size_t j = 0; j < m; ++j) servos_[j].x = xff[j] + xfb[j];
 }
 
 

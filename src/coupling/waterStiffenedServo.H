@@ -76,6 +76,17 @@ public:
     //  this step counts if it comes before the servos in world.walls.
     void addMovingWall(const dem::Wall& wall, double inward, std::function<double()> area);
 
+    //- localKappa(A, dt): the water's stiffness per volume [Pa/m3] that a
+    //  wall of area A moving alone meets within a step dt (the water of the
+    //  layer it drains over in dt: >= kappa()); the feedback of each servo
+    //  then takes (localKappa - kappa) A besides its contacts. Unset: kappa
+    //  (the water equalises within the step)
+    void setLocalKappa(std::function<double(double, double)> localKappa);
+
+    //- The local water's stiffness (localKappa - kappa) A of servo i this
+    //  step [Pa/m]
+    double localStiffness(std::size_t i) const { return servos_[i].local; }
+
     //- The compressive displacement [m] of servo i this step (all servos
     //  solved at the first call of a step)
     double compression(std::size_t i, double time, double dt);
@@ -92,7 +103,7 @@ private:
     {
         const dem::Wall* wall;
         const lab::StressServo* servo;
-        double x = 0, share = 1;
+        double x = 0, share = 1, local = 0;
     };
     struct movingWall
     {
@@ -102,6 +113,7 @@ private:
     };
 
     std::function<double()> kappa_;
+    std::function<double(double, double)> localKappa_;
     std::vector<servoWall> servos_;
     std::vector<movingWall> moving_;
     double solvedTime_, solvedDt_;
