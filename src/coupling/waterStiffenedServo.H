@@ -27,6 +27,23 @@ Description
     takes the common part of their errors, the contacts the differences
     (the matrix diag(c) + kappa 1 A^T, Gaussian elimination).
 
+    The feedback's water is not all of it: within one DEM step the pressure
+    equalises only over l = sqrt(c_v dt), so a wall moving on its own (the
+    differences between the servos) compresses the water of the layer next
+    to it as well. setLocalKappa gives that stiffness, localKappa(A_j, dt)
+    >= kappa (the coupling: w Kf/min(Vvoid, n A_j max(l, h)), h the cell
+    size), and the feedback solves
+
+        (c_j + lambda_j) x_j + kappa sum_l A_l x_l = -alpha_j e_j,
+        lambda_j = (localKappa(A_j, dt) - kappa) A_j
+
+    while the feedforward keeps (c, kappa): the plates' volume reaches every
+    cell through the mesh's stretch. Measured on skemptonB's loose specimen
+    (doc/meshDarcy.md, "Real water"): a top plate on 2 contacts (c 9e9 Pa/m)
+    met ~5e10 Pa/m in a step of 5e-6 s and the former model (lambda 0)
+    oscillated at period 2; with lambda 7e10 Pa/m the step converges.
+    Unset (the unit tests' analytic cells): lambda = 0.
+
     w (the water's weight, from the coupling) is 1 for a closed specimen
     (every patch of p zeroGradient) and T/(T + dt) with a drained patch, T
     the water's drainage time (doc/meshDarcy.md); kappa = 0 gives back the

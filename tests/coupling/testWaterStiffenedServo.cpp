@@ -14,6 +14,13 @@
 //                            springs: within 1e-4 in a few steps, du/dsigma
 //                            as the linear model predicts; the servos alone
 //                            (the old control) are still off after as many
+//   LocalWaterFewContacts    the same step with a top plate of 2 contacts
+//                            whose own motion also compresses local water
+//                            (a spring 5x its contacts' on top of the
+//                            common u, the water that cannot equalise
+//                            within the step): the former control
+//                            (the whole water only) oscillates and never
+//                            converges; with setLocalKappa it converges
 //   StateIsTheInnerServos    the restart state is the inner servo's
 #include "waterStiffenedServo.H"
 #include "laboratory/TriaxialCell.hpp"
@@ -168,7 +175,11 @@ namespace
 // Three servos (isotropic loading) on a closed water: sigma_j = 20 kPa +
 // c_j x_j + u, x_j the wall's compression; the number of steps until all
 // three are within 1e-4 of 22 kPa (max steps if never) and u then
-int isotropicStep(bool water, double& u, int maxSteps)
+// topContacts, topLocal: the top plate's contacts and a local water spring
+// on it [Pa/m] (its own compression only); localA [Pa/m]: if > 0, setLocalKappa
+// with kappa + localA/A (every wall of area A)
+int isotropicStep(bool water, double& u, int maxSteps, std::size_t topContacts = 40, double topLocal = 0,
+                  double localA = 0)
 {
     WaterCell s;
     const WaterCell* w = &s;
@@ -177,7 +188,8 @@ int isotropicStep(bool water, double& u, int maxSteps)
     const std::size_t contacts = 40;
     const double cPlate = 2.0*contacts*1.0e5/s.plateArea(), cCyl = 2.0*contacts*1.0e5/s.cylinderArea();
     auto sb = [=] { return target + cPlate*(c->bottomZ() - zb) + w->u(); };
-    auto st = [=] { return target + cPlate*(zt - c->topZ()) + w->u(); };
+    const double cTop = 2.0*topContacts*1.0e5/s.plateArea();
+    auto st = [=] { return target + (cTop + topLocal)*(zt - c->topZ()) + w->u(); };
     auto sr = [=] { return target + cCyl*(R0 - c->radius()) + w->u(); };
     auto plateArea = [w] { return w->plateArea(); };
     auto cylArea = [w] { return w->cylinderArea(); };
@@ -187,6 +199,7 @@ int isotropicStep(bool water, double& u, int maxSteps)
     if (water)
     {
         auto walls = std::make_shared<undrainedWalls>([w] { return w->kappa(); });
+        if (localA > 0) walls->setLocalKappa([w, localA](double A, double) { return w->kappa() + localA/A; });
         c->bottom().setController(std::make_shared<undrainedWallServo>(walls, bottom, c->bottom()));
         c->top().setController(std::make_shared<undrainedWallServo>(walls, top, c->top()));
         c->cylinder().setController(std::make_shared<undrainedWallServo>(walls, radial, c->cylinder()));
@@ -202,6 +215,7 @@ int isotropicStep(bool water, double& u, int maxSteps)
         for (dem::Wall* wall : {static_cast<dem::Wall*>(&c->bottom()), static_cast<dem::Wall*>(&c->top()),
                                 static_cast<dem::Wall*>(&c->cylinder())})
             wall->contacts = contacts;
+        c->top().contacts = topContacts;
         s.step();
         const double e = std::max({std::abs(sb() - 22e3), std::abs(st() - 22e3), std::abs(sr() - 22e3)})/22e3;
         if (!std::isfinite(e)) return -1;
@@ -233,6 +247,25 @@ TEST(WaterStiffenedServo, IsotropicStep)
     EXPECT_LE(steps, 20);
     EXPECT_NEAR(u/2e3, B, 5e-3*B);
     EXPECT_GT(stepsServo, 5*steps);
+}
+
+TEST(WaterStiffenedServo, LocalWaterFewContacts)
+{
+    // The top plate's contacts (2; as in isotropicStep the plant's contact
+    // stiffness cTop is twice the servo's estimate c) and a local water
+    // spring of 5 cTop: the former model's loop gain on the top's own error
+    // is alpha 6 cTop/c = 6 > 2 (period-2 growth, as measured on skemptonB's
+    // loose specimen); with localKappa's lambda = 6 cTop it is 0.46
+    WaterCell s;
+    const double cTop = 2.0*2*1.0e5/s.plateArea();
+    double u = 0, uOld = 0;
+    const int steps = isotropicStep(true, u, 1000, 2, 5*cTop, 6*cTop);
+    const int stepsOld = isotropicStep(true, uOld, 1000, 2, 5*cTop, 0);
+    std::printf("isotropic 20 -> 22 kPa, top plate of 2 contacts with local water 5x theirs: %d steps"
+                " (u %.1f Pa); without setLocalKappa: %d steps (u %.3g Pa)\n", steps, u, stepsOld, uOld);
+    EXPECT_GT(steps, 0);
+    EXPECT_LE(steps, 60);
+    EXPECT_TRUE(stepsOld < 0 || stepsOld == 1000);
 }
 
 TEST(WaterStiffenedServo, StateIsTheInnerServos)
