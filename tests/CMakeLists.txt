@@ -273,3 +273,13 @@ add_test(NAME app.poroDemFoam.parallelSettling
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelSettling "${tutorials}/dem/settlingBox" "${scratch}/parallelSettling")
 set_tests_properties(app.poroDemFoam.parallelSettling PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "parallelSettling: all checks passed")
+
+# water3: real water (issue 18) on a loose specimen that liquefies
+# (undrainedTriaxial ./Allrun -realWaterLoose, packed e 0.90): to
+# REAL_WATER_STRAIN, the total sigma3 of the table held at 20 kPa (mean
+# |error| < 2 %, 99th percentile < 5 %), the specimen liquefied
+# (sigma3' < 1 kPa) and sigma3 after it within 2 % (checkRealWater -loose)
+add_test(NAME tutorial.undrainedTriaxial.realWaterLoose
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
+        "${scratch}/undrainedTriaxial.realWaterLoose" -realWaterLoose ${REAL_WATER_STRAIN})
+set_tests_properties(tutorial.undrainedTriaxial.realWaterLoose PROPERTIES TIMEOUT 600)
