@@ -283,3 +283,11 @@ add_test(NAME tutorial.undrainedTriaxial.realWaterLoose
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
         "${scratch}/undrainedTriaxial.realWaterLoose" -realWaterLoose ${REAL_WATER_STRAIN})
 set_tests_properties(tutorial.undrainedTriaxial.realWaterLoose PROPERTIES TIMEOUT 600)
+# water3: the axial plate stress-controlled with real water (skemptonB
+# ./Allrun -oedometric: the loose specimen's top plate alone, 20 -> 22 kPa,
+# closed): du/dsigma_top within 1 % of 1 at Kf 2.1e9, and no more DEM steps
+# than with Kf 2.1e6 (checkOedometric)
+add_test(NAME tutorial.skemptonB.oedometric
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.oedometric"
+        -oedometric)
+set_tests_properties(tutorial.skemptonB.oedometric PROPERTIES TIMEOUT 300)
