@@ -107,6 +107,16 @@ void undrainedWalls::solve(const double dt)
     // The feedforward (the plates' volume: the mesh stretch spreads it over
     // every cell, the whole water takes it) on the contacts and the water;
     // the feedback (the errors) with each wall's local water added
+    // (no local water anywhere: one solve, bit for bit the former control)
+    bool local = false;
+    for (std::size_t j = 0; j < m; ++j) local = local || servos_[j].local > 0;
+    if (!local)
+    {
+        for (std::size_t j = 0; j < m; ++j) rff[j] += rfb[j];
+        shermanMorrison(c, A, rff, kappa, xff);
+        for (std::size_t j = 0; j < m; ++j) servos_[j].x = xff[j];
+        return;
+    }
     shermanMorrison(c, A, rff, kappa, xff);
     shermanMorrison(cl, A, rfb, kappa, xfb);
     for (std::size_t j = 0; j < m; ++j) servos_[j].x = xff[j] + xfb[j];
