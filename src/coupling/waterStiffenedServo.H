@@ -42,7 +42,9 @@ Description
     (doc/meshDarcy.md, "Real water"): a top plate on 2 contacts (c 9e9 Pa/m)
     met ~5e10 Pa/m in a step of 5e-6 s and the former model (lambda 0)
     oscillated at period 2; with lambda 7e10 Pa/m the step converges.
-    Unset (the unit tests' analytic cells): lambda = 0.
+    Unset (the unit tests' analytic cells), or lambda = 0 on every servo
+    (the whole water within reach: the real-water shear's cylinder): the
+    former single solve, bit for bit.
 
     w (the water's weight, from the coupling) is 1 for a closed specimen
     (every patch of p zeroGradient) and T/(T + dt) with a drained patch, T
