@@ -289,3 +289,21 @@ set_tests_properties(app.poroDemFoam.parallelTriaxial PROPERTIES TIMEOUT 240
 add_test(NAME app.poroDemFoam.cyclicStiffWater
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/cyclicStiffWater "${tutorials}" "${scratch}/cyclicStiffWater")
 set_tests_properties(app.poroDemFoam.cyclicStiffWater PROPERTIES TIMEOUT 300)
+
+# water3: real water (issue 18) on a loose specimen that liquefies
+# (undrainedTriaxial ./Allrun -realWaterLoose, packed e 0.90): to
+# REAL_WATER_STRAIN, the total sigma3 of the table held at 20 kPa (mean
+# |error| < 2 %, 99th percentile < 5 %), the specimen liquefied
+# (sigma3' < 1 kPa) and sigma3 after it within 2 % (checkRealWater -loose)
+add_test(NAME tutorial.undrainedTriaxial.realWaterLoose
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
+        "${scratch}/undrainedTriaxial.realWaterLoose" -realWaterLoose ${REAL_WATER_STRAIN})
+set_tests_properties(tutorial.undrainedTriaxial.realWaterLoose PROPERTIES TIMEOUT 600)
+# water3: the axial plate stress-controlled with real water (skemptonB
+# ./Allrun -oedometric: the loose specimen's top plate alone, 20 -> 22 kPa,
+# closed): du/dsigma_top within 1 % of 1 at Kf 2.1e9, and no more DEM steps
+# than with Kf 2.1e6 (checkOedometric)
+add_test(NAME tutorial.skemptonB.oedometric
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.oedometric"
+        -oedometric)
+set_tests_properties(tutorial.skemptonB.oedometric PROPERTIES TIMEOUT 300)

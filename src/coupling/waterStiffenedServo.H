@@ -27,6 +27,25 @@ Description
     takes the common part of their errors, the contacts the differences
     (the matrix diag(c) + kappa 1 A^T, Gaussian elimination).
 
+    The feedback's water is not all of it: within one DEM step the pressure
+    equalises only over l = sqrt(c_v dt), so a wall moving on its own (the
+    differences between the servos) compresses the water of the layer next
+    to it as well. setLocalKappa gives that stiffness, localKappa(A_j, dt)
+    >= kappa (the coupling: w Kf/min(Vvoid, n A_j max(l, h)), h the cell
+    size), and the feedback solves
+
+        (c_j + lambda_j) x_j + kappa sum_l A_l x_l = -alpha_j e_j,
+        lambda_j = (localKappa(A_j, dt) - kappa) A_j
+
+    while the feedforward keeps (c, kappa): the plates' volume reaches every
+    cell through the mesh's stretch. Measured on skemptonB's loose specimen
+    (doc/meshDarcy.md, "Real water"): a top plate on 2 contacts (c 9e9 Pa/m)
+    met ~5e10 Pa/m in a step of 5e-6 s and the former model (lambda 0)
+    oscillated at period 2; with lambda 7e10 Pa/m the step converges.
+    Unset (the unit tests' analytic cells), or lambda = 0 on every servo
+    (the whole water within reach: the real-water shear's cylinder): the
+    former single solve, bit for bit.
+
     w (the water's weight, from the coupling) is 1 for a closed specimen
     (every patch of p zeroGradient) and T/(T + dt) with a drained patch, T
     the water's drainage time (doc/meshDarcy.md); kappa = 0 gives back the
@@ -76,6 +95,17 @@ public:
     //  this step counts if it comes before the servos in world.walls.
     void addMovingWall(const dem::Wall& wall, double inward, std::function<double()> area);
 
+    //- localKappa(A, dt): the water's stiffness per volume [Pa/m3] that a
+    //  wall of area A moving alone meets within a step dt (the water of the
+    //  layer it drains over in dt: >= kappa()); the feedback of each servo
+    //  then takes (localKappa - kappa) A besides its contacts. Unset: kappa
+    //  (the water equalises within the step)
+    void setLocalKappa(std::function<double(double, double)> localKappa);
+
+    //- The local water's stiffness (localKappa - kappa) A of servo i this
+    //  step [Pa/m]
+    double localStiffness(std::size_t i) const { return servos_[i].local; }
+
     //- The compressive displacement [m] of servo i this step (all servos
     //  solved at the first call of a step)
     double compression(std::size_t i, double time, double dt);
@@ -92,7 +122,7 @@ private:
     {
         const dem::Wall* wall;
         const lab::StressServo* servo;
-        double x = 0, share = 1;
+        double x = 0, share = 1, local = 0;
     };
     struct movingWall
     {
@@ -102,6 +132,7 @@ private:
     };
 
     std::function<double()> kappa_;
+    std::function<double(double, double)> localKappa_;
     std::vector<servoWall> servos_;
     std::vector<movingWall> moving_;
     double solvedTime_, solvedDt_;
