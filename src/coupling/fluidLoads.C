@@ -158,6 +158,7 @@ void fluidLoads::addTo(dem::World& world)
         dem::Wall& wall = *world.walls[walls_[w]];
         wall.force += loads_[w].force;
         wall.normalForce += loads_[w].normal;
+        wall.externalNormalForce += loads_[w].normal;
     }
 }
 

@@ -268,6 +268,7 @@ void DomainCommunicator::sumWallForces(World& world)
     {
         put(b, w->force);
         b.push_back(w->normalForce);
+        b.push_back(w->externalNormalForce);
         b.push_back(static_cast<double>(w->contacts));
     }
     transport_.sum(b);
@@ -276,8 +277,9 @@ void DomainCommunicator::sumWallForces(World& world)
     {
         w->force = vec(q);
         w->normalForce = q[3];
-        w->contacts = static_cast<std::size_t>(q[4]);
-        q += 5;
+        w->externalNormalForce = q[4];
+        w->contacts = static_cast<std::size_t>(q[5]);
+        q += 6;
     }
 }
 

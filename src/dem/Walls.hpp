@@ -74,10 +74,14 @@ public:
     // What the particles exerted on the wall during the last force evaluation:
     // the total force and the sum of the compressive normal components.
     // `contacts` counts the touching particles (servo gains use it).
+    // externalNormalForce: the part of normalForce that a force contributor
+    // added besides the contacts (the pore water's load on the wall).
     Vec3 force = Vec3::Zero();
     double normalForce = 0.0;
+    double externalNormalForce = 0.0;
     std::size_t contacts = 0;
-    void resetForces() { force.setZero(); normalForce = 0.0; contacts = 0; }
+    void resetForces() { force.setZero(); normalForce = 0.0; externalNormalForce = 0.0; contacts = 0; }
+    double contactNormalForce() const { return normalForce - externalNormalForce; }
 
 protected:
     double position_ = 0.0;

@@ -69,7 +69,7 @@ CycleSample CyclicTriaxialStage::sample() const
     CycleSample c;
     c.time = cell_.world().time();
     c.axialStrain = axialStrain();
-    c.q = s1 - s3;
+    c.q = deviatorNow();
     c.porePressure = u;
     c.pEff = (s1 + 2.0*s3)/3.0 - shift;
     return c;
@@ -82,7 +82,7 @@ void CyclicTriaxialStage::attachControllers()
     const TriaxialCell* c = &cell_;
     if (spec_.control == CyclicSpec::Control::stress)
     {
-        servo_ = std::make_shared<DeviatorServo>([c] { return c->axialStress() - c->radialStress(); },
+        servo_ = std::make_shared<DeviatorServo>([c] { return contactDeviator(*c); },
                                                  [c] { return pi*c->radius()*c->radius(); }, spec_.servoAlpha,
                                                  spec_.maxWallRate, spec_.integralSteps);
         servo_->setContactMass(maxParticleMass(cell_.world()));

@@ -125,7 +125,18 @@ private:
     // O(1) measurements of the walls: q, u, effective stresses
     CycleSample sample() const;
     double axialStrain() const { return (h0_ - cell_.height())/h0_; }
-    double deviatorNow() const { return cell_.axialStress() - cell_.radialStress(); }
+    // The deviator the skeleton carries at the walls (their contacts alone):
+    // the controlled and the analysed q. Not the walls' total stresses:
+    // with a drained top the bottom plate alone carries the water's u, so
+    // the plates' mean would put u/2 into q, a positive feedback of the
+    // servo that stiff water makes unstable (doc/triaxial.md, "Control").
+    // Equal to the total deviator when the water's pressure is uniform, and
+    // bit for bit when the walls feel the contacts only.
+    double deviatorNow() const { return contactDeviator(cell_); }
+    static double contactDeviator(const TriaxialCell& cell)
+    {
+        return cell.axialContactStress() - cell.radialContactStress();
+    }
     void attachControllers();
 };
 }

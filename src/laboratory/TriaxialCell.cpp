@@ -64,4 +64,15 @@ double TriaxialCell::radialStress() const
 {
     return cylinder().normalForce/(2.0*pi*radius()*height());
 }
+
+double TriaxialCell::axialContactStress() const
+{
+    const double r = radius();
+    return 0.5*(bottom().contactNormalForce() + top().contactNormalForce())/(pi*r*r);
+}
+
+double TriaxialCell::radialContactStress() const
+{
+    return cylinder().contactNormalForce()/(2.0*pi*radius()*height());
+}
 }

@@ -38,6 +38,10 @@ public:
     double axialStress() const;
     // Cylinder normal force over 2 pi R H [Pa].
     double radialStress() const;
+    // The same of the contacts alone (without a coupling's load on the
+    // walls): the effective stresses the skeleton carries at the walls.
+    double axialContactStress() const;
+    double radialContactStress() const;
 
     // Area of each of the world's walls (world.walls order): pi R^2 for the
     // plates, 2 pi R H for the cylinder, 0 for any other wall.
