@@ -273,3 +273,5 @@ add_test(NAME app.poroDemFoam.parallelSettling
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelSettling "${tutorials}/dem/settlingBox" "${scratch}/parallelSettling")
 set_tests_properties(app.poroDemFoam.parallelSettling PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "parallelSettling: all checks passed")
+# okada (issue 22): tests/laboratory/testSpecimenWallRolling.cpp (found by
+# addUnitTests above): generationWallRolling of the specimen generation.

@@ -47,7 +47,7 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     const dictionary& c = particles.subDict("specimenCoeffs");
     checkEntries(c, {"ballDiameter", "packedVoidRatio", "nParticles", "radiusFactor",
         "seed", "growthSteps", "maxRelaxSteps", "relaxTolerance", "velocityResetInterval",
-        "generationFriction", "generationRolling"});
+        "generationFriction", "generationRolling", "generationWallRolling"});
     // Counts are read signed: a negative one would wrap to a huge size_t
     lab::SpecimenSpec s;
     s.density = particles.get<scalar>("density");
@@ -65,6 +65,7 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     // the packed void ratio instead of a MPa-stressed frame (Table 2's e0).
     s.generationFriction = c.getOrDefault<scalar>("generationFriction", 0.05);
     s.generationRolling = c.getOrDefault<bool>("generationRolling", s.generationRolling);
+    s.generationWallRolling = c.getOrDefault<bool>("generationWallRolling", s.generationWallRolling);
     return s;
 }
 

@@ -29,7 +29,9 @@
 // lock the packing at MPa stresses, and Table 2 gives identical e0 for the
 // tests with and without rolling restraint (our reading: the packing was made
 // without it). The world's contact law is restored at the end (rolling
-// moments start from zero).
+// moments start from zero). The ball-wall laws keep their rolling unless
+// generationWallRolling is off (then no contact has rolling resistance while
+// the balls grow; the walls' laws are restored at the end too).
 // Gravity is whatever the caller set (the paper has none).
 #include "laboratory/Specimen.hpp"
 #include "dem/SphereGeometry.hpp"
@@ -276,10 +278,25 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec)
     {
         dem::World& world;
         dem::ContactModel law;
-        ~RestoreLaw() { world.particleContact = law; }
-    } restore{world, world.particleContact};
+        std::vector<dem::ContactModel> wallLaws;
+        ~RestoreLaw()
+        {
+            world.particleContact = law;
+            for (std::size_t w = 0; w < wallLaws.size(); ++w) world.walls[w]->setContact(wallLaws[w]);
+        }
+    } restore{world, world.particleContact, {}};
     if (spec.generationFriction >= 0.0) world.particleContact.mu = spec.generationFriction;
     if (!spec.generationRolling) world.particleContact.rolling = dem::RollingType::none;
+    if (!spec.generationRolling && !spec.generationWallRolling)
+    {
+        for (const auto& w : world.walls) restore.wallLaws.push_back(w->contact());
+        for (const auto& w : world.walls)
+        {
+            dem::ContactModel law = w->contact();
+            law.rolling = dem::RollingType::none;
+            w->setContact(law);
+        }
+    }
 
     // 2. Growth. Reference positions for the list criterion, by id (the list
     // may reorder the particles).

@@ -37,6 +37,13 @@ struct SpecimenSpec
     // void ratios, so the packing was made without it). When off, the rolling
     // axis is restored at the end with all rolling moments zero.
     bool generationRolling = false;
+    // With generationRolling off: whether the ball-wall laws keep their
+    // rolling resistance during generation (yes, the default: only the
+    // ball-ball rolling is off, as before) or lose it too (no: no rolling
+    // resistance anywhere while the balls grow; cases/okada2007, where the
+    // wall springs alone made test 8's e0 0.79 against test 14's 0.76).
+    // The walls' laws are restored at the end.
+    bool generationWallRolling = true;
 };
 
 // Number of balls that give void ratio e in the whole cell (rounded down, so

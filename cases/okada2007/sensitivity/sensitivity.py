@@ -71,7 +71,7 @@ def entry(path, name, value):
 # the drained re-consolidation, i.e. sheared straight after the consolidation
 def noRelease():
     return [sub("TEST/constant/loadingProperties", r'#include\s+"\.\./\.\./common/releaseRolling".*\n',
-                "_beforeShearing {}\n")]
+                "_beforeShearing {}\n", -1)]   # -1: tests 1-8 have no such include
 
 
 # (factor, level label, key, edits, tests it applies to (None: all), shear-only?, cost factor of a shear)
@@ -101,6 +101,23 @@ VARIANTS = [
      [entry(COUP, "poreForces", "paper")], None, True, 1.0),
     ("couplingInterval (10)", "1 (every step, the paper)", "coupling1",
      [entry(COUP, "couplingInterval", 1)], None, True, 3.5),
+]
+# Generation procedures tried for issue 22's second item (e0all only)
+NINE_TO_14 = tuple(range(9, 15))
+CANDIDATES = [
+    ("consolidation path", "9-14 sheared after the consolidation with the restraint (no re-consolidation)",
+     "noRelease9to14", noRelease(), NINE_TO_14, False, 1.0),
+    ("generation friction + path", "generationFriction 0.2, 9-14 without re-consolidation", "genFriction0.2noRelease",
+     [entry(DEM, "generationFriction", 0.2)] + noRelease(), None, False, 1.0),
+    ("generation procedure", "no rolling restraint at the walls either while growing (generationWallRolling no)",
+     "genNoWallRolling", [sub(DEM, r"(\n(\s*)generationRolling\s+no;)", r"\1\n\2generationWallRolling no;")],
+     None, False, 1.0),
+    ("generation procedure + path", "generationWallRolling no, 9-14 without re-consolidation",
+     "genNoWallRollingNoRelease",
+     [sub(DEM, r"(\n(\s*)generationRolling\s+no;)", r"\1\n\2generationWallRolling no;")] + noRelease(),
+     None, False, 1.0),
+    ("generation friction + path", "generationFriction 0, 9-14 without re-consolidation", "genFriction0noRelease",
+     [entry(DEM, "generationFriction", 0.0)] + noRelease(), None, False, 1.0),
 ]
 QUICK = ("reference", "zeta0.2", "rollingLimit0.3", "genFriction0.2", "growth16000", "genRolling",
          "consNone", "noRelease", "wallRate0.005", "poreForcesPaper", "coupling1")
@@ -147,9 +164,10 @@ def makeCase(vdir, key, edits, test, seed, strain):
 
 
 def _edit(path, pat, repl, count):
+    """count 0: all matches, at least one; -1: all matches, none is fine."""
     text = open(path).read()
-    new, n = re.subn(pat, repl, text, count=count)
-    if n == 0:
+    new, n = re.subn(pat, repl, text, count=max(count, 0))
+    if n == 0 and count >= 0:
         raise RuntimeError("sensitivity: no match of %r in %s" % (pat, path))
     open(path, "w").write(new)
 
@@ -178,7 +196,10 @@ def plan(quick):
 
 def go(runs, jobs):
     runner = studyLib.Runner([r for *_, r in runs])
-    todo = [r for *_, r in runs if not r.done()]
+    # a run that failed (study.failed) is not retried unless RETRY is set: a
+    # failure is a result here (e.g. a consolidation path that does not converge)
+    todo = [r for *_, r in runs if not r.done() and
+            (os.environ.get("RETRY") or not os.path.exists(os.path.join(r.case, studyLib.FAILED)))]
     total = len(runs)
     print("sensitivity: %d runs, %d finished already, %d to run, %d at a time"
           % (total, total - len(todo), len(todo), jobs), flush=True)
@@ -367,13 +388,116 @@ def _plot(rows, quantities, ref, path, title):
     plt.close(fig)
 
 
+def e0all(keys, jobs, run=True):
+    """e0 at the start of shearing of all 14 tests on the seeds, per variant
+    (issue 22, second item): results/e0all-<key>.dat, mean/min/max against
+    Table 2 and the count within 0.015."""
+    import numpy as np
+    paper = {int(l.split()[0]): float(l.split()[2]) for l in open(os.path.join(CASES, "paper.dat"))
+             if l.strip() and not l.startswith("#")}
+    byKey = {v[2]: v for v in VARIANTS + CANDIDATES}
+    runs = []
+    for key in keys:
+        v = byKey[key]
+        vdir = os.path.join(HERE, "runs", "e0", key)
+        for t in sorted(paper):
+            if not applies(v, t):
+                continue
+            for s in SEEDS:
+                case = os.path.join(vdir, "test%02d-s%d" % (t, s))
+                runs.append((v, t, s, "e0", studyLib.Run("e0 %s test %d seed %d" % (key, t, s), case,
+                             lambda vd=vdir, k=key, e=v[3], t=t, s=s: makeCase(vd, k, e, t, s, E0_STRAIN),
+                             estimate=COST_E0)))
+    if run:
+        go(runs, jobs)
+    out = []
+    for key in keys:
+        lines = ["# e0 at the start of shearing, variant %s (%s: %s), seeds %s; Table 2's e0; mean - Table 2"
+                 % (key, byKey[key][0], byKey[key][1], ",".join(map(str, SEEDS))),
+                 "# test e0Mean e0Min e0Max n e0Paper diff within0.015"]
+        ok = 0
+        for t in sorted(paper):
+            x = [value(r, "e0") for v, tt, s, k, r in runs if v[2] == key and tt == t]
+            x = [a for a in x if a is not None]
+            if not x:
+                lines.append("%d nan nan nan 0 %.3f nan no" % (t, paper[t]))
+                continue
+            m = float(np.mean(x))
+            good = abs(m - paper[t]) <= 0.015
+            ok += good
+            lines.append("%d %.4f %.4f %.4f %d %.3f %+.4f %s" % (t, m, min(x), max(x), len(x), paper[t], m - paper[t],
+                                                                "yes" if good else "no"))
+        lines.append("# %d of 14 within 0.015 of Table 2" % ok)
+        os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
+        path = os.path.join(HERE, "results", "e0all-%s.dat" % key)
+        open(path, "w").write("\n".join(lines) + "\n")
+        out.append(path)
+        print("\n".join(lines), flush=True)
+    return out
+
+
+def e0allTable(keys):
+    """results/e0all.md (and its doc copy): the e0all tables of the variants
+    side by side, each cell mean (range) and the difference from Table 2."""
+    byKey = {v[2]: v for v in VARIANTS + CANDIDATES}
+    cols, have = {}, []
+    for key in keys:
+        path = os.path.join(HERE, "results", "e0all-%s.dat" % key)
+        if not os.path.exists(path):
+            continue
+        have.append(key)
+        for l in open(path):
+            if l.startswith("#") or not l.strip():
+                continue
+            f = l.split()
+            cols.setdefault(int(f[0]), {"paper": f[5]})[key] = f
+    heads = ["test", "Table 2"] + ["%s: %s" % (byKey[k][0], byKey[k][1]) if k != "reference" else "reference"
+                                   for k in have]
+    md = ["<!-- written by cases/okada2007/sensitivity/sensitivity.py e0all %s: do not edit -->" % " ".join(have), "",
+          "e0 at the start of shearing (after the drained re-consolidation for 9-14 where the path has it), mean over "
+          "seeds %s (range) and the mean's difference from Table 2; bold: within 0.015." % ",".join(map(str, SEEDS)), "",
+          "| " + " | ".join(heads) + " |", "|" + "---|"*len(heads)]
+    within = {k: 0 for k in have}
+    for t in sorted(cols):
+        cells = [str(t), cols[t]["paper"]]
+        for k in have:
+            f = cols[t].get(k)
+            if f is None or f[1] == "nan":
+                cells.append("—")
+                continue
+            good = f[7] == "yes"
+            within[k] += good
+            c = "%s (%s–%s) %s" % (f[1][:5], f[2][:5], f[3][:5], "%+.3f" % float(f[6]))
+            cells.append("**%s**" % c if good else c)
+        md.append("| " + " | ".join(cells) + " |")
+    md.append("| within 0.015 | | " + " | ".join("%d of %d" % (within[k], len(cols)) for k in have) + " |")
+    text = "\n".join(md) + "\n"
+    open(os.path.join(HERE, "results", "e0all.md"), "w").write(text)
+    docDir = os.path.join(REPO, "doc", "okada2007")
+    os.makedirs(docDir, exist_ok=True)
+    open(os.path.join(docDir, "e0all.md"), "w").write(text)
+    for k in have:
+        shutil.copy(os.path.join(HERE, "results", "e0all-%s.dat" % k), docDir)
+    print(text)
+
+
+E0ALL_KEYS = ("reference", "genNoWallRolling", "genNoWallRollingNoRelease", "noRelease9to14", "genFriction0",
+              "genFriction0noRelease", "genFriction0.2noRelease")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("cmd", choices=("run", "table"))
+    ap.add_argument("cmd", choices=("run", "table", "e0all"))
+    ap.add_argument("keys", nargs="*", help="e0all: the variant keys")
     ap.add_argument("-quick", action="store_true")
     ap.add_argument("-j", type=int, default=2)
     ap.add_argument("-only", nargs="*", help="variant keys to run (default: all of the set)")
     a = ap.parse_args()
+    if a.cmd == "e0all":
+        if a.keys:
+            e0all(a.keys, a.j)
+        e0allTable(E0ALL_KEYS)
+        return
     if a.cmd == "run":
         runs = plan(a.quick)
         if a.only:
