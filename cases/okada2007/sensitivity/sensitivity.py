@@ -89,6 +89,10 @@ VARIANTS = [
      [entry(DEM, "growthSteps", 16000)], None, False, 1.0),
     ("generation procedure", "rolling restraint on while growing (generationRolling yes)", "genRolling",
      [entry(DEM, "generationRolling", "yes")], None, False, 1.0),
+    # tests 9-14 have no rolling restraint at the walls: the same by construction
+    ("generation procedure", "no rolling restraint at the walls either while growing (generationWallRolling no)",
+     "genNoWallRolling", [sub(DEM, r"(\n(\s*)generationRolling\s+no;)", r"\1\n\2generationWallRolling no;")],
+     tuple(range(1, 9)), False, 1.0),
     ("consolidation path", "9-14 consolidated without the restraint, no re-consolidation", "consNone",
      [sub(LOAD, r"\n\s*rolling\s+linearSpring;", "")] + noRelease(), (9, 12, 14), False, 1.0),
     ("consolidation path", "9-14 consolidated with it, sheared without re-consolidation", "noRelease",
@@ -109,9 +113,6 @@ CANDIDATES = [
      "noRelease9to14", noRelease(), NINE_TO_14, False, 1.0),
     ("generation friction + path", "generationFriction 0.2, 9-14 without re-consolidation", "genFriction0.2noRelease",
      [entry(DEM, "generationFriction", 0.2)] + noRelease(), None, False, 1.0),
-    ("generation procedure", "no rolling restraint at the walls either while growing (generationWallRolling no)",
-     "genNoWallRolling", [sub(DEM, r"(\n(\s*)generationRolling\s+no;)", r"\1\n\2generationWallRolling no;")],
-     None, False, 1.0),
     ("generation procedure + path", "generationWallRolling no, 9-14 without re-consolidation",
      "genNoWallRollingNoRelease",
      [sub(DEM, r"(\n(\s*)generationRolling\s+no;)", r"\1\n\2generationWallRolling no;")] + noRelease(),
@@ -120,7 +121,7 @@ CANDIDATES = [
      [entry(DEM, "generationFriction", 0.0)] + noRelease(), None, False, 1.0),
 ]
 QUICK = ("reference", "zeta0.2", "rollingLimit0.3", "genFriction0.2", "growth16000", "genRolling",
-         "consNone", "noRelease", "wallRate0.005", "poreForcesPaper", "coupling1")
+         "genNoWallRolling", "consNone", "noRelease", "wallRate0.005", "poreForcesPaper", "coupling1")
 
 
 def variants(quick):
@@ -325,7 +326,7 @@ def table(quick):
         ["t_ss test %d [kPa]" % t for t in SHEAR_TESTS] + ["e0 test %d" % t for t in E0_TESTS] + \
         ["e0 test %d" % t for t in SHEAR_TESTS]
     md = ["<!-- written by cases/okada2007/sensitivity/sensitivity.py table%s: do not edit -->" % (" -quick" if quick else ""),
-          "", "%s." % title[0].upper() + title[1:], "",
+          "", title[0].upper() + title[1:] + ".", "",
           "Each cell: mean over the seeds (range) and the change of the mean against the reference; "
           "'=': not run, the factor cannot change it (it acts only in shearing, or not on this test); "
           "'—': not finished.", "",
@@ -371,12 +372,16 @@ def _plot(rows, quantities, ref, path, title):
                 r = ref[q][0]
                 f = (lambda x: x/r) if kind == "t" else (lambda x: x - r)
                 yy = y[i] + (j - (len(qs) - 1)/2)*w
-                ax.barh(yy, f(st[0]) - (1 if kind == "t" else 0), left=1 if kind == "t" else 0, height=w,
+                clip = (lambda x: min(max(x, 0.25), 4.0)) if kind == "t" else (lambda x: x)
+                ax.barh(yy, clip(f(st[0])) - (1 if kind == "t" else 0), left=1 if kind == "t" else 0, height=w,
                         color="C%d" % j, label="test %d" % q[1] if i == 0 else None)
-                ax.plot([f(st[1]), f(st[2])], [yy, yy], color="k", lw=1)
+                ax.plot([clip(f(st[1])), clip(f(st[2]))], [yy, yy], color="k", lw=1)
+                if kind == "t" and clip(f(st[0])) != f(st[0]):
+                    ax.text(clip(f(st[0])), yy, " x%.2g (off the axis)" % f(st[0]), fontsize=7, va="center")
         ax.axvline(1 if kind == "t" else 0, color="k", lw=0.8)
         if kind == "t":
             ax.set_xscale("log")
+            ax.set_xlim(0.2, 5.0)
         ax.set_xlabel("t_ss / reference's mean (bar: mean over the seeds, line: range)" if kind == "t"
                       else "e0 − reference's mean (bar: mean, line: range)")
         ax.legend(fontsize=8, loc="lower right")
@@ -400,9 +405,7 @@ def e0all(keys, jobs, run=True):
     for key in keys:
         v = byKey[key]
         vdir = os.path.join(HERE, "runs", "e0", key)
-        for t in sorted(paper):
-            if not applies(v, t):
-                continue
+        for t in sorted(paper):     # all 14, also where the variant is the reference's by construction
             for s in SEEDS:
                 case = os.path.join(vdir, "test%02d-s%d" % (t, s))
                 runs.append((v, t, s, "e0", studyLib.Run("e0 %s test %d seed %d" % (key, t, s), case,
