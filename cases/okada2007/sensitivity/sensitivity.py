@@ -334,6 +334,16 @@ def table(quick):
     for row in rows:
         md.append("| " + " | ".join([row["factor"], row["level"]] + [fmtCell(row, q) for q in quantities]) + " |")
     md.append("")
+    fin = [r for *_, r in runs if r.done()]
+    cpu = sum(r.info().get("cpu", 0.0) for r in fin)
+    wall = sum(r.info().get("wall", 0.0) for r in fin)
+    failed = [r.name for *_, r in runs if os.path.exists(os.path.join(r.case, studyLib.FAILED))]
+    md.append("Runs: %d of %d finished (%d e0 runs, %d shears), %d failed%s; solver CPU %s in all, wall-clock %s "
+              "summed over the runs (two at a time on a shared machine)."
+              % (len(fin), len(runs), sum(1 for x in runs if x[3] == "e0" and x[4].done()),
+                 sum(1 for x in runs if x[3] == "shear" and x[4].done()), len(failed),
+                 (" (" + ", ".join(failed) + ")") if failed else "", studyLib.hms(cpu), studyLib.hms(wall)))
+    md.append("")
     md.append("Paper (Table 2, Table 3): t_ss test 8 189.4, test 14 179.8 kPa; e0 test 1 0.914, 9 0.914, "
               "12 0.850, 8 0.766, 14 0.766.")
     mdText = "\n".join(md) + "\n"
