@@ -19,11 +19,11 @@ consolidation path of tests 9-14 for test 1 and 8) is not run: the table
 shows "=" (the reference's value by construction).
 
 Sets (levels in VARIANTS below):
-  -quick  one alternative level per factor (two for the generation procedure
-          and the consolidation path), tests 8 and 14 sheared to 5 % axial
-          strain (their steady-state t then is the mean over 4.5-5 %: compare
+  -quick  every level but damping ratio 1.0 (its consolidations do not
+          converge within maxTime: 5 s simulated per run), tests 8 and 14
+          sheared to 5 % axial strain (their steady-state t then is the mean over 4.5-5 %: compare
           it with the quick reference, not with Table 3), 3 seeds;
-  full    every level, shears to 10 % as cases/okada2007, 3 seeds.
+  full    the same levels, shears to 10 % as cases/okada2007, 3 seeds.
 Run directories: runs/<set>/<variant>/testNN-sK (shears) and
 runs/e0/<variant>/testNN-sK (e0 runs), each with its own copy of ../common,
 edited; a run is finished when its study.done exists (cases/studies/studyLib:
@@ -120,7 +120,7 @@ CANDIDATES = [
     ("generation friction + path", "generationFriction 0, 9-14 without re-consolidation", "genFriction0noRelease",
      [entry(DEM, "generationFriction", 0.0)] + noRelease(), None, False, 1.0),
 ]
-QUICK = ("reference", "zeta0.2", "rollingLimit0.3", "genFriction0.2", "growth16000", "genRolling",
+QUICK = ("reference", "zeta0.2", "rollingLimit0.1", "rollingLimit0.3", "genFriction0", "genFriction0.2", "growth16000", "genRolling",
          "genNoWallRolling", "consNone", "noRelease", "wallRate0.005", "poreForcesPaper", "coupling1")
 
 
