@@ -307,3 +307,5 @@ add_test(NAME tutorial.skemptonB.oedometric
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/skemptonB" "${scratch}/skemptonB.oedometric"
         -oedometric)
 set_tests_properties(tutorial.skemptonB.oedometric PROPERTIES TIMEOUT 300)
+# okada (issue 22): tests/laboratory/testSpecimenWallRolling.cpp (found by
+# addUnitTests above): generationWallRolling of the specimen generation.
