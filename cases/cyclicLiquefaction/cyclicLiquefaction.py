@@ -62,15 +62,17 @@ MAX_CYCLES = 40
 # stage. (Generated and consolidated at deltaT 1.5e-6 s the loose specimen
 # is another one: it flows in its first cycle even at CSR 0.15, measured.)
 KF_RW = 2.1e9
-SHEAR_DT_RW = 1.6e-6    # meshDarcy's stable step with real water: 1.599e-6 s (its log)
-# The conductivity sweep (the top drained, p = 0) with Kf 2.1e8 Pa, not real
-# water: meshDarcy's wall control with real water and a drained patch blows
-# up at the start of the stage (q -1e5 Pa within ~400 steps at k 1e-8 m/s,
-# cellPoint and kernel alike; closed it is fine) - the coupling's, reported.
-# At 2.1e8 Pa the closed loose specimen still liquefies at CSR 0.3 (B ~ 0.93)
-# and the step is 4.5e-6 s. c_v = k Kf/(rhoW g n) ~ 4.7e4 k m2/s: the 0.2 m
-# specimen drains in H^2/c_v ~ 8.6e-7/k s, one period (0.1 s) at k ~ 1e-5.
-KF_SWEEP = 2.1e8
+# meshDarcy's stable step with real water at k 1e-3 m/s, where the cells
+# drain within the cell mode (issue 18: only the coupling step keeps it):
+# 5.722906e-6 s (its log); at k 1e-7 it is 1.599e-6 s
+SHEAR_DT_RW = 5.722906198e-6
+# The conductivity sweep (the top drained, p = 0) with real water. (Until
+# the cyclic servo took the walls' contact deviator, a drained patch with
+# stiff water blew up at the start of the stage: the plates' mean put u/2
+# into the controlled q, doc/triaxial.md.) c_v = k Kf/(rhoW g n) ~ 4.7e5 k
+# m2/s: the 0.2 m specimen drains in H^2/c_v ~ 8.6e-8/k s, one period
+# (0.1 s) at k ~ 1e-6.
+KF_SWEEP = 2.1e9
 SWEEP_K = (1e-7, 1e-6, 1e-5, 1e-4, 1e-2, 1.0)
 SWEEP_CYCLES = 5
 
