@@ -8,6 +8,7 @@
 #include "demDictionaries.H"
 #include "meshDarcyState.H"
 #include "waterStiffenedServo.H"
+#include "wallWaterStiffness.H"
 #include "meshFramePositions.H"
 #include "locallyUndrainedCells.H"
 
@@ -62,65 +63,6 @@ scalar stretchTolerance(const dictionary& coeffs)
             << exit(FatalIOError);
     }
     return tol;
-}
-
-// The water's stiffness per volume for the wall control (waterStiffenedServo.H):
-// kappa = w Kf/Vvoid, w = 1 if every patch of p is impermeable (closed), else
-// T/(T + dt) with T = H^2/c_v the water's drainage time over the cell's
-// height (c_v = k Kf/(rhoW g n)); 0 while the fluid is off
-std::function<double()> waterKappa
-(
-    const darcyPressure& fluid,
-    const storageSource& storage,
-    const lab::TriaxialCell& cell,
-    const bool& active
-)
-{
-    return [&fluid, &storage, &cell, &active]
-    {
-        const scalar V = storage.voidVolume();
-        if (!active || !(V > 0)) return 0.0;
-        bool closed = true;
-        for (const fvPatchScalarField& pp : fluid.p().boundaryField())
-        {
-            if (pp.fixesValue()) closed = false;
-        }
-        closed = returnReduce(closed, andOp<bool>());
-        scalar w = 1;
-        if (!closed)
-        {
-            const scalar Vmesh = gSum(storage.V());
-            const scalar cv = fluid.consolidationCoefficient(V/max(Vmesh, VSMALL));
-            const scalar T = cv > 0 ? sqr(cell.height())/cv : GREAT;
-            w = T/(T + cell.world().timeStep());
-        }
-        return double(w*fluid.fluidBulkModulus()/V);
-    };
-}
-
-// The water a wall of area A compresses on its own within a DEM step dt
-// (undrainedWalls::setLocalKappa): that of the layer the pressure spreads
-// over in one implicit step, l = sqrt(c_v dt) (at least one cell, h = cbrt
-// of the mean cell volume), w Kf/min(Vvoid, n A l); kappa when the whole
-// water is within reach. Measured (doc/meshDarcy.md, "Real water")
-std::function<double(double, double)> localWaterKappa
-(
-    const darcyPressure& fluid,
-    const storageSource& storage,
-    const std::function<double()>& kappa
-)
-{
-    return [&fluid, &storage, kappa](const double A, const double dt)
-    {
-        const scalar k = kappa();
-        const scalar V = storage.voidVolume();
-        if (!(k > 0) || !(V > 0)) return 0.0;
-        const scalar Vmesh = gSum(storage.V());
-        const scalar n = V/max(Vmesh, VSMALL);
-        const scalar h = std::cbrt(Vmesh/max(returnReduce(storage.V().size(), sumOp<label>()), 1));
-        const scalar l = max(std::sqrt(fluid.consolidationCoefficient(n)*dt), h);
-        return double(k*V/min(V, n*A*l));
-    };
 }
 
 // The controller of a stress-controlled wall of the cell with the water in
