@@ -299,6 +299,16 @@ add_test(NAME tutorial.undrainedTriaxial.realWaterLoose
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
         "${scratch}/undrainedTriaxial.realWaterLoose" -realWaterLoose ${REAL_WATER_STRAIN})
 set_tests_properties(tutorial.undrainedTriaxial.realWaterLoose PROPERTIES TIMEOUT 600)
+# issue 18, k -> 0: seeds 1-3 of the tutorial's specimen with real water
+# (Kf 2.1e9, k 1e-3, closed) and with constantVolume, to 0.5 %
+# (undrainedTriaxial ./Allrun -realWaterSeeds): u per seed within 5 % of
+# constantVolume's, the seeds' mean u and t within the constantVolume seeds'
+# spread, sigma3 held within 2 % (checkRealWaterSeeds; the 10 % run is
+# ./Allrun -realWaterSeeds, doc/meshDarcy.md "Real water against constantVolume")
+add_test(NAME tutorial.undrainedTriaxial.realWaterSeeds
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/runTutorial "${tutorials}/undrainedTriaxial"
+        "${scratch}/undrainedTriaxial.realWaterSeeds" -realWaterSeeds 0.01)
+set_tests_properties(tutorial.undrainedTriaxial.realWaterSeeds PROPERTIES TIMEOUT 600)
 # water3: the axial plate stress-controlled with real water (skemptonB
 # ./Allrun -oedometric: the loose specimen's top plate alone, 20 -> 22 kPa,
 # closed): du/dsigma_top within 1 % of 1 at Kf 2.1e9, and no more DEM steps
