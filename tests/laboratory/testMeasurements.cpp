@@ -17,6 +17,7 @@
 //     wall forces and a pore pressure (to round-off).
 #include "laboratory/Measurements.hpp"
 #include "laboratory/Specimen.hpp"
+#include "triaxialTestHelpers.hpp"
 #include "dem/Error.hpp"
 
 #include <gtest/gtest.h>
@@ -33,30 +34,15 @@ using dem::Vec3;
 constexpr double pi = 3.14159265358979323846;
 constexpr double d = 0.015, r = 0.5*d, rho = 2650.0, kn = 5.0e6;
 
+// Table 1's laws (triaxialTestHelpers.hpp), with or without the rolling spring
 dem::ContactModel ballLaw(bool rolling)
 {
-    dem::ContactModel m;
-    m.kn = kn;
-    m.tangential = dem::TangentialType::linearCoulomb;
-    m.ks = 1.25e6;
-    m.mu = 0.6;
-    if (rolling)
-    {
-        m.rolling = dem::RollingType::linearSpring;
-        m.kr = 70.3;
-        m.etaR = 1.0e-3;
-    }
-    m.setDampingRatio(0.5);
-    return m;
+    labTest::Options o;
+    o.rolling = rolling;
+    return labTest::ballContact(o);
 }
 
-dem::ContactModel wallLaw(double zeta = 0.5)
-{
-    dem::ContactModel m;
-    m.kn = kn;
-    if (zeta > 0.0) m.setDampingRatio(zeta);
-    return m;
-}
+dem::ContactModel wallLaw() { return labTest::wallContact(labTest::Options{}); }
 
 double ballMass() { return rho*pi*d*d*d/6.0; }
 

@@ -11,6 +11,7 @@
 //   - bad input (diameter, density, void ratio, radiusFactor, N that cannot
 //     fit, a time step too large for the balls) throws dem::Error naming it.
 #include "laboratory/Specimen.hpp"
+#include "triaxialTestHelpers.hpp"
 #include "laboratory/Measurements.hpp"
 #include "dem/Error.hpp"
 
@@ -31,31 +32,12 @@ using dem::Vec3;
 constexpr double pi = 3.14159265358979323846;
 constexpr double d = 0.015, r = 0.5*d, rho = 2650.0;
 
-// Table 1: Kn = 5e6 N/m everywhere, ks = 1.25e6 N/m and mu = 0.6 between
-// balls, frictionless walls, rolling Kr = 70.3 N m, etaR = 1e-3 N m s.
-// Damping ratio 0.5 (stable at dt = 0.2 sqrt(m/kn) in dense packings).
-dem::ContactModel ballLaw()
-{
-    dem::ContactModel m;
-    m.kn = 5.0e6;
-    m.tangential = dem::TangentialType::linearCoulomb;
-    m.ks = 1.25e6;
-    m.mu = 0.6;
-    m.rolling = dem::RollingType::linearSpring;
-    m.kr = 70.3;
-    m.etaR = 1.0e-3;
-    m.setDampingRatio(0.5);
-    return m;
-}
-
-dem::ContactModel wallLaw()
-{
-    dem::ContactModel m;
-    m.kn = 5.0e6;
-    m.setDampingRatio(0.5);
-    return m;
-}
-
+// Table 1 (triaxialTestHelpers.hpp): Kn = 5e6 N/m everywhere, ks = 1.25e6
+// N/m and mu = 0.6 between balls, frictionless walls, rolling Kr = 70.3 N m,
+// etaR = 1e-3 N m s. Damping ratio 0.5 (stable at dt = 0.2 sqrt(m/kn) in
+// dense packings).
+dem::ContactModel ballLaw() { return labTest::ballContact(labTest::Options{}); }
+dem::ContactModel wallLaw() { return labTest::wallContact(labTest::Options{}); }
 double ballMass() { return rho*pi*d*d*d/6.0; }
 
 struct Lab

@@ -6,6 +6,7 @@
 //     law has no rolling at all, and differ with the default;
 //   - the walls' laws are restored afterwards (rolling, kr, limit).
 #include "laboratory/Specimen.hpp"
+#include "triaxialTestHelpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,38 +16,16 @@
 
 namespace
 {
-constexpr double d = 0.015, r = 0.5*d, rho = 2650.0;
+constexpr double r = 0.5*labTest::ballDiameter;
 
-dem::ContactModel ballLaw()
+// cases/okada2007's laws: Table 1 with the rolling limit 0.15, at the walls
+// too or not
+labTest::Options okadaLaws(bool wallRolling)
 {
-    dem::ContactModel m;
-    m.kn = 5.0e6;
-    m.tangential = dem::TangentialType::linearCoulomb;
-    m.ks = 1.25e6;
-    m.mu = 0.6;
-    m.rolling = dem::RollingType::linearSpring;
-    m.kr = 70.3;
-    m.etaR = 1.0e-3;
-    m.rollingLimit = 0.15;
-    m.setDampingRatio(0.5);
-    return m;
-}
-
-// Table 1's wall: no tangential spring; the rolling spring with the limit
-// (cases/okada2007) or none
-dem::ContactModel wallLaw(bool rolling)
-{
-    dem::ContactModel m;
-    m.kn = 5.0e6;
-    m.setDampingRatio(0.5);
-    if (rolling)
-    {
-        m.rolling = dem::RollingType::linearSpring;
-        m.kr = 70.3;
-        m.etaR = 1.0e-3;
-        m.rollingLimit = 0.15;
-    }
-    return m;
+    labTest::Options o;
+    o.rollingLimit = 0.15;
+    o.wallRolling = wallRolling;
+    return o;
 }
 
 struct Generated
@@ -57,10 +36,10 @@ struct Generated
 
     Generated(bool wallRolling, bool generationWallRolling)
     {
-        world.particleContact = ballLaw();
-        cell = std::make_unique<lab::TriaxialCell>(world, lab::CellGeometry{}, wallLaw(wallRolling));
+        world.particleContact = labTest::ballContact(okadaLaws(wallRolling));
+        cell = std::make_unique<lab::TriaxialCell>(world, lab::CellGeometry{}, labTest::wallContact(okadaLaws(wallRolling)));
         world.neighbours().setSkin(0.1*r);
-        world.setTimeStep(0.2*std::sqrt(rho*M_PI*d*d*d/6.0/5.0e6));
+        world.setTimeStep(0.2*std::sqrt(labTest::ballMass()/labTest::kn));
         lab::SpecimenSpec s;
         s.packedVoidRatio = 0.753;      // test 8: jammed while growing, walls loaded
         s.seed = 3;

@@ -45,6 +45,8 @@ struct Options
     // 0.752-0.754, 1.00 -> 0.915-0.943 for seeds 1-3; Table 2: 0.766, 0.914).
     double generationMu = 0.0;
     std::size_t maxRelaxSteps = 2000;  // consolidation follows anyway
+    double rollingLimit = 0.0;    // mu_r of the rolling springs (0: no plastic limit)
+    bool wallRolling = false;     // the rolling spring at the walls too (cases/okada2007)
 };
 
 inline dem::ContactModel ballContact(const Options& o)
@@ -59,18 +61,29 @@ inline dem::ContactModel ballContact(const Options& o)
         m.rolling = dem::RollingType::linearSpring;
         m.kr = kr;
         m.etaR = etaR;
+        m.rollingLimit = o.rollingLimit;
     }
     m.setDampingRatio(o.dampingRatio);
     return m;
 }
 
+// Table 1's wall: no tangential spring, no friction
 inline dem::ContactModel wallContact(const Options& o)
 {
     dem::ContactModel m;
     m.kn = kn;
     m.setDampingRatio(o.dampingRatio);
+    if (o.wallRolling)
+    {
+        m.rolling = dem::RollingType::linearSpring;
+        m.kr = kr;
+        m.etaR = etaR;
+        m.rollingLimit = o.rollingLimit;
+    }
     return m;
 }
+
+inline double ballMass() { return density*pi*ballDiameter*ballDiameter*ballDiameter/6.0; }
 
 inline double seconds(std::chrono::steady_clock::time_point since)
 {
