@@ -12,6 +12,7 @@
 // Accelerations are measured by a least-squares fit of s(t) = s0 + v0 t + a t^2/2
 // (angular ones by a linear fit of omega(t)) after the contact has settled.
 #include "dem/World.hpp"
+#include "fitHelpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,9 @@
 
 namespace
 {
+using demTest::report;
+using demTest::fitQuadraticAcceleration;
+using demTest::fitLinearSlope;
 using dem::Vec3;
 
 constexpr double pi = 3.14159265358979323846;
@@ -31,42 +35,6 @@ constexpr double kn = 1.0e5;        // N/m: static overlap m g/kn ~ 1e-4 r
 constexpr double ks = 1.0e5;        // N/m
 constexpr double zeta = 0.5;        // damping ratio: the normal and tangential transients die in ~1 ms
 constexpr double dt = 1.0e-5;       // s, ~ sqrt(m/kn)/32 (the limit 0.5 sqrt(m/3.5 ks) is 8.6e-5 s)
-
-// One line per checked quantity, so the log shows how close each result is.
-void report(const char* what, double measured, double analytic)
-{
-    std::printf("  %-34s measured % .9e  analytic % .9e  rel.err % .2e\n", what, measured, analytic,
-                analytic != 0.0 ? (measured - analytic)/analytic : measured);
-}
-
-// Least-squares fits on time-centred abscissae (well conditioned).
-double fitQuadraticAcceleration(const std::vector<double>& t, const std::vector<double>& s)
-{
-    const Eigen::Index n = static_cast<Eigen::Index>(t.size());
-    double tMean = 0.0;
-    for (double ti : t) tMean += ti;
-    tMean /= static_cast<double>(n);
-    Eigen::MatrixXd A(n, 3);
-    Eigen::VectorXd b(n);
-    for (Eigen::Index k = 0; k < n; ++k)
-    {
-        const double tc = t[static_cast<std::size_t>(k)] - tMean;
-        A(k, 0) = 1.0; A(k, 1) = tc; A(k, 2) = 0.5*tc*tc;
-        b(k) = s[static_cast<std::size_t>(k)];
-    }
-    return A.colPivHouseholderQr().solve(b)(2);
-}
-
-double fitLinearSlope(const std::vector<double>& t, const std::vector<double>& y)
-{
-    const std::size_t n = t.size();
-    double tm = 0.0, ym = 0.0;
-    for (std::size_t k = 0; k < n; ++k) { tm += t[k]; ym += y[k]; }
-    tm /= static_cast<double>(n); ym /= static_cast<double>(n);
-    double stt = 0.0, sty = 0.0;
-    for (std::size_t k = 0; k < n; ++k) { stt += (t[k] - tm)*(t[k] - tm); sty += (t[k] - tm)*(y[k] - ym); }
-    return sty/stt;
-}
 
 struct Incline
 {

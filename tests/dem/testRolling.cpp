@@ -10,6 +10,7 @@
 //                                                               = -5/7 mu_r g
 //                        and the friction force adjusts to F = m a = -5/7 mu_r m g.
 #include "dem/World.hpp"
+#include "fitHelpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,8 @@
 
 namespace
 {
+using demTest::report;
+using demTest::fitQuadraticAcceleration;
 using dem::Vec3;
 
 constexpr double pi = 3.14159265358979323846;
@@ -29,29 +32,6 @@ constexpr double kn = 1.0e5;        // N/m: static overlap m g/kn ~ 1e-4 r
 constexpr double ks = 1.0e5;        // N/m
 constexpr double zeta = 0.5;        // normal/tangential damping ratio
 constexpr double dt = 1.0e-5;       // s, ~ sqrt(m/kn)/32
-
-void report(const char* what, double measured, double analytic)
-{
-    std::printf("  %-34s measured % .9e  analytic % .9e  rel.err % .2e\n", what, measured, analytic,
-                analytic != 0.0 ? (measured - analytic)/analytic : measured);
-}
-
-double fitQuadraticAcceleration(const std::vector<double>& t, const std::vector<double>& s)
-{
-    const Eigen::Index n = static_cast<Eigen::Index>(t.size());
-    double tMean = 0.0;
-    for (double ti : t) tMean += ti;
-    tMean /= static_cast<double>(n);
-    Eigen::MatrixXd A(n, 3);
-    Eigen::VectorXd b(n);
-    for (Eigen::Index k = 0; k < n; ++k)
-    {
-        const double tc = t[static_cast<std::size_t>(k)] - tMean;
-        A(k, 0) = 1.0; A(k, 1) = tc; A(k, 2) = 0.5*tc*tc;
-        b(k) = s[static_cast<std::size_t>(k)];
-    }
-    return A.colPivHouseholderQr().solve(b)(2);
-}
 
 // A sphere resting on the plane z = 0 at its static overlap.
 struct Floor
