@@ -9,6 +9,7 @@
 - dictionary, entry: the top-level 'key value;' entries of an OpenFOAM
   dictionary (postProcessing/triaxial/summary, constant/transportProperties,
   system/controlDict).
+- inertialNumbers: the inertial number of a triaxial test's rows.
 - latestTime: the latest time directory of a case.
 - Checks, finish: the checkResults convention, a line 'ok:     <check>' or
   'FAILED: <check>' per check, then 'regression check: passed' (or FAILED)
@@ -151,6 +152,28 @@ def entry(path, key):
     if key not in d:
         raise ResultsError(f"no entry '{key}' in {path}")
     return float(d[key])
+
+
+def inertialNumbers(case=".", ruBelow=0.5):
+    """The inertial number I = |d eps_a/dt| d sqrt(rho/p') (GDR MiDi 2004:
+    quasi-static below ~1e-3) of a triaxial test's rows (triaxial.dat; the
+    rate from successive rows, p' their mean; d ballDiameter, rho density of
+    constant/demProperties): (its maximum over the rows while u < ruBelow
+    sigma'3,0, of the summary, before liquefaction; its maximum over them
+    all, which grows without bound as p' -> 0 at liquefaction)."""
+    text = open(os.path.join(case, "constant", "demProperties")).read()
+    d = float(re.search(r"ballDiameter\s+([0-9.eE+-]+);", text).group(1))
+    rho = float(re.search(r"^\s*density\s+([0-9.eE+-]+);", text, re.M).group(1))
+    s30 = float(summary(case)["sigma3Eff0"])
+    rows = triaxial(case)
+    before = every = 0.0
+    for a, b in zip(rows, rows[1:]):
+        p = max(0.5*(a["pEff"] + b["pEff"]), 1e-9*s30)
+        i = abs(b["axialStrain"] - a["axialStrain"])/(b["time"] - a["time"])*d*(rho/p)**0.5
+        every = max(every, i)
+        if max(a["porePressure"], b["porePressure"]) < ruBelow*s30:
+            before = max(before, i)
+    return before, every
 
 
 # ----------------------------------------------------------------------------
