@@ -27,14 +27,17 @@ Sets (README.md):
            constantVolume at the real-water DEM step, and the k sweep (top
            drained, real water) reduced to 1e-7, 1e-5, 1 m/s
   -seeds   loose and medium, seeds 1-4, CSR 0.2 0.3, constantVolume; and the
-           real-water pair (loose, CSR 0.3) on seeds 1-4
+           real-water pair (loose CSR 0.3, medium CSR 0.2) on seeds 1-4
   (full)   loose (packed e 0.85) and medium (packed e 0.80), CSR 0.15 0.2
            0.25 0.3 0.4: constantVolume, constantVolume at the real-water
            step, meshDarcy real water closed (k 1e-3); the sweep k 1e-7 ... 1
-           m/s at CSR 0.3
-The report checks the real-water pair (N_L within 10 %, r_u max per cycle
-within 10 %), the real-water servo peaks (5 %) and the sweep (N_L does not
-fall as k grows, the largest k drained), and exits 1 if one fails.
+           m/s at CSR 0.3 and the closed specimen at its k 1e-7, 1e-6, 1e-5;
+           the loose specimen, constantVolume, CSR 0.2 0.3 at the periods
+           0.2 and 0.4 s (the rate dependence)
+The report checks the real-water pair (N_L within 10 %; over seeds, the
+medians), the real-water servo peaks (5 %) and the sweep (N_L does not
+fall as k grows, none below the closed specimen's, the largest k drained),
+and exits 1 if one fails.
 A run whose summary exists is skipped (resumable); progress lines
 "[k/n] name: ..., elapsed, ETA". -work: the run directories (default
 build/cyclicLiquefaction/<set> of this checkout); -clean: remove it first.
@@ -49,6 +52,9 @@ import time
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "bin", "tools"))
+sys.dont_write_bytecode = True      # no __pycache__ in the source tree
+import poroDemResults as results  # noqa: E402
 TUTORIAL = os.path.join(ROOT, "tutorials", "cyclicTriaxial")
 DARCY = os.path.join(ROOT, "tutorials", "undrainedTriaxial")
 DENSITIES = {"loose": 0.85, "medium": 0.80}
@@ -70,22 +76,32 @@ SHEAR_DT_RW = 5.722906198e-6
 # The conductivity sweep (the top drained, p = 0) with real water. (Until
 # the cyclic servo took the walls' contact deviator, a drained patch with
 # stiff water blew up at the start of the stage: the plates' mean put u/2
-# into the controlled q, doc/triaxial.md.) c_v = k Kf/(rhoW g n) ~ 4.7e5 k
-# m2/s: the 0.2 m specimen drains in H^2/c_v ~ 8.6e-8/k s, one period
-# (0.1 s) at k ~ 1e-6.
+# into the controlled q, doc/triaxial.md.) c_v ~ k M/gammaW (M ~ 3 G ~
+# 30-45 MPa, the skeleton's constrained modulus; real water ~100 times
+# stiffer): the 0.2 m specimen drains in H^2/c_v ~ 1e-5/k s, one period
+# (0.1 s) at k ~ 1e-4 (README).
 KF_SWEEP = 2.1e9
 SWEEP_K = (1e-7, 1e-6, 1e-5, 1e-4, 1e-2, 1.0)
 SWEEP_CYCLES = 5
+# (the full set) the closed specimen at these k too, 5 cycles at most
+SWEEP_CLOSED_K = (1e-7, 1e-6, 1e-5)
+# The full set's maxCycles (a real-water cycle costs ~15 s of a core)
+FULL_CYCLES = MAX_CYCLES
+# The rate dependence (full set): the loose specimen, constantVolume, at
+# these periods besides the tutorial's 0.1 s
+RATE_PERIODS = (0.2, 0.4)
+PERIOD = 0.1
 
 
 class Run:
     """One test: density, coupling (constantVolume, meshDarcy = closed,
     meshDarcyDrainedTop = p = 0 on the top), k [m/s] (meshDarcy), CSR,
     realWater (meshDarcy: Kf 2.1e9 Pa, else the tutorial's 2.1e6 Pa), seed,
-    maxCycles. All at the tutorial's period 0.1 s and deltaT 6e-6 s."""
+    maxCycles, period [s] (the tutorial's 0.1 s unless given). All at the
+    tutorial's deltaT 6e-6 s unless shearDeltaT."""
 
     def __init__(self, density, coupling, csr, k=None, realWater=False, seed=1, maxCycles=None, shearDeltaT=None,
-                 kf=None):
+                 kf=None, period=PERIOD):
         self.density, self.coupling, self.csr, self.k = density, coupling, csr, k
         self.realWater, self.seed = realWater, seed
         # the water's modulus with realWater: KF_RW unless given (the sweep)
@@ -97,16 +113,18 @@ class Run:
         # consolidation (the time of the same specimen's plain run, which
         # must come first in the set) and continues with this deltaT
         self.shearDeltaT = shearDeltaT
+        self.T = period
 
     def period(self):
-        return 0.1
+        return self.T
 
     def name(self):
         return "%s%s_%s%s_csr%g%s" % (self.density, "_seed%d" % self.seed if self.seed != 1 else "",
                                       self.coupling, "_k%g" % self.k if self.k else "", self.csr,
                                       "_rw" if self.realWater and self.coupling != "constantVolume" else "") \
             + ("_kf%g" % self.kf if self.kf else "") \
-            + ("_dt%g" % self.shearDeltaT if self.shearDeltaT else "")
+            + ("_dt%g" % self.shearDeltaT if self.shearDeltaT else "") \
+            + ("_T%g" % self.T if self.T != PERIOD else "")
 
 
 def runsOf(quick, tiny=False, seeds=False):
@@ -120,6 +138,12 @@ def runsOf(quick, tiny=False, seeds=False):
         for seed in (1, 2, 3, 4):
             runs += [Run("loose", "constantVolume", 0.3, seed=seed, shearDeltaT=SHEAR_DT_RW),
                      Run("loose", "meshDarcy", 0.3, 1e-3, True, seed=seed, maxCycles=4)]
+        # and on the medium specimen at CSR 0.2, where the full set's seed 1
+        # has real water 18 % later (5.18 against 4.40 cycles): 12 cycles at
+        # most for both (seed 2 lasts more than 40 cycles constantVolume)
+        for seed in (1, 2, 3, 4):
+            runs += [Run("medium", "constantVolume", 0.2, seed=seed, shearDeltaT=SHEAR_DT_RW, maxCycles=12),
+                     Run("medium", "meshDarcy", 0.2, 1e-3, True, seed=seed, maxCycles=12)]
         return runs
     if tiny:
         return [Run("loose", "constantVolume", csr) for csr in (0.2, 0.3)]
@@ -135,15 +159,27 @@ def runsOf(quick, tiny=False, seeds=False):
         runs += [Run("loose", "meshDarcyDrainedTop", 0.3, k, True, maxCycles=SWEEP_CYCLES, kf=KF_SWEEP)
                  for k in (1e-7, 1e-5, 1.0)]
         return runs
-    for density in DENSITIES:
-        for csr in (0.15, 0.2, 0.25, 0.3, 0.4):
-            runs.append(Run(density, "constantVolume", csr))
-            runs.append(Run(density, "constantVolume", csr, shearDeltaT=SHEAR_DT_RW))
-            runs.append(Run(density, "meshDarcy", csr, 1e-3, True))
-    runs.append(Run("loose", "meshDarcy", 0.3, 1e-7, True, maxCycles=3))
-    runs.append(Run("loose", "meshDarcy", 0.3, 1e-3, True, maxCycles=SWEEP_CYCLES, kf=KF_SWEEP))
+    # The full set, the likely cheapest first (resumable: an interrupted set
+    # has the curves, then the sweep): each CSR of both densities with
+    # constantVolume, constantVolume at the real-water step and meshDarcy
+    # real water closed (k 1e-3), CSR 0.15 (likely not liquefied: 20 cycles
+    # of real water) last. The sweep's closed reference is the curve's
+    # loose CSR 0.3 real-water run (KF_SWEEP = KF_RW).
+    def curve(csr):
+        return [r for density in DENSITIES for r in (
+            Run(density, "constantVolume", csr, maxCycles=FULL_CYCLES),
+            Run(density, "constantVolume", csr, maxCycles=FULL_CYCLES, shearDeltaT=SHEAR_DT_RW),
+            Run(density, "meshDarcy", csr, 1e-3, True, maxCycles=FULL_CYCLES))]
+    for csr in (0.4, 0.3, 0.25, 0.2):
+        runs += curve(csr)
     for k in SWEEP_K:
         runs.append(Run("loose", "meshDarcyDrainedTop", 0.3, k, True, maxCycles=SWEEP_CYCLES, kf=KF_SWEEP))
+    # The closed specimen at the sweep's small k (their DEM step, 1.6e-6 s,
+    # and their cells' water): the reference of each drained-top run there
+    runs += [Run("loose", "meshDarcy", 0.3, k, True, maxCycles=SWEEP_CYCLES, kf=KF_SWEEP) for k in SWEEP_CLOSED_K]
+    runs += [Run("loose", "constantVolume", csr, maxCycles=FULL_CYCLES, period=T)
+             for csr in (0.2, 0.3) for T in RATE_PERIODS]
+    runs += curve(0.15)
     return runs
 
 
@@ -169,6 +205,7 @@ def setUp(case, run):
     L = case + "/constant/loadingProperties"
     sub(L, r"^(\s*)csr\s+[0-9.]+;", r"\g<1>csr %g;" % run.csr)
     sub(L, r"^(\s*)maxCycles\s+[0-9]+;", r"\g<1>maxCycles %d;" % run.maxCycles)
+    sub(L, r"^(\s*)period\s+[0-9.]+;", r"\g<1>period %g;" % run.period())
     if run.coupling.startswith("meshDarcy"):
         for f in ("blockMeshDict", "fvSchemes", "fvSolution"):
             shutil.copy(os.path.join(DARCY, "system", f), case + "/system/")
@@ -219,7 +256,7 @@ def runSolver(work, case, run):
             return subprocess.run(["poroDemFoam", "-case", case], stdout=f, stderr=subprocess.STDOUT).returncode == 0
     if not run.shearDeltaT:
         return solve("log.poroDemFoam")
-    plain = Run(run.density, run.coupling, run.csr, run.k, run.realWater, run.seed, run.maxCycles)
+    plain = Run(run.density, run.coupling, run.csr, run.k, run.realWater, run.seed, run.maxCycles, period=run.T)
     if summary(os.path.join(work, plain.name())) is None:
         sys.exit("cyclicLiquefaction: %s needs %s first" % (run.name(), plain.name()))
     t0 = consolidationEnd(os.path.join(work, plain.name()))
@@ -290,37 +327,59 @@ def report(work, runs, setName=None):
                                                         r.realWater, r.period(), n, stop, beh))
     groups = {}
     for r, n, _, _ in rows:
-        if r.coupling != "meshDarcyDrainedTop" and r.seed == 1 and not r.shearDeltaT:
+        if r.coupling != "meshDarcyDrainedTop" and r.seed == 1 and not r.shearDeltaT and r.T == PERIOD:
             key = (r.density, r.coupling + ("RealWater_k%g%s" % (r.k, "_kf%g" % r.kf if r.kf else "") if r.realWater and r.coupling != "constantVolume"
                                             else ""))
-            groups.setdefault(key, []).append((n, r.csr))
+            groups.setdefault(key, []).append((n, r.csr, r.maxCycles))
     fits = {}
     with open(out + "/fits.dat", "w") as f:
         f.write("# density coupling a b CRR15 points: CSR = a N_L^-b on the liquefied runs, CRR15 = a 15^-b\n")
         for key, pts in sorted(groups.items()):
-            liq = [(n, c) for n, c in pts if n > 0]
+            liq = [(n, c) for n, c, _ in pts if n > 0]
             p = fit(liq) if len(liq) >= 2 else None
             fits[key] = p
             if p:
                 f.write("%s %s %.5g %.5g %.5g %d\n" % (key + (p[0], p[1], p[0]*15**-p[1], len(liq))))
             else:
                 f.write("%s %s - - - %d\n" % (key + (len(liq),)))
+    # The sweep: N_L, r_u max against k, and the closed specimen at the same k
+    perm, closedRef = [], None
+    for r, n, _, _ in sorted((x for x in rows if x[0].coupling == "meshDarcyDrainedTop"), key=lambda x: x[0].k):
+        c = [c for c in runs if c.coupling == "meshDarcy" and c.realWater and c.k == r.k and c.seed == r.seed
+             and c.csr == r.csr and c.maxCycles == r.maxCycles]
+        sc = summary(os.path.join(work, c[0].name())) if c else None
+        perm.append((r.k, n, r.csr, r.maxCycles, float(summary(os.path.join(work, r.name()))["porePressureRatioMax"]),
+                     nL(sc) if sc else None))
+    if perm:
+        ref = [x for x in rows if x[0].coupling == "meshDarcy" and x[0].realWater and x[0].k == 1e-3
+               and x[0].seed == 1 and x[0].csr == perm[0][2] and x[0].T == PERIOD]
+        closedRef = (ref[0][1], 1e-3) if ref and ref[0][1] > 0 else None
+        with open(out + "/permeability.dat", "w") as f:
+            f.write("# k N_L csr maxCycles ruMax N_L_closed (loose, meshDarcy, real water, top drained p = 0; N_L -1:"
+                    " not liquefied within maxCycles; ruMax: r_u max within the run; N_L_closed: the closed specimen"
+                    " at the same k, - if not run)\n")
+            for k, n, csr, mc, ru, nc in perm:
+                f.write("%g %.4f %g %d %.4f %s\n" % (k, n, csr, mc, ru, "-" if nc is None else "%.4f" % nc))
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(6, 4.5))
-        for k, (key, pts) in enumerate(sorted(groups.items())):
-            liq = sorted((n, c) for n, c in pts if n > 0)
+        # the curves: the groups with two CSR or more (not the sweep's
+        # single references)
+        curves = [(key, pts) for key, pts in sorted(groups.items()) if len({c for _, c, _ in pts}) > 1]
+        for k, (key, pts) in enumerate(curves):
+            liq = sorted((n, c) for n, c, _ in pts if n > 0)
             if liq:
                 ax.plot([n for n, _ in liq], [c for _, c in liq], "o", color="C%d" % k,
                         label="%s, %s" % key)
-            none = [c for n, c in pts if n < 0]
+            none = [(mc, c) for n, c, mc in pts if n < 0]
             if none:
-                ax.plot([MAX_CYCLES]*len(none), none, ">", color="C%d" % k, mfc="none")
+                ax.plot([mc for mc, _ in none], [c for _, c in none], ">", color="C%d" % k, mfc="none")
             p = fits.get(key)
             if p:
-                ns = [1 + i*(MAX_CYCLES - 1)/50 for i in range(51)]
+                n0, n1 = min(1.0, liq[0][0]), max(mc for _, _, mc in pts)
+                ns = [n0*(n1/n0)**(i/50) for i in range(51)]
                 ax.plot(ns, [p[0]*n**-p[1] for n in ns], "-", color="C%d" % k,
                         label="CSR = %.3g N^-%.3g, CRR15 = %.3g" % (p[0], p[1], p[0]*15**-p[1]))
         ax.set_xscale("log")
@@ -329,26 +388,38 @@ def report(work, runs, setName=None):
         ax.axvline(15, color="0.6", lw=0.8)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
-        ax.set_title("liquefaction resistance (open: not liquefied in %d cycles)" % MAX_CYCLES, fontsize=9)
+        ax.set_title("liquefaction resistance (open: not liquefied within maxCycles, at maxCycles)", fontsize=9)
         fig.tight_layout()
         fig.savefig(out + "/csrNL.png", dpi=120)
-        perm = [(r.k, n, r.csr, r.maxCycles) for r, n, _, _ in rows if r.coupling == "meshDarcyDrainedTop"]
         if perm:
-            with open(out + "/permeability.dat", "w") as f:
-                f.write("# k N_L csr maxCycles (loose, meshDarcy, real water, top drained p = 0; -1: not"
-                        " liquefied within maxCycles)\n")
-                for k, n, csr, mc in sorted(perm):
-                    f.write("%g %.4f %g %d\n" % (k, n, csr, mc))
-            fig, ax = plt.subplots(figsize=(6, 4.5))
-            ax.semilogx([p[0] for p in sorted(perm)], [p[1] if p[1] > 0 else p[3] for p in sorted(perm)], "o-")
+            fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
+            lq = [p for p in perm if p[1] > 0]
+            nq = [p for p in perm if p[1] < 0]
+            ax.semilogx([p[0] for p in perm], [p[1] if p[1] > 0 else p[3] for p in perm], "-", color="C0", lw=0.8)
+            ax.semilogx([p[0] for p in lq], [p[1] for p in lq], "o", color="C0", label="top drained (p = 0)")
+            ax.semilogx([p[0] for p in nq], [p[3] for p in nq], "^", color="C0", mfc="none",
+                        label="top drained: not liquefied within maxCycles")
+            cl = [p for p in perm if p[5] is not None]
+            ax.semilogx([p[0] for p in cl if p[5] > 0], [p[5] for p in cl if p[5] > 0], "s", color="C3", mfc="none",
+                        label="closed, the same k")
+            if closedRef:
+                ax.axhline(closedRef[0], color="C3", ls="--", lw=0.8,
+                           label="closed, k %g m/s: N_L %.2f" % (closedRef[1], closedRef[0]))
             ax.set_xlabel("hydraulic conductivity k [m/s]")
-            ax.set_ylabel("N_L (at maxCycles: not liquefied)")
+            ax.set_ylabel("cycles to liquefaction N_L")
+            ax.set_title("loose, CSR %g, real water" % perm[0][2], fontsize=9)
             ax.grid(alpha=0.3, which="both")
+            ax.legend(fontsize=7)
+            bx.semilogx([p[0] for p in perm], [p[4] for p in perm], "o-", color="C0")
+            bx.set_xlabel("hydraulic conductivity k [m/s]")
+            bx.set_ylabel("r_u max within the run (0.95: liquefied)")
+            bx.set_ylim(-0.02, 1.0)
+            bx.grid(alpha=0.3, which="both")
             fig.tight_layout()
             fig.savefig(out + "/permeability.png", dpi=120)
     except ImportError:
         print("cyclicLiquefaction: no matplotlib, no PNGs")
-    table = measuredTable(work, runs, fits)
+    table = measuredTable(work, runs, fits, groups)
     result = checks(work, runs)
     if result:
         table += "\nChecks (cyclicLiquefaction.py, checks()):\n\n" + "".join(
@@ -397,20 +468,28 @@ def checks(work, runs):
     for r in runs:
         if r.coupling != "meshDarcy" or not r.realWater or r.k != 1e-3 or r.kf:
             continue
-        cv = Run(r.density, "constantVolume", r.csr, seed=r.seed, shearDeltaT=SHEAR_DT_RW)
+        # the set's constantVolume run at the real-water step (its maxCycles)
+        cv = ([c for c in runs if c.coupling == "constantVolume" and c.shearDeltaT == SHEAR_DT_RW
+               and (c.density, c.csr, c.seed, c.T) == (r.density, r.csr, r.seed, r.T)]
+              or [Run(r.density, "constantVolume", r.csr, seed=r.seed, shearDeltaT=SHEAR_DT_RW)])[0]
         a, b = summary(os.path.join(work, r.name())), summary(os.path.join(work, cv.name()))
         if a and b:
             pairs.append((r, cv, a, b))
         if r.seed != 1:
             continue
-        cv = Run(r.density, "constantVolume", r.csr, seed=r.seed, shearDeltaT=SHEAR_DT_RW)
-        a, b = summary(os.path.join(work, r.name())), summary(os.path.join(work, cv.name()))
         if not (a and b):
             continue
         na, nb = nL(a), nL(b)
-        out.append(("%s CSR %g: real water closed (k 1e-3) N_L %.3f vs constantVolume (same DEM step) %.3f,"
-                    " within %g %%" % (r.density, r.csr, na, nb, 100*NL_TOL),
-                    na > 0 and nb > 0 and abs(na - nb) <= NL_TOL*nb))
+        if na < 0 and nb < 0:
+            # neither liquefied within the same maxCycles: they agree
+            out.append(("%s CSR %g: real water closed (k 1e-3) and constantVolume (same DEM step) both not liquefied"
+                        " within %s and %s cycles" % (r.density, r.csr, a["cyclesFinished"], b["cyclesFinished"]),
+                        a["cyclesFinished"] == b["cyclesFinished"]))
+        else:
+            out.append(("%s CSR %g: real water closed (k 1e-3) N_L %s vs constantVolume (same DEM step) %s,"
+                        " within %g %%" % (r.density, r.csr, "%.3f" % na if na > 0 else "—",
+                                           "%.3f" % nb if nb > 0 else "—", 100*NL_TOL),
+                        na > 0 and nb > 0 and abs(na - nb) <= NL_TOL*nb))
         ca = [c for c in cyclesOf(os.path.join(work, r.name())) if c[1]]
         cb = [c for c in cyclesOf(os.path.join(work, cv.name())) if c[1]]
         m = min(len(ca), len(cb))
@@ -420,12 +499,18 @@ def checks(work, runs):
         print("  %s CSR %g: r_u max per full cycle (real water/constantVolume) %s (not asserted: one specimen;"
               " the seeds' check)" % (r.density, r.csr,
                                       ", ".join("%.3f/%.3f" % (x[2], y[2]) for x, y in zip(ca[:m], cb[:m]))))
-    if len(pairs) >= 3:
-        # Over the seeds (one specimen is as sensitive to the DEM step as to
-        # the seed): the medians of N_L (a run not liquefied counts as
-        # maxCycles) of the two couplings within NL_TOL and no further apart
-        # than the spread (max - min) of the constantVolume specimens (the
-        # first cycle's r_u is no measure here: most seeds flow within it)
+    bySpecimen = {}
+    for p in pairs:
+        bySpecimen.setdefault((p[0].density, p[0].csr), []).append(p)
+    for (density, csr), pairs in sorted(bySpecimen.items()):
+        # Over the seeds of one density and CSR, when there are three or more
+        # (one specimen is as sensitive to the DEM step as to the seed): the
+        # medians of N_L (a run not liquefied counts as maxCycles) of the two
+        # couplings within NL_TOL and no further apart than the spread
+        # (max - min) of the constantVolume specimens (the first cycle's r_u
+        # is no measure here: most seeds flow within it)
+        if len(pairs) < 3:
+            continue
         def med(x):
             x = sorted(x)
             n = len(x)
@@ -434,9 +519,9 @@ def checks(work, runs):
             return nL(s) if nL(s) > 0 else float(run.maxCycles)
         xa, xb = [nLc(p[2], p[0]) for p in pairs], [nLc(p[3], p[1]) for p in pairs]
         spread = max(xb) - min(xb)
-        out.append(("seeds: real water closed (k 1e-3) against constantVolume (same DEM step), N_L: median %.3f"
-                    " vs %.3f (%d seeds: %s), within %g %% and within the constantVolume seeds' spread %.3f"
-                    % (med(xa), med(xb), len(pairs), ", ".join("%.3f/%.3f" % (x, y) for x, y in zip(xa, xb)),
+        out.append(("seeds (%s, CSR %g): real water closed (k 1e-3) against constantVolume (same DEM step), N_L:"
+                    " median %.3f vs %.3f (%d seeds: %s), within %g %% and within the constantVolume seeds' spread %.3f"
+                    % (density, csr, med(xa), med(xb), len(pairs), ", ".join("%.3f/%.3f" % (x, y) for x, y in zip(xa, xb)),
                        100*NL_TOL, spread),
                     abs(med(xa) - med(xb)) <= min(spread, NL_TOL*med(xb))))
     for r in runs:
@@ -455,7 +540,8 @@ def checks(work, runs):
         out.append(("k sweep (top drained, CSR %g): N_L does not fall as k grows (%s)" % (sweep[0].csr, text),
                     all(x <= y for x, y in zip(ns, ns[1:]))))
         out.append(("k sweep: the smallest k liquefies", ns[0] < float("inf")))
-        ref = [r for r in runs if r.coupling == "meshDarcy" and r.kf == sweep[0].kf and r.csr == sweep[0].csr]
+        ref = [r for r in runs if r.coupling == "meshDarcy" and r.realWater and r.k == 1e-3 and r.seed == 1
+               and (r.kf or KF_RW) == (sweep[0].kf or KF_RW) and r.csr == sweep[0].csr and r.T == PERIOD]
         sref = summary(os.path.join(work, ref[0].name())) if ref else None
         if sref:
             out.append(("k sweep: the closed specimen (k %g, same water) liquefies, N_L %.2f" % (ref[0].k, nL(sref)),
@@ -463,10 +549,41 @@ def checks(work, runs):
             # closed is the limit k -> 0: drainage must not hasten liquefaction
             out.append(("k sweep: N_L of the smallest k (%.2f) not below the closed specimen's (%.2f)"
                         % (ns[0], nL(sref)), nL(sref) > 0 and ns[0] >= nL(sref)))
+        # at each k that has a closed run of the same k and water: the drained
+        # top does not hasten liquefaction beyond NL_TOL, the run-to-run
+        # sensitivity of N_L (a run not liquefied within its maxCycles counts
+        # as N_L > maxCycles; the closed run has the same maxCycles). (First
+        # written without the tolerance: at k 1e-7, where drainage is
+        # negligible, H^2/c_v ~ 100 s, the drained top gave 3.077 against
+        # 3.086 cycles closed.)
+        for (r, s), n in zip(done, ns):
+            closed = [c for c in runs if c.coupling == "meshDarcy" and c.realWater and c.k == r.k and c.seed == r.seed
+                      and (c.kf or KF_RW) == (r.kf or KF_RW) and c.csr == r.csr and c.maxCycles == r.maxCycles]
+            sc = summary(os.path.join(work, closed[0].name())) if closed else None
+            if sc:
+                nc = nL(sc) if nL(sc) > 0 else float("inf")
+                out.append(("k sweep, k %g: the top drained N_L %s not below the closed specimen's at the same k %s"
+                            " (by more than %g %%; r_u max %.3f / %.3f)" % (r.k, "%.2f" % n if n < float("inf") else "—",
+                                                        "%.2f" % nc if nc < float("inf") else "—",
+                                                        100*NL_TOL, float(s["porePressureRatioMax"]),
+                                                        float(sc["porePressureRatioMax"])),
+                            n >= (1 - NL_TOL)*nc))
         ru = float(done[-1][1]["porePressureRatioMax"])
         out.append(("k sweep: k %g behaves as drained (not liquefied, r_u max %.4f < %g)"
                     % (sweep[-1].k, ru, DRAINED_RU), ns[-1] == float("inf") and ru < DRAINED_RU))
     return out
+
+
+# The inertial number I = |d eps_a/dt| d sqrt(rho/p') (GDR MiDi 2004) of a
+# cycle: below 1e-3 quasi-static. Reported as its maximum while r_u < RU_QS
+# (before liquefaction, where p' is still >= half its start) and over the
+# whole stage (p' -> 0 at liquefaction makes I grow without bound).
+RU_QS = 0.5
+
+
+def inertialNumbers(case, s):
+    """(max I while r_u < RU_QS, max I over the stage): poroDemResults."""
+    return results.inertialNumbers(case, RU_QS)
 
 
 def gitDescribe():
@@ -477,11 +594,20 @@ def gitDescribe():
         return "unknown"
 
 
-def measuredTable(work, runs, fits):
+def crrBracket(pts):
+    """The bounds the runs themselves put on CRR15 (CSR falls as N_L grows):
+    (the largest CSR with N_L > 15, a run not liquefied within >= 15 cycles
+    counting, the smallest with N_L <= 15); None where no run bounds it."""
+    lo = [c for n, c, mc in pts if n > 15 or (n < 0 and mc >= 15)]
+    hi = [c for n, c, _ in pts if 0 < n <= 15]
+    return (max(lo) if lo else None, min(hi) if hi else None)
+
+
+def measuredTable(work, runs, fits, groups=None):
     """The Markdown table of the runs done (README's "Measured" block)."""
     lines = ["| density (seed) | e0 | σ′3,0 [kPa] | coupling | k [m/s] | water | CSR | N_L | r_u max | DA max [%] | stop"
-             " | class | peak q error mean / worst [%] | wall clock [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             " | class | peak q error mean / worst [%] | period [s] | I max, r_u < 0.5 / all | wall clock [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     done = 0
     for run in runs:
         density, coupling, k, csr = run.density, run.coupling, run.k, run.csr
@@ -493,17 +619,18 @@ def measuredTable(work, runs, fits):
         case = os.path.join(work, name(run))
         s = summary(case)
         if not s:
-            lines.append("| %s | | | %s | %s | %s | %g | not run | | | | | | |"
-                         % (density, coupling, "%g" % k if k else "—", water, csr))
+            lines.append("| %s | | | %s | %s | %s | %g | not run | | | | | | %g | | |"
+                         % (density, coupling, "%g" % k if k else "—", water, csr, run.period()))
             continue
         done += 1
         n = nL(s)
-        lines.append("| %s | %.3f | %.2f | %s | %s | %s | %g | %s | %.3f | %.3f | %s | %s | %.2f / %.2f | %s |" % (
+        qs = inertialNumbers(case, s)
+        lines.append("| %s | %.3f | %.2f | %s | %s | %s | %g | %s | %.3f | %.3f | %s | %s | %.2f / %.2f | %g | %.1e / %.1e | %s |" % (
             density, float(s["voidRatioInitial"]), 1e-3*float(s["sigma3Eff0"]), coupling, "%g" % k if k else "—", water, csr,
             "%.2f" % n if n > 0 else "— (%d cycles)" % int(s["cyclesFinished"]),
             float(s["porePressureRatioMax"]), 100*float(s["doubleAmplitudeStrainMax"]), s["stopCriterion"],
             s["cyclicBehaviour"], 100*float(s["peakDeviatorErrorMean"]), 100*float(s["peakDeviatorErrorWorst"]),
-            s["wallClockTotal"]))
+            run.period(), qs[0], qs[1], s["wallClockTotal"]))
         if int(s["cyclesFinished"]) == 0:
             lines[-1] = lines[-1].replace("| 0.00 / 0.00 |", "| — (no full cycle) |")
     # Several seeds of one density and CSR: the median N_L over the seeds
@@ -530,10 +657,33 @@ def measuredTable(work, runs, fits):
     lines.append("Fits (seed 1) CSR = a N_L^−b on the liquefied runs of each density and coupling (CRR15 = a 15^−b):")
     lines.append("")
     for key, p in sorted(fits.items()):
+        pts = (groups or {}).get(key, [])
+        liq = sorted(n for n, _, _ in pts if n > 0)
+        lo, hi = crrBracket(pts)
+        bracket = "the runs bracket CRR15: %s" % (
+            "%g < CRR15 <= %g" % (lo, hi) if lo is not None and hi is not None else
+            "CRR15 > %g" % lo if lo is not None else "CRR15 <= %g (no run lasted 15 cycles)" % hi if hi is not None
+            else "—")
         if p:
-            lines.append("- %s, %s: CSR = %.3g N_L^−%.3g, CRR15 = %.3g" % (key + (p[0], p[1], p[0]*15**-p[1])))
+            lines.append("- %s, %s: CSR = %.3g N_L^−%.3g on %d runs (N_L %.2f–%.2f), CRR15 = %.3g; %s"
+                         % (key + (p[0], p[1], len(liq), liq[0], liq[-1], p[0]*15**-p[1], bracket)))
         else:
-            lines.append("- %s, %s: fewer than two liquefied runs, no fit" % key)
+            lines.append("- %s, %s: fewer than two liquefied runs, no fit; %s" % (key + (bracket,)))
+    rate = {}
+    for run in runs:
+        s = summary(os.path.join(work, name(run)))
+        if s and run.coupling == "constantVolume" and not run.shearDeltaT:
+            rate.setdefault((run.density, run.seed, run.csr), []).append(
+                (run.period(), nL(s), int(s["cyclesFinished"]), inertialNumbers(os.path.join(work, name(run)), s)[0]))
+    rate = {key: sorted(v) for key, v in rate.items() if len(v) > 1}
+    if rate:
+        lines.append("")
+        lines.append("Rate dependence (constantVolume, the loading period T; I: the inertial number's maximum while"
+                     " r_u < %g):" % RU_QS)
+        lines.append("")
+        for (density, seed, csr), v in sorted(rate.items()):
+            lines.append("- %s (seed %d), CSR %g: %s" % (density, seed, csr, ", ".join(
+                "T %g s: N_L %s (I %.1e)" % (T, "%.2f" % n if n > 0 else "— (%d cycles)" % nc, i) for T, n, nc, i in v)))
     lines.append("")
     lines.append("(%d of %d runs; %s, %s, code %s)" % (done, len(runs), os.uname().nodename,
                                                       time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
