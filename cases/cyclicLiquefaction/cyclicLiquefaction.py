@@ -331,6 +331,9 @@ def report(work, runs, setName=None):
             key = (r.density, r.coupling + ("RealWater_k%g%s" % (r.k, "_kf%g" % r.kf if r.kf else "") if r.realWater and r.coupling != "constantVolume"
                                             else ""))
             groups.setdefault(key, []).append((n, r.csr, r.maxCycles))
+    # the curves: the groups with two CSR or more (not the sweep's single
+    # references)
+    groups = {key: pts for key, pts in groups.items() if len({c for _, c, _ in pts}) > 1}
     fits = {}
     with open(out + "/fits.dat", "w") as f:
         f.write("# density coupling a b CRR15 points: CSR = a N_L^-b on the liquefied runs, CRR15 = a 15^-b\n")
@@ -365,10 +368,7 @@ def report(work, runs, setName=None):
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(6, 4.5))
-        # the curves: the groups with two CSR or more (not the sweep's
-        # single references)
-        curves = [(key, pts) for key, pts in sorted(groups.items()) if len({c for _, c, _ in pts}) > 1]
-        for k, (key, pts) in enumerate(curves):
+        for k, (key, pts) in enumerate(sorted(groups.items())):
             liq = sorted((n, c) for n, c, _ in pts if n > 0)
             if liq:
                 ax.plot([n for n, _ in liq], [c for _, c in liq], "o", color="C%d" % k,
@@ -429,6 +429,14 @@ def report(work, runs, setName=None):
     open(out + "/measured.md", "w").write(table)
     if setName and setName != "tiny":
         writeReadmeBlock(setName, table)
+    if setName == "full":
+        # the full set's curves and sweep, tracked (README.md shows them)
+        doc = os.path.join(ROOT, "doc", "cyclicLiquefaction")
+        os.makedirs(doc, exist_ok=True)
+        for f in ("csrNL.png", "csrNL.dat", "fits.dat", "permeability.png", "permeability.dat"):
+            if os.path.isfile(os.path.join(out, f)):
+                shutil.copy(os.path.join(out, f), doc)
+        print("cyclicLiquefaction: the figures and tables copied to %s" % doc)
     print("cyclicLiquefaction: wrote %s (%d runs)" % (out, len(rows)))
     for line in open(out + "/fits.dat"):
         print("  " + line.rstrip())
@@ -639,14 +647,14 @@ def measuredTable(work, runs, fits, groups=None):
         s = summary(os.path.join(work, name(run)))
         if s and not run.shearDeltaT:
             n = nL(s)
-            bySeeds.setdefault((run.density, run.coupling, run.k, run.csr, run.realWater, run.kf), []).append(
+            bySeeds.setdefault((run.density, run.coupling, run.k, run.csr, run.realWater, run.kf, run.T), []).append(
                 (n if n > 0 else float("inf"), run.seed))
     multi = {key: v for key, v in bySeeds.items() if len(v) > 1}
     if multi:
         lines.append("")
         lines.append("Over the seeds (a run not liquefied counts as N_L > maxCycles):")
         lines.append("")
-        for (density, coupling, k, csr, _, _), v in sorted(multi.items(), key=lambda t: str(t[0])):
+        for (density, coupling, k, csr, _, _, _), v in sorted(multi.items(), key=lambda t: str(t[0])):
             ns = sorted(n for n, _ in v)
             m = len(ns)
             med = ns[m//2] if m % 2 else 0.5*(ns[m//2 - 1] + ns[m//2])
