@@ -297,7 +297,65 @@ solverPerformance darcyPressure::solve(const scalar deltaT)
         storage*pOld - epsilonDot_()
     );
 
-    return pEqn.solve();
+    return solveMatrix(pEqn);
+}
+
+
+solverPerformance darcyPressure::solveMatrix(fvScalarMatrix& pEqn)
+{
+    // fvMatrix::solve() -> solveSegregatedOrCoupled(solverDict())
+    const dictionary& controls = pEqn.solverDict();
+    label maxIter = -1;
+    if (controls.readIfPresent("maxIter", maxIter) && maxIter == 0)
+    {
+        return solverPerformance();
+    }
+    if (controls.lookupOrDefault<word>("type", "segregated") != "segregated")
+    {
+        return pEqn.solve(controls);
+    }
+
+    // solveSegregated: the boundary's diagonal and source added
+    // (addBoundaryDiag, addBoundarySource without the coupled patches), the
+    // solver, the diagonal restored, p's boundary values
+    scalarField saveDiag(pEqn.diag());
+    scalarField totalSource(pEqn.source());
+    const lduAddressing& addr = pEqn.lduAddr();
+    forAll(pEqn.internalCoeffs(), patchi)
+    {
+        const labelUList& faceCells = addr.patchAddr(patchi);
+        const scalarField& c = pEqn.internalCoeffs()[patchi];
+        forAll(faceCells, facei)
+        {
+            pEqn.diag()[faceCells[facei]] += c[facei];
+        }
+    }
+    forAll(p_.boundaryField(), patchi)
+    {
+        if (p_.boundaryField()[patchi].coupled()) continue;
+        const labelUList& faceCells = addr.patchAddr(patchi);
+        const scalarField& c = pEqn.boundaryCoeffs()[patchi];
+        forAll(faceCells, facei)
+        {
+            totalSource[faceCells[facei]] += c[facei];
+        }
+    }
+    solverPerformance perf = lduMatrix::solver::New
+    (
+        p_.name(),
+        pEqn,
+        pEqn.boundaryCoeffs(),
+        pEqn.internalCoeffs(),
+        p_.boundaryField().scalarInterfaces(),
+        controls
+    )->solve(p_.primitiveFieldRef(), totalSource);
+    if (solverPerformance::debug)
+    {
+        perf.print(Info.masterStream(mesh_.comm()));
+    }
+    pEqn.diag() = saveDiag;
+    p_.correctBoundaryConditions();
+    return perf;
 }
 
 

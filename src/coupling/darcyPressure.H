@@ -110,6 +110,12 @@ class darcyPressure
     //- The Laplacian of a corrected or uncorrected scheme
     tmp<fvScalarMatrix> assembledLaplacian();
 
+    //- pEqn.solve(), the segregated path of fvMatrix<scalar>::solveSegregated
+    //  bit for bit, without the mesh's solver-performance record (a
+    //  dictionary entry printed and parsed at every solve, read by nothing
+    //  here) and its profiling label
+    solverPerformance solveMatrix(fvScalarMatrix& pEqn);
+
     //- Stop (naming the cell) unless 0 < n <= 1 everywhere
     void checkPorosity() const;
 

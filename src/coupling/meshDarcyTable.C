@@ -2,6 +2,7 @@
 
 #include "OSspecific.H"
 
+#include <charconv>
 #include <fstream>
 #include <sstream>
 
@@ -65,13 +66,20 @@ OFstream& meshDarcyTable::stream()
 
 void meshDarcyTable::write(const std::vector<double>& row)
 {
-    OFstream& os = stream();
+    // The row formatted at once: to_chars(general, 12) is printf's %.12g,
+    // the stream's precision(12) output character for character, without
+    // the stream's per-value locale machinery (a row per fluid step)
+    std::ostream& os = stream().stdStream();
+    line_.resize(row.size()*32 + 1);
+    char* p = line_.data();
+    char* const end = p + line_.size();
     for (std::size_t i = 0; i < row.size(); ++i)
     {
-        if (i) os << ' ';
-        os << row[i];
+        if (i) *p++ = ' ';
+        p = std::to_chars(p, end, row[i], std::chars_format::general, 12).ptr;
     }
-    os  << nl;
+    *p++ = '\n';
+    os.write(line_.data(), p - line_.data());
 }
 
 

@@ -42,6 +42,8 @@ class meshDarcyTable
     autoPtr<OFstream> os_;
     //- A continued run's rows, until its first row
     std::unique_ptr<std::string> kept_;
+    //- write()'s row buffer (kept: no allocation per row)
+    std::vector<char> line_;
 
     //- The stream, opened (rewritten with the kept rows) when needed
     OFstream& stream();
