@@ -285,17 +285,48 @@ solverPerformance darcyPressure::solve(const scalar deltaT)
     const dimensionedScalar dt("deltaT", dimTime, deltaT);
     const dimensionedScalar Kf("Kf", dimPressure, water_.fluidBulkModulus);
 
-    // (n/Kf)/deltaT: implicit Euler storage, p_old = p before this call
-    const volScalarField::Internal storage(porosity_()/(Kf*dt));
-    const volScalarField::Internal pOld(p_());
-
-    fvScalarMatrix pEqn
-    (
-        fvm::Sp(storage, p_)
-      - laplacianMatrix()
-     ==
-        storage*pOld - epsilonDot_()
-    );
+    // fvm::Sp(storage, p) - laplacian == storage*p_old - epsilonDot, with
+    // storage = (n/Kf)/deltaT (implicit Euler, p_old = p before this call),
+    // assembled in the Laplacian's own matrix: the operations of the
+    // operators (Sp's diagonal V s less the Laplacian's, the Laplacian's
+    // coefficients subtracted from Sp's zeros, the source plus V (s p_old -
+    // epsilonDot)) in their order, without their temporaries
+    tmp<fvScalarMatrix> tEqn(laplacianMatrix());
+    fvScalarMatrix& pEqn = tEqn.ref();
+    const scalar KfDt = (Kf*dt).value();
+    const scalarField& V = mesh_.V().field();
+    const scalarField& n = porosity_.primitiveField();
+    const scalarField& pOld = p_.primitiveField();
+    const scalarField& epsDot = epsilonDot_.primitiveField();
+    scalarField& diag = pEqn.diag();
+    scalarField& source = pEqn.source();
+    forAll(diag, celli)
+    {
+        const scalar storage = n[celli]/KfDt;
+        diag[celli] = V[celli]*storage - diag[celli];
+        source[celli] = (0.0 - source[celli]) + V[celli]*(storage*pOld[celli] - epsDot[celli]);
+    }
+    if (pEqn.hasUpper())
+    {
+        scalarField& upper = pEqn.upper();
+        forAll(upper, facei) upper[facei] = -upper[facei];
+    }
+    if (pEqn.hasLower())
+    {
+        scalarField& lower = pEqn.lower();
+        forAll(lower, facei) lower[facei] = -lower[facei];
+    }
+    forAll(pEqn.internalCoeffs(), patchi)
+    {
+        scalarField& ic = pEqn.internalCoeffs()[patchi];
+        forAll(ic, facei) ic[facei] = 0.0 - ic[facei];
+        scalarField& bc = pEqn.boundaryCoeffs()[patchi];
+        forAll(bc, facei) bc[facei] = 0.0 - bc[facei];
+    }
+    if (pEqn.faceFluxCorrectionPtr())
+    {
+        pEqn.faceFluxCorrectionPtr()->negate();
+    }
 
     return solveMatrix(pEqn);
 }
