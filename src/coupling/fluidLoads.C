@@ -103,7 +103,8 @@ void fluidLoads::compute
     const particleMeshMap& map,
     const volScalarField& p,
     const volVectorField& gradP,
-    const volScalarField& porosity
+    const volScalarField& porosity,
+    const meshParticleView* view
 )
 {
     forAll(patches_, w)
@@ -121,6 +122,7 @@ void fluidLoads::compute
             const dem::Vec3 nIn = wall->closestPoint(demIO::toVec3(Cf[f])).normal;
             normal -= pf[f]*demIO::toVec3(Sf[f]).dot(nIn);
         }
+        reduce(normal, sumOp<scalar>());
         if (!cell_)
         {
             // Scene: the patch is the wall's face of the box, normal to an
@@ -145,7 +147,31 @@ void fluidLoads::compute
         loads_[w].force *= area/patchArea;
         loads_[w].normal = normal*area/patchArea;
     }
-    map.fluidForces(p, gradP, porosity, world.particles, scratch_);
+    if (!view)
+    {
+        map.fluidForces(p, gradP, porosity, world.particles, scratch_);
+        particleForces_.hold(scratch_, world.particles.id);
+        return;
+    }
+    const dem::Particles& P = view->particles();
+    map.fluidForces(p, gradP, porosity, P, scratch_);
+    std::vector<double> values(3*P.size());
+    std::vector<char> found(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        found[i] = map.locator().centreCell(i) >= 0;
+        for (direction d = 0; d < 3; ++d) values[3*i + d] = scratch_[i][d];
+    }
+    std::vector<double> owned, ghosts;
+    view->toOwners(values, found, 3, owned);
+    world.communicator()->ownersToGhosts(world, 3, owned, ghosts);
+    const std::size_t n = world.particles.size();
+    scratch_.resize(n + ghosts.size()/3);
+    for (std::size_t i = 0; i < n; ++i) scratch_[i] = dem::Vec3(owned[3*i], owned[3*i + 1], owned[3*i + 2]);
+    for (std::size_t k = 0; k < ghosts.size()/3; ++k)
+    {
+        scratch_[n + k] = dem::Vec3(ghosts[3*k], ghosts[3*k + 1], ghosts[3*k + 2]);
+    }
     particleForces_.hold(scratch_, world.particles.id);
 }
 
@@ -153,6 +179,9 @@ void fluidLoads::compute
 void fluidLoads::addTo(dem::World& world)
 {
     particleForces_.addTo(world.particles);
+    // (parallel: every rank holds the whole loads; the reduction point sums
+    // the walls' forces over the ranks)
+    if (!Pstream::master()) return;
     forAll(patches_, w)
     {
         dem::Wall& wall = *world.walls[walls_[w]];

@@ -30,6 +30,7 @@ SourceFiles
 
 #include "heldParticleForces.H"
 #include "particleMeshMap.H"
+#include "meshParticleView.H"
 #include "meshStretch.H"
 
 #include "dem/World.hpp"
@@ -72,20 +73,26 @@ public:
     fluidLoads(const fvMesh& mesh, const dem::World& world, const lab::TriaxialCell* cell);
 
     //- The loads of the current p (its gradient gradP = fvc::grad(p))
-    //  and porosity
+    //  and porosity. A parallel run (view: the particles this part of the
+    //  mesh needs): the walls' loads summed over the ranks; each ball's
+    //  force from the rank whose cells hold its centre, held by its owner
+    //  and by the ranks holding it as a ghost (it may migrate there before
+    //  the next fluid step)
     void compute
     (
         const dem::World& world,
         const particleMeshMap& map,
         const volScalarField& p,
         const volVectorField& gradP,
-        const volScalarField& porosity
+        const volScalarField& porosity,
+        const meshParticleView* view = nullptr
     );
 
     //- The mesh lags the walls (meshStretch::frame)
     void setFrame(const meshFrame& f) { frame_ = f; }
 
-    //- The held loads added to the particles' and walls' forces
+    //- The held loads added to the particles' and walls' forces (parallel:
+    //  the walls' on the master only, the reduction point sums them)
     void addTo(dem::World& world);
 
     const labelList& patches() const { return patches_; }

@@ -100,7 +100,7 @@ meshDarcyCoupling::meshDarcyCoupling
     storage_(mesh, map_, coeffs),
     loads_(mesh, world, cell),
     stability_(mesh, mapDict_),
-    table_(runTime.path()/"postProcessing"/"meshDarcy"/"0"),
+    table_(runTime.globalPath()/"postProcessing"/"meshDarcy"/"0"),
     startDir_(runTime.timePath()/"uniform")
 {
     if (couplingInterval_ < 1)
@@ -108,6 +108,23 @@ meshDarcyCoupling::meshDarcyCoupling
         FatalIOErrorInFunction(coeffs)
             << "couplingInterval " << couplingInterval_ << " in " << coeffs.name()
             << " must be at least 1 (DEM steps per fluid step)" << exit(FatalIOError);
+    }
+    if (Pstream::parRun())
+    {
+        checkParallel(coeffs);
+        view_.reset(new meshParticleView(mesh));
+        map_.setParallel([this](std::vector<double>& v) { view_->sumOverCopies(v, 1); });
+        // The largest H_c = support 2 R_c/sqrt(3) of the blockMesh's cells
+        // (solidVolumeKernel; the mesh is on the blockMesh points here)
+        const labelListList& cellPoints = mesh.cellPoints();
+        const pointField& points = mesh.points();
+        const vectorField& C = mesh.cellCentres();
+        scalar R2 = 0;
+        forAll(C, celli)
+        {
+            for (const label pointi : cellPoints[celli]) R2 = max(R2, magSqr(points[pointi] - C[celli]));
+        }
+        cellSupport_ = returnReduce(map_.kernelSupport()*2/std::sqrt(3.0)*std::sqrt(R2), maxOp<scalar>());
     }
     if (!cell_)
     {
@@ -123,7 +140,7 @@ meshDarcyCoupling::meshDarcyCoupling
         return;
     }
 
-    Info<< "meshDarcy: " << mesh.nCells() << " cells (";
+    Info<< "meshDarcy: " << returnReduce(mesh.nCells(), sumOp<label>()) << " cells (";
     motion_->describe(Info);
     Info<< "; triaxial cell radius " << cell->radius()
         << " m, z " << cell->bottomZ() << " to " << cell->topZ() << " m), Kf "
@@ -137,7 +154,7 @@ meshDarcyCoupling::meshDarcyCoupling
     motion_->place(world);
     useFrame();
     scalarField Vvoid;
-    storage_.mapSolid(world.particles, Vvoid);
+    storage_.mapSolid(mapped(world), Vvoid);
     storage_.setPorosity(fluid_.porosity(), Vvoid);
     const fluidStiffness s = stiffness(world);
     const scalar T = s.couplingStepLimit();
@@ -149,6 +166,60 @@ meshDarcyCoupling::meshDarcyCoupling
         << label(min(std::floor(T/world.timeStep()), scalar(labelMax))) << " DEM steps of "
         << world.timeStep() << " s (couplingInterval " << couplingInterval_ << "); DEM step limit with the"
         << " fluid " << s.timeStepLimit() << " s (start-up estimate)" << nl;
+}
+
+
+// * * * * * * * * * * * * * * * * Parallel  * * * * * * * * * * * * * * * * //
+
+void meshDarcyCoupling::checkParallel(const dictionary& coeffs) const
+{
+    // What the parallel deposit and forces do (doc/parallel.md); the rest
+    // is refused, naming the entry
+    auto refuse = [&](const std::string& what)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "couplingModel meshDarcy with " << what.c_str() << " (" << coeffs.name()
+            << ") runs serial only in this version: in parallel, mapping kernel with"
+            << " pressureInterpolation cellPoint or cell, sourceParticles all, in a triaxial"
+            << " cell (doc/parallel.md)" << exit(FatalIOError);
+    };
+    if (!cell_) refuse("a static scene (no triaxialCell)");
+    if (map_.method() != particleMeshMap::mappingMethod::kernel)
+    {
+        refuse("mapping " + particleMeshMap::mappingMethodNames[map_.method()]);
+    }
+    const particleMeshMap::interpolationMethod i = map_.pressureInterpolation();
+    if (i != particleMeshMap::interpolationMethod::cellPoint && i != particleMeshMap::interpolationMethod::cell)
+    {
+        refuse("pressureInterpolation " + particleMeshMap::interpolationMethodNames[i]);
+    }
+    if (storage_.skeletonSource()) refuse("sourceParticles skeleton");
+}
+
+
+scalar meshDarcyCoupling::globalMaxRadius(const dem::Particles& P)
+{
+    scalar rMax = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) rMax = max(rMax, P.radius[i]);
+    return returnReduce(rMax, maxOp<scalar>());
+}
+
+
+const dem::Particles& meshDarcyCoupling::mapped(const dem::World& world, scalar reach)
+{
+    if (!view_) return world.particles;
+    if (reach < 0)
+    {
+        // A ball reaches the cells within max(H_c, 2.41 r) of it in the
+        // kernel's frame (the blockMesh's): here at most that over the
+        // smallest scale of this frame to the blockMesh's
+        const meshFrame toBlockMesh(motion_->referenceFrame());
+        const vector& k = toBlockMesh.scale;
+        const scalar rMax = globalMaxRadius(world.particles)*std::cbrt(k.x()*k.y()*k.z());
+        reach = 1.01*max(cellSupport_, solidVolumeKernel::particleSupport*rMax)/cmptMin(k);
+    }
+    view_->build(world.particles, reach);
+    return view_->particles();
 }
 
 
@@ -202,7 +273,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
 {
     motion_->place(world);
     useFrame();
-    storage_.start(world);
+    storage_.start(world, view_ ? &mapped(world) : nullptr);
     storage_.setPorosity(fluid_.porosity());
 
     volScalarField& p = fluid_.p();
@@ -210,7 +281,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     p.correctBoundaryConditions();
     fluid_.epsilonDot().primitiveFieldRef() = 0;
     fluid_.epsilonDot().correctBoundaryConditions();
-    loads_.compute(world, map_, fluid_.p(), fluid_.gradP(), fluid_.porosity());
+    loads_.compute(world, map_, fluid_.p(), fluid_.gradP(), fluid_.porosity(), view_.get());
 
     const scalar Vmesh = gSum(storage_.V());
     const scalar Vvoid = storage_.voidVolume();
@@ -231,7 +302,7 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     // The time series of the coupled stage (one file per run: a second
     // activation appends)
     table_.open(loadWallNames(world), false, 0);
-    writeRow(world);
+    writeRow(world, true);
 
     applyLimits(world, stiffness(world));
     lastUpdate_ = world.time();
@@ -241,6 +312,13 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
 
 void meshDarcyCoupling::resume(dem::World& world, const char* what)
 {
+    if (view_)
+    {
+        FatalErrorInFunction
+            << "couplingModel meshDarcy: a coupled stage continued in parallel (" << what << " from "
+            << startDir_ << ") runs serial only in this version: the processor directories hold no"
+            << " meshDarcyState (doc/parallel.md)" << exit(FatalError);
+    }
     readState(world);
     table_.open(loadWallNames(world), true, lastUpdate_);
     Info<< "meshDarcy: " << what << " continues from " << (startDir_/meshDarcyState::fileName_)
@@ -322,7 +400,8 @@ void meshDarcyCoupling::fluidStep(dem::World& world)
     meshFramePositions framed(world.particles, motion_->frame(), framedX_);
     {
         const auto t = timers_.time(tMapping_);
-        storage_.step(world, dtf, fluid_.p(), fluid_.fluidBulkModulus(), fluid_.epsilonDot());
+        storage_.step(world, dtf, fluid_.p(), fluid_.fluidBulkModulus(), fluid_.epsilonDot(),
+                      view_ ? &mapped(world) : nullptr);
         storage_.setPorosity(fluid_.porosity());
     }
     {
@@ -333,7 +412,7 @@ void meshDarcyCoupling::fluidStep(dem::World& world)
     ++fluidSteps_;
     {
         const auto t = timers_.time(tForces_);
-        loads_.compute(world, map_, fluid_.p(), fluid_.gradP(), fluid_.porosity());
+        loads_.compute(world, map_, fluid_.p(), fluid_.gradP(), fluid_.porosity(), view_.get());
     }
     if (table_.opened()) writeRow(world);
 }
@@ -464,7 +543,7 @@ std::vector<std::string> meshDarcyCoupling::loadWallNames(const dem::World& worl
 }
 
 
-void meshDarcyCoupling::writeRow(const dem::World& world)
+void meshDarcyCoupling::writeRow(const dem::World& world, const bool contactsSummed)
 {
     const scalarField& V = mesh_.V().field();
     const scalarField& p = fluid_.p().primitiveField();
@@ -477,7 +556,12 @@ void meshDarcyCoupling::writeRow(const dem::World& world)
     for (const fluidLoads::wallLoad& l : loads_.loads()) row.push_back(l.normal);
     for (const std::size_t wi : loads_.walls()) row.push_back(world.walls[wi]->position());
     // Called before this coupling adds its loads: normalForce holds the contacts'
-    for (const std::size_t wi : loads_.walls()) row.push_back(world.walls[wi]->normalForce);
+    for (const std::size_t wi : loads_.walls())
+    {
+        scalar f = world.walls[wi]->normalForce;
+        if (view_ && !contactsSummed) reduce(f, sumOp<scalar>());
+        row.push_back(f);
+    }
     table_.write(row);
 }
 
@@ -500,12 +584,17 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     scalarField Vp(mesh_.nCells(), 0);
     vectorField& U = Us.primitiveFieldRef();
     const meshFrame& frame = motion_->frame();
-    for (std::size_t i = 0; i < particles.size(); ++i)
+    // (parallel: the balls near this part of the mesh, each in the part
+    // whose cells hold it)
+    meshParticleView near(mesh_);
+    if (view_) near.build(particles, 2*globalMaxRadius(particles));
+    const dem::Particles& P = view_ ? near.particles() : particles;
+    for (std::size_t i = 0; i < P.size(); ++i)
     {
-        const label celli = mesh_.findCell(frame.toMesh(demIO::toVector(particles.x[i])));
+        const label celli = mesh_.findCell(frame.toMesh(demIO::toVector(P.x[i])));
         if (celli < 0) continue;
-        const scalar v = 4.0/3.0*constant::mathematical::pi*std::pow(particles.radius[i], 3);
-        U[celli] += v*demIO::toVector(particles.v[i]);
+        const scalar v = 4.0/3.0*constant::mathematical::pi*std::pow(P.radius[i], 3);
+        U[celli] += v*demIO::toVector(P.v[i]);
         Vp[celli] += v;
     }
     forAll(U, celli)
@@ -525,7 +614,10 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     );
     x.write();
 
-    // The exact restart state (resumeShearing reads it back)
+    // The exact restart state (resumeShearing reads it back); not in
+    // parallel (a per-processor state is not written: continuing a coupled
+    // stage in parallel is refused)
+    if (view_) return true;
     meshDarcyState s;
     s.lastUpdate = lastUpdate_;
     s.fluidSteps = fluidSteps_;
@@ -554,6 +646,21 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
 bool meshDarcyCoupling::particlePressure(const dem::Particles& particles, std::vector<double>& pp) const
 {
     if (!active_) return false;
+    if (view_)
+    {
+        // The pressure from the part of the mesh that holds each centre
+        dem::Particles framed(particles);
+        std::vector<dem::Vec3> store;
+        meshFramePositions swap(framed, motion_->frame(), store);
+        meshParticleView near(mesh_);
+        near.build(framed, 2*globalMaxRadius(framed));
+        std::vector<double> ppNear;
+        map_.particlePressure(fluid_.p(), near.particles(), ppNear);
+        std::vector<char> found(ppNear.size());
+        for (std::size_t i = 0; i < found.size(); ++i) found[i] = map_.locator().centreCell(i) >= 0;
+        near.toOwners(ppNear, found, 1, pp);
+        return true;
+    }
     if (motion_->frame().identity)
     {
         map_.particlePressure(fluid_.p(), particles, pp);

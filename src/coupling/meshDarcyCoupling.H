@@ -145,6 +145,7 @@ SourceFiles
 #include "fluidStiffness.H"
 #include "stabilityEstimate.H"
 #include "meshDarcyTable.H"
+#include "meshParticleView.H"
 
 #include "laboratory/Coupling.hpp"
 #include "laboratory/TriaxialCell.hpp"
@@ -191,6 +192,23 @@ class meshDarcyCoupling
     //- Work array: the particle positions in the mesh's frame
     std::vector<dem::Vec3> framedX_;
 
+    //- A parallel run: the particles this rank's part of the mesh needs
+    //  (null in a serial run), and the largest kernel support of a cell of
+    //  the blockMesh
+    std::unique_ptr<meshParticleView> view_;
+    scalar cellSupport_ = 0;
+
+    //- Refuse what runs serial only (a parallel run)
+    void checkParallel(const dictionary& coeffs) const;
+
+    //- The particles to map: world.particles (serial) or, parallel, the
+    //  view of them within `reach` of this part of the mesh (kernel's
+    //  support by default), built now (collective)
+    const dem::Particles& mapped(const dem::World& world, scalar reach = -1);
+
+    //- The largest radius of the owned particles over all ranks
+    static scalar globalMaxRadius(const dem::Particles& particles);
+
     //- The mesh's frame (meshStretch::frame) to the storage and the map
     void useFrame();
     //- One fluid step over deltaT_f
@@ -201,7 +219,9 @@ class meshDarcyCoupling
     void resume(dem::World& world, const char* what);
     void readState(dem::World& world);
     //- One row of the time series
-    void writeRow(const dem::World& world);
+    //  (contactsSummed: the walls' normalForce is summed over the ranks
+    //  already, as between steps; in a step it is this rank's contacts')
+    void writeRow(const dem::World& world, bool contactsSummed = false);
     std::vector<std::string> loadWallNames(const dem::World& world) const;
 
     //- The stability limits of a coupled start: print them, lower the

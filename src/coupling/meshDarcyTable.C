@@ -1,6 +1,7 @@
 #include "meshDarcyTable.H"
 
 #include "OSspecific.H"
+#include "Pstream.H"
 
 #include <fstream>
 #include <sstream>
@@ -19,6 +20,8 @@ meshDarcyTable::meshDarcyTable(const fileName& dir)
 void meshDarcyTable::open(const std::vector<std::string>& walls, const bool append, const double upTo)
 {
     if (opened()) return;
+    opened_ = true;
+    if (!Pstream::master()) return;     // (parallel: the master writes it)
     const fileName file(this->file());
     if (append && isFile(file))
     {
@@ -65,6 +68,7 @@ OFstream& meshDarcyTable::stream()
 
 void meshDarcyTable::write(const std::vector<double>& row)
 {
+    if (!Pstream::master()) return;
     OFstream& os = stream();
     for (std::size_t i = 0; i < row.size(); ++i)
     {

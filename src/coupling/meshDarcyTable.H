@@ -39,6 +39,9 @@ namespace poroDem
 class meshDarcyTable
 {
     const fileName dir_;
+
+    //- open() called (on every rank; the master alone writes the file)
+    bool opened_ = false;
     autoPtr<OFstream> os_;
     //- A continued run's rows, until its first row
     std::unique_ptr<std::string> kept_;
@@ -57,7 +60,7 @@ public:
     //  file exists) the rows up to time upTo kept; nothing if open
     void open(const std::vector<std::string>& walls, bool append, double upTo);
 
-    bool opened() const { return os_ || kept_; }
+    bool opened() const { return opened_; }
 
     //- One row (opened)
     void write(const std::vector<double>& row);

@@ -43,8 +43,9 @@ public:
         store_(store)
     {
         if (frame.identity) return;
-        store_.resize(particles.size());
-        for (std::size_t i = 0; i < particles.size(); ++i)
+        // (the ghosts too: the arrays keep their extent, sizeWithGhosts)
+        store_.resize(particles.x.size());
+        for (std::size_t i = 0; i < particles.x.size(); ++i)
         {
             store_[i] = demIO::toVec3(frame.toMesh(demIO::toVector(particles.x[i])));
         }

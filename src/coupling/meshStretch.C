@@ -125,6 +125,10 @@ cylinderStretch::cylinderStretch(fvMesh& mesh, const lab::TriaxialCell& cell, co
         z0_ = min(z0_, x.z());
         z1_ = max(z1_, x.z());
     }
+    // (parallel: the whole mesh's)
+    reduce(rMax_, maxOp<scalar>());
+    reduce(z0_, minOp<scalar>());
+    reduce(z1_, maxOp<scalar>());
     // The radius of the circle with the mesh's cross-section area: the
     // polygon of the cylinder patch (16 facets: 2.5 % less area than its
     // circle) is stretched to the same volume as the cell, so that the void
@@ -215,6 +219,8 @@ boxStretch::boxStretch(fvMesh& mesh, const dem::World& world, const scalar toler
         lo0_ = min(lo0_, x);
         hi0_ = max(hi0_, x);
     }
+    reduce(lo0_, minOp<point>());    // (parallel: the whole mesh's)
+    reduce(hi0_, maxOp<point>());
     // A plane wall named like a patch and normal to an axis bounds the box
     // along it: lower if its normal points along +e (particles above it),
     // upper if along -e. (fluidLoads refuses other walls named like patches.)

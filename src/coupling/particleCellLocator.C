@@ -34,6 +34,7 @@ void Foam::poroDem::particleCellLocator::beginSearch() const
         centreAt_.reset();
         tets_.reset();
         centrePoints_ = points;
+        if (partOfMesh_) partBounds_ = boundBox(points, false);
     }
     centrePointsEvent_ = event;
 }
@@ -141,6 +142,16 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
         lastCell_ = celli;
         return celli;
     }
+    if (partOfMesh_)
+    {
+        // Outside this part's box (most of the halo): not here
+        const scalar tol = 1e-9*mag(partBounds_.span());
+        if (!partBounds_.contains(pt) && magSqr(pt - partBounds_.nearest(pt)) > tol*tol)
+        {
+            centreCell_[i] = -1;
+            return -1;
+        }
+    }
     if (seed < 0 || seed >= mesh_.nCells())
     {
         seed = (lastCell_ >= 0 && lastCell_ < mesh_.nCells()) ? lastCell_ : 0;
@@ -150,6 +161,11 @@ Foam::label Foam::poroDem::particleCellLocator::locateCentre
     if (celli < 0)
     {
         celli = globalFind(pt);
+    }
+    if (celli < 0 && partOfMesh_)
+    {
+        centreCell_[i] = -1;
+        return -1;
     }
     if (celli < 0)
     {

@@ -30,6 +30,7 @@ SourceFiles
 #include "meshSearch.H"
 
 #include "particleTets.H"
+#include "boundBox.H"
 #include "interpolationCellPoint.H"
 
 #include "dem/HeldById.hpp"
@@ -85,6 +86,11 @@ private:
 
     mutable searchStatistics stats_;
 
+    //- A parallel run's part of the mesh: a centre outside it is in
+    //  another rank's part (centreCell -1), not an error
+    bool partOfMesh_ = false;
+    mutable boundBox partBounds_;
+
 public:
 
     explicit particleCellLocator(const fvMesh& mesh);
@@ -115,8 +121,13 @@ public:
     label globalFind(const point& pt) const;
 
     //- Cell of particle i's centre (hint -> walk -> octree), after sync();
-    //  FatalError naming the particle when it is outside the mesh
+    //  FatalError naming the particle when it is outside the mesh (with
+    //  setPartOfMesh: -1, another rank's part holds it or none does)
     label locateCentre(const dem::Particles& particles, std::size_t i) const;
+
+    //- The mesh is this rank's part of a parallel run's
+    void setPartOfMesh() { partOfMesh_ = true; }
+    bool partOfMesh() const { return partOfMesh_; }
 
     //- beginSearch(), sync() and locateCentre() of every particle
     void locateAllCentres(const dem::Particles& particles) const;

@@ -85,7 +85,8 @@ void Foam::poroDem::particleFluidForce::particlePressure
     {
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
-            pp[i] = p[locator_.centreCell(i)];
+            const label celli = locator_.centreCell(i);
+            pp[i] = celli < 0 ? 0 : p[celli];   // (-1: another rank's part of the mesh)
         }
         return;
     }
@@ -106,7 +107,7 @@ void Foam::poroDem::particleFluidForce::particlePressure
     const particleCellLocator::cellPointValues<scalar> interp(p);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        pp[i] = locator_.interpolate(interp, i);
+        pp[i] = locator_.centreCell(i) < 0 ? 0 : locator_.interpolate(interp, i);
     }
 }
 
@@ -121,8 +122,10 @@ void Foam::poroDem::particleFluidForce::fluidForces
 {
     // Only cell and cellPoint read grad(p) (kernel: the interpolant's own
     // gradient; faceGradient: snGrad)
+    // (a parallel run: every rank, particles or not, for the collective
+    // gradient and point interpolation)
     const bool needsGradient =
-        force_ != forceModel::none && !particles.empty()
+        force_ != forceModel::none && (!particles.empty() || locator_.partOfMesh())
      && (interpolation_ == interpolationMethod::cell || interpolation_ == interpolationMethod::cellPoint);
     if (!needsGradient)
     {
@@ -157,7 +160,7 @@ void Foam::poroDem::particleFluidForce::forces
 ) const
 {
     F.assign(particles.size(), dem::Vec3::Zero());
-    if (force_ == forceModel::none || particles.empty())
+    if (force_ == forceModel::none || (particles.empty() && !locator_.partOfMesh()))
     {
         return;
     }
@@ -185,6 +188,7 @@ void Foam::poroDem::particleFluidForce::forces
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const label celli = locator_.centreCell(i);
+        if (celli < 0) continue;    // another rank's part of the mesh
         const vector g =
             tsn.valid() ? faceGradient(tsn(), demIO::toVector(particles.x[i]), celli)
           : interp.valid() ? locator_.interpolate(interp(), i)

@@ -19,7 +19,8 @@ Description
                            faceGradient | kernel); mesh -> walls: patchForce.
 
     The methods are described in the parts' headers. A centre outside the
-    mesh is a FatalError naming the particle. Serial only.
+    mesh is a FatalError naming the particle. In parallel (setParallel)
+    each rank maps onto its part of the mesh (meshParticleView.H).
 
     meshDarcyCoeffs entries read here (all optional):
     \verbatim
@@ -146,6 +147,16 @@ public:
         //- kernel: positions x are on a stretch of the mesh the map was
         //  built on, offset + scale x on that mesh (meshStretch::referenceFrame)
         void setKernelFrame(const vector& scale, const vector& offset) { volume_.setKernelFrame(scale, offset); }
+
+        //- A parallel run: the mesh is this rank's part (a centre outside it
+        //  is another rank's), and copySum sums a value per particle over
+        //  every rank's copy of it (the kernel's normalisation;
+        //  meshParticleView::sumOverCopies); mapping kernel only
+        void setParallel(std::function<void(std::vector<double>&)> copySum)
+        {
+            locator_.setPartOfMesh();
+            volume_.setCopySum(std::move(copySum));
+        }
 
         //- The mesh lags the walls' stretch: its gradients times s are the
         //  cell's (meshFrame::scale; one: no lag)

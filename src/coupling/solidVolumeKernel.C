@@ -432,4 +432,50 @@ void Foam::poroDem::solidVolumeKernel::depositParticle
 }
 
 
+Foam::scalar Foam::poroDem::solidVolumeKernel::rawSum
+(
+    const std::size_t i,
+    const point& x,
+    const scalar r
+)
+{
+    const point xr = toRef(x);
+    const scalar rr = r*radiusScale_;
+    const scalar skin = skinFactor*rr;
+    if (magSqr(xr - anchor_[i]) > skin*skin)
+    {
+        collect(xr, particleSupport*rr, skin, candidates_[i]);
+        anchor_[i] = xr;
+    }
+    return rawWeights(xr, rr, candidates_[i]);
+}
+
+
+void Foam::poroDem::solidVolumeKernel::depositWithSum
+(
+    const std::size_t i,
+    const point& x,
+    const scalar r,
+    const label centreCell,
+    const scalar Vp,
+    const scalar sum,
+    scalarField& Vs
+) const
+{
+    if (!(sum > 0))
+    {
+        if (centreCell >= 0) Vs[centreCell] += Vp*1.0;   // as weighOver's fallback
+        return;
+    }
+    const candidateList& candidates = candidates_[i];
+    rawWeights(toRef(x), r*radiusScale_, candidates);
+    const scalar inv = 1/sum;
+    const std::vector<label>& cells = candidates.cells;
+    for (std::size_t j = 0; j < cells.size(); ++j)
+    {
+        Vs[cells[j]] += Vp*(weights_[j]*inv);
+    }
+}
+
+
 // ************************************************************************* //

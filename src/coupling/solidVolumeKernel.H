@@ -162,6 +162,18 @@ public:
         std::size_t i, const point& x, scalar r, label centreCell, scalar Vp, scalarField& Vs
     );
 
+    //- A parallel run (the ball's cells on several ranks): the sum of
+    //  particle i's unnormalised weights over this rank's cells (its
+    //  candidates rebuilt as depositParticle does) ...
+    scalar rawSum(std::size_t i, const point& x, scalar r);
+
+    //- ... and Vs[c] += Vp w_c with the sum over all ranks (centreCell -1:
+    //  the centre is in another rank's cells)
+    void depositWithSum
+    (
+        std::size_t i, const point& x, scalar r, label centreCell, scalar Vp, scalar sum, scalarField& Vs
+    ) const;
+
     //- The skin of the candidates as a fraction of the ball's radius
     static const scalar skinFactor;
 

@@ -267,8 +267,15 @@ void Foam::poroDem::solidVolumeMap::solidVolume
         {
             rMax = max(rMax, r);
         }
+        // (parallel: the bins of every rank for the same balls)
+        if (copySum_) reduce(rMax, maxOp<scalar>());
         kernel_.update(rMax);
         kernel_.sync(particles.id);
+        if (copySum_)
+        {
+            depositAcrossRanks(particles, Vs, include);
+            return;
+        }
     }
 
     const bool smooth =
@@ -344,6 +351,35 @@ void Foam::poroDem::solidVolumeMap::solidVolume
             }
         }
         stats.samples += nS;
+    }
+}
+
+
+void Foam::poroDem::solidVolumeMap::depositAcrossRanks
+(
+    const dem::Particles& particles,
+    scalarField& Vs,
+    const std::vector<char>* include
+)
+{
+    // The sum of each ball's weights over this rank's cells, summed over
+    // the ranks, then the deposit into this rank's cells: the serial
+    // weights but for the order of the sum
+    const std::size_t n = particles.size();
+    std::vector<double> sum(n, 0.0);
+    std::vector<label> centre(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (include && !(*include)[i]) continue;
+        centre[i] = locator_.locateCentre(particles, i);
+        sum[i] = kernel_.rawSum(i, demIO::toVector(particles.x[i]), particles.radius[i]);
+    }
+    copySum_(sum);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (include && !(*include)[i]) continue;
+        const scalar r = particles.radius[i];
+        kernel_.depositWithSum(i, demIO::toVector(particles.x[i]), r, centre[i], dem::sphereVolume(r), sum[i], Vs);
     }
 }
 

@@ -51,6 +51,7 @@ SourceFiles
 
 #include "dem/HeldById.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace Foam
@@ -97,6 +98,19 @@ private:
     scalarListList pointWeights_;
     pointField weightPoints_;
 
+    //- A parallel run: per particle, the sum over every rank's copy
+    //  (meshParticleView::sumOverCopies); empty in a serial run
+    std::function<void(std::vector<double>&)> copySum_;
+
+    //- The kernel deposit of a parallel run: each ball's weights
+    //  normalised over the cells of all ranks
+    void depositAcrossRanks
+    (
+        const dem::Particles& particles,
+        scalarField& Vs,
+        const std::vector<char>* include
+    );
+
 
     // Private Member Functions
 
@@ -133,6 +147,10 @@ public:
 
     //- kernel: the positions given are a stretch of the mesh it was built
     //  on (solidVolumeKernel::setReferenceFrame)
+    //- A parallel run (mapping kernel only): the sum over the ranks'
+    //  copies of each particle
+    void setCopySum(std::function<void(std::vector<double>&)> f) { copySum_ = std::move(f); }
+
     void setKernelFrame(const vector& scale, const vector& offset) { kernel_.setReferenceFrame(scale, offset); }
 
     //- Sample offsets for a unit radius (empty for cellCentre and kernel)

@@ -9,7 +9,9 @@ Description
     one-ball stiffness k_f: up to 32 balls, each displaced by +-0.2 r along
     x, y, z on a probe map of its own, the solid it moves across faces
     raising p by Kf dVs/(n V) and the pressure pushing it back. Its limits()
-    are what the solver is to apply (fluidStiffness::limits()).
+    are what the solver is to apply (fluidStiffness::limits()). A parallel
+    run probes the same balls on every rank (by id) across the ranks' cells
+    and takes maxima over the ranks: every rank gets the same limits.
 
 SourceFiles
     stabilityEstimate.C
@@ -38,6 +40,13 @@ class stabilityEstimate
     const fvMesh& mesh_;
     //- particleMeshMap entries of the probe's map (the coupling's)
     const dictionary mapDict_;
+
+    //- A ball probed: position, radius, density, mass
+    struct probeBall { dem::Vec3 x; double radius, density, mass; };
+
+    //- Up to 32 balls: serial, at equal strides of the storage order;
+    //  parallel, of the ids over all ranks (the same on every rank)
+    static std::vector<probeBall> probeBalls(const dem::Particles& P);
 
 public:
 

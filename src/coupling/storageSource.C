@@ -69,10 +69,10 @@ void storageSource::mapSolid(const dem::Particles& particles, scalarField& Vvoid
 }
 
 
-void storageSource::start(const dem::World& world)
+void storageSource::start(const dem::World& world, const dem::Particles* mapped)
 {
     scalarField Vvoid;
-    mapSolid(world.particles, Vvoid);
+    mapSolid(mapped ? *mapped : world.particles, Vvoid);
     setVoid(Vvoid);
     if (skeletonSource_) skeleton_.start(world, map_, Vs_);
 }
@@ -84,12 +84,13 @@ void storageSource::step
     const scalar dtf,
     const volScalarField& p,
     const scalar Kf,
-    volScalarField& epsDot
+    volScalarField& epsDot,
+    const dem::Particles* mapped
 )
 {
     const scalarField VsOld(Vs_);
     scalarField Vvoid;
-    mapSolid(world.particles, Vvoid);
+    mapSolid(mapped ? *mapped : world.particles, Vvoid);
     const scalarField& V = V_;
     scalarField dVvoid(Vvoid - Vvoid_);
     scalarField dVs(Vs_ - VsOld);

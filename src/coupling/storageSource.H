@@ -77,11 +77,17 @@ public:
     void mapSolid(const dem::Particles& particles, scalarField& Vvoid);
 
     //- Start on the current state: Vs, Vvoid (and the skeleton)
-    void start(const dem::World& world);
+    //  (mapped: the particles to map, default world.particles; a parallel
+    //  run's meshParticleView)
+    void start(const dem::World& world, const dem::Particles* mapped = nullptr);
 
     //- One fluid step over dtf (the mesh moved): Vs, Vvoid of the current
     //  particles and the source epsilonDot of the step from p_old
-    void step(const dem::World& world, scalar dtf, const volScalarField& p, scalar Kf, volScalarField& epsilonDot);
+    void step
+    (
+        const dem::World& world, scalar dtf, const volScalarField& p, scalar Kf, volScalarField& epsilonDot,
+        const dem::Particles* mapped = nullptr
+    );
 
     //- Clamped porosity from Vvoid (default: the last fluid step's)
     void setPorosity(volScalarField& n, const scalarField& Vvoid) const;

@@ -44,6 +44,12 @@ public:
     // Every rank's `values` one after the other in rank order, on every rank
     // (the whole state for output)
     virtual void gather(std::vector<double>&) const {}
+    // Per owned particle values (width each, owned[i*width ..)) to the
+    // ranks holding it as a ghost: ghosts[(g - size())*width ..) for ghost g
+    // (a coupling's held loads, for a particle that migrates before they
+    // are renewed)
+    virtual void ownersToGhosts(const World&, std::size_t, const std::vector<double>&,
+                                std::vector<double>& ghosts) const { ghosts.clear(); }
     // The number of processes (1: serial) and this one's rank.
     virtual int ranks() const { return 1; }
     virtual int rank() const { return 0; }

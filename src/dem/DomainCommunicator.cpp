@@ -283,6 +283,46 @@ void DomainCommunicator::sumWallForces(World& world)
     }
 }
 
+void DomainCommunicator::ownersToGhosts(const World& world, std::size_t width, const std::vector<double>& owned,
+                                        std::vector<double>& ghosts) const
+{
+    const Particles& p = world.particles;
+    if (owned.size() != p.size()*width) fail("DomainCommunicator::ownersToGhosts: ", owned.size(), " values for ",
+                                             p.size(), " particles of width ", width);
+    std::unordered_map<ParticleId, std::size_t> indexOf;
+    indexOf.reserve(p.sizeWithGhosts());
+    for (std::size_t i = 0; i < p.sizeWithGhosts(); ++i) indexOf.emplace(p.id[i], i);
+    auto index = [&](ParticleId id) {
+        const auto it = indexOf.find(id);
+        if (it == indexOf.end()) fail("DomainCommunicator: particle ", id, " of a ghost list is not here");
+        return it->second;
+    };
+    const std::size_t nRanks = static_cast<std::size_t>(ranks());
+    std::vector<std::vector<double>> send(nRanks), recv;
+    for (std::size_t r = 0; r < nRanks; ++r)
+        for (const ParticleId id : sentIds_[r])
+        {
+            const std::size_t i = index(id);
+            send[r].insert(send[r].end(), owned.begin() + i*width, owned.begin() + (i + 1)*width);
+        }
+    transport_.exchange(send, recv);
+    ghosts.assign(p.ghostCount()*width, 0.0);
+    for (std::size_t r = 0; r < nRanks; ++r)
+    {
+        if (static_cast<int>(r) == rank()) continue;
+        if (recv[r].size() != receivedIds_[r].size()*width)
+            fail("DomainCommunicator: rank ", r, " sent ", recv[r].size(), " values for ", receivedIds_[r].size(),
+                 " ghosts of width ", width);
+        const double* q = recv[r].data();
+        for (const ParticleId id : receivedIds_[r])
+        {
+            const std::size_t g = index(id) - p.size();
+            std::copy(q, q + width, ghosts.begin() + g*width);
+            q += width;
+        }
+    }
+}
+
 double DomainCommunicator::sum(double x) const
 {
     scratch_.assign(1, x);

@@ -66,6 +66,8 @@ public:
     void sumEach(std::vector<double>& values) const override;
     double max(double x) const override;
     void gather(std::vector<double>& values) const override;
+    void ownersToGhosts(const World& world, std::size_t width, const std::vector<double>& owned,
+                        std::vector<double>& ghosts) const override;
     int ranks() const override { return transport_.ranks(); }
     int rank() const override { return transport_.rank(); }
 

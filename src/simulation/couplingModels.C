@@ -37,15 +37,17 @@ std::unique_ptr<lab::PorePressureCoupling> newMeshDarcy(const couplingInput& in)
 const std::vector<couplingModel>& couplingModels()
 {
     // parallel: none and constantVolume (the laboratory's measurements are
-    // reduced over the ranks); measurementSphere needs a halo of spheres,
-    // meshDarcy the co-located decomposition (doc/parallel.md)
+    // reduced over the ranks), meshDarcy (its kernel deposit and forces
+    // across the processors' parts of the mesh; it refuses its serial-only
+    // options itself); measurementSphere needs a halo of spheres
+    // (doc/parallel.md)
     //   name                needsFvMesh undrainedLoading parallel create  connectOutput
     static const std::vector<couplingModel> models
     {
         {"none",              false, false, true,  newNone,              nullptr},
         {"constantVolume",    false, false, true,  newConstantVolume,    nullptr},
         {"measurementSphere", false, false, false, newMeasurementSphere, nullptr},
-        {"meshDarcy",         true,  true,  false, newMeshDarcy,         connectMeshDarcyOutput},
+        {"meshDarcy",         true,  true,  true,  newMeshDarcy,         connectMeshDarcyOutput},
     };
     return models;
 }
