@@ -304,6 +304,12 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
     table_.open(loadWallNames(world), false, 0);
     writeRow(world, true);
 
+    if (view_)
+    {
+        Info<< "meshDarcy: parallel: " << returnReduce(view_->foreign(), sumOp<label>())
+            << " balls mapped by a rank that does not own them (within the kernel's reach of its part"
+            << " of the mesh), " << label(world.globalParticleCount()) << " balls" << nl;
+    }
     applyLimits(world, stiffness(world));
     lastUpdate_ = world.time();
     active_ = true;

@@ -233,6 +233,10 @@ void simulation::end()
 {
     if (stages_.empty()) output_->progress(true);
     if (timers_.enabled()) writeStepTiming(runTime_, timers_, coupling_->timers());
+    if (const auto* comm = dynamic_cast<const dem::DomainCommunicator*>(communicator_.get()))
+    {
+        Info<< "Parallel run: " << label(comm->sum(scalar(comm->migrated()))) << " particle migrations" << nl;
+    }
     if (triaxial_)
     {
         triaxial_->writeSummary

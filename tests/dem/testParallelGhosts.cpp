@@ -95,6 +95,8 @@ struct Result
     std::vector<Vec3> wallForce;
     std::vector<double> wallNormalForce;
     std::size_t contacts = 0, ghosts = 0, migrated = 0, builds = 0;
+    // ownersToGhosts: ghosts checked, and those given another particle's values
+    std::size_t ghostValuesChecked = 0, ghostValueErrors = 0;
     double dt = 0.0;
 };
 
@@ -140,6 +142,20 @@ Result distributedRun(const std::array<int, 3>& n, bool allowEmptyRanks = false,
         for (int k = 0; k < nSteps; ++k) w->step(comm);
         comm.exchangeGhostPositions(*w);  // ghosts at the state reached, for the contact count
         collect(*w, parts[rank]);
+        // A coupling's per-particle values (meshDarcy's held forces) reach
+        // the ghosts of each owned particle: values of the id, checked
+        const dem::Particles& p = w->particles;
+        std::vector<double> owned, ghosts;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            owned.insert(owned.end(), {double(p.id[i]), 2.0*double(p.id[i]) + 1});
+        comm.ownersToGhosts(*w, 2, owned, ghosts);
+        if (ghosts.size() != 2*p.ghostCount()) ghosts.assign(2*p.ghostCount(), -1.0);
+        for (std::size_t g = p.size(); g < p.sizeWithGhosts(); ++g)
+        {
+            const double* v = ghosts.data() + 2*(g - p.size());
+            ++parts[rank].ghostValuesChecked;
+            if (v[0] != double(p.id[g]) || v[1] != 2.0*double(p.id[g]) + 1) ++parts[rank].ghostValueErrors;
+        }
         parts[rank].migrated = comm.migrated();
         for (const auto& wall : w->walls)
         {
@@ -157,6 +173,8 @@ Result distributedRun(const std::array<int, 3>& n, bool allowEmptyRanks = false,
         all.contacts += parts[r].contacts;
         all.ghosts += parts[r].ghosts;
         all.migrated += parts[r].migrated;
+        EXPECT_EQ(parts[r].ghostValuesChecked, parts[r].ghosts);
+        EXPECT_EQ(parts[r].ghostValueErrors, 0u) << "rank " << r << ": ghosts given another particle's values";
         // every rank sees the same walls, bit for bit
         for (std::size_t k = 0; k < parts[r].wallForce.size(); ++k)
         {
