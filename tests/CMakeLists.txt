@@ -281,6 +281,16 @@ add_test(NAME app.poroDemFoam.parallelTriaxial
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelTriaxial "${tutorials}/triaxialConstantVolume" "${scratch}/parallelTriaxial")
 set_tests_properties(app.poroDemFoam.parallelTriaxial PROPERTIES TIMEOUT 240
     PASS_REGULAR_EXPRESSION "parallelTriaxial: all checks passed")
+# meshDarcy in parallel: the undrainedTriaxial tutorial to 0.2 % serial,
+# reordered and with mpirun -np 2; both continued from the serial
+# consolidated state, serial and parallel: the deposited porosity, p, Us,
+# the balls' p, the tables compared write by write; reconstructPar's case
+# in ParaView's reader; the serial-only options refused (tolerances in the
+# script).
+add_test(NAME app.poroDemFoam.parallelMeshDarcy
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelMeshDarcy "${tutorials}/undrainedTriaxial" "${scratch}/parallelMeshDarcy")
+set_tests_properties(app.poroDemFoam.parallelMeshDarcy PROPERTIES TIMEOUT 400
+    PASS_REGULAR_EXPRESSION "parallelMeshDarcy: all checks passed")
 
 # cyclic2
 # Issue 21, the plate servo with stiff water (tests/foam/cyclicStiffWater):

@@ -52,7 +52,12 @@ void connectMeshDarcyOutput
     const dem::World* w = &world;
     output.setFieldWriter
     (
-        [md, w] { return md->writeFields(w->particles) ? wordList{"meshDarcyState"} : wordList(); }
+        [md, w]
+        {
+            // (parallel: no meshDarcyState is written; continuing is refused)
+            const bool wrote = md->writeFields(w->particles);
+            return wrote && !Pstream::parRun() ? wordList{"meshDarcyState"} : wordList();
+        }
     );
     output.setParticlePressure
     (
