@@ -218,6 +218,7 @@ const dem::Particles& meshDarcyCoupling::mapped(const dem::World& world, scalar 
         const scalar rMax = globalMaxRadius(world.particles)*std::cbrt(k.x()*k.y()*k.z());
         reach = 1.01*max(cellSupport_, solidVolumeKernel::particleSupport*rMax)/cmptMin(k);
     }
+    const auto t = timers_.time(tView_);
     view_->build(world.particles, reach);
     return view_->particles();
 }

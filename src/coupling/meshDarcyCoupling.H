@@ -238,6 +238,8 @@ class meshDarcyCoupling
     const std::size_t tMapping_ = timers_.add("fluidUpdate.mapping");
     const std::size_t tSolve_ = timers_.add("fluidUpdate.solve");
     const std::size_t tForces_ = timers_.add("fluidUpdate.forces");
+    //- (parallel: the balls sent to the parts of the mesh, inside mapping)
+    const std::size_t tView_ = timers_.add("fluidUpdate.mapping.particleExchange");
 
 public:
 
