@@ -126,6 +126,7 @@ Structure (issue 16): this class is the orchestrator; its jobs are
 
 SourceFiles
     meshDarcyCoupling.C
+    meshDarcyParallel.C (the parallel run's parts, particlePressure)
 
 \*---------------------------------------------------------------------------*/
 
