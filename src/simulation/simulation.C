@@ -73,6 +73,9 @@ void simulation::writeTableRow()
     // (not before the first step of a restarted run: no forces known yet)
     if (shear_ && world_.stepCount() > 0 && world_.time() >= progress_.nextOutput - 0.5*world_.timeStep())
     {
+        // (a parallel run: the ghosts at the state reached, for the contacts
+        // counted: coordination, contact stress; serial: no-op)
+        communicator_->exchangeGhostPositions(world_);
         triaxial_->write(shear_->state());
         progress_.nextOutput += outputInterval_;
     }
