@@ -1,6 +1,7 @@
 #include "meshDarcyTable.H"
 
 #include "OSspecific.H"
+#include "Pstream.H"
 
 #include <charconv>
 #include <fstream>
@@ -20,6 +21,8 @@ meshDarcyTable::meshDarcyTable(const fileName& dir)
 void meshDarcyTable::open(const std::vector<std::string>& walls, const bool append, const double upTo)
 {
     if (opened()) return;
+    opened_ = true;
+    if (!Pstream::master()) return;     // (parallel: the master writes it)
     const fileName file(this->file());
     if (append && isFile(file))
     {
@@ -66,6 +69,7 @@ OFstream& meshDarcyTable::stream()
 
 void meshDarcyTable::write(const std::vector<double>& row)
 {
+    if (!Pstream::master()) return;
     // The row formatted at once: to_chars(general, 12) is printf's %.12g,
     // the stream's precision(12) output character for character, without
     // the stream's per-value locale machinery (a row per fluid step)

@@ -73,6 +73,9 @@ void simulation::writeTableRow()
     // (not before the first step of a restarted run: no forces known yet)
     if (shear_ && world_.stepCount() > 0 && world_.time() >= progress_.nextOutput - 0.5*world_.timeStep())
     {
+        // (a parallel run: the ghosts at the state reached, for the contacts
+        // counted: coordination, contact stress; serial: no-op)
+        communicator_->exchangeGhostPositions(world_);
         triaxial_->write(shear_->state());
         progress_.nextOutput += outputInterval_;
     }
@@ -233,6 +236,10 @@ void simulation::end()
 {
     if (stages_.empty()) output_->progress(true);
     if (timers_.enabled()) writeStepTiming(runTime_, timers_, coupling_->timers());
+    if (const auto* comm = dynamic_cast<const dem::DomainCommunicator*>(communicator_.get()))
+    {
+        Info<< "Parallel run: " << label(comm->sum(scalar(comm->migrated()))) << " particle migrations" << nl;
+    }
     if (triaxial_)
     {
         triaxial_->writeSummary
