@@ -406,16 +406,9 @@ void Foam::poroDem::solidVolumeKernel::depositParticle
     scalarField& Vs
 )
 {
-    // The candidates, rebuilt when the ball moved more than the skin
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    const scalar skin = skinFactor*rr;
-    if (magSqr(xr - anchor_[i]) > skin*skin)
-    {
-        collect(xr, particleSupport*rr, skin, candidates_[i]);
-        anchor_[i] = xr;
-    }
-    const candidateList& candidates = candidates_[i];
+    const candidateList& candidates = keptCandidates(i, xr, rr);
     const scalar sum = rawWeights(xr, rr, candidates);
     if (!(sum > 0))
     {
@@ -432,6 +425,20 @@ void Foam::poroDem::solidVolumeKernel::depositParticle
 }
 
 
+const Foam::poroDem::solidVolumeKernel::candidateList&
+Foam::poroDem::solidVolumeKernel::keptCandidates(const std::size_t i, const point& xr, const scalar rr)
+{
+    // rebuilt when the ball moved more than the skin since they were made
+    const scalar skin = skinFactor*rr;
+    if (magSqr(xr - anchor_[i]) > skin*skin)
+    {
+        collect(xr, particleSupport*rr, skin, candidates_[i]);
+        anchor_[i] = xr;
+    }
+    return candidates_[i];
+}
+
+
 Foam::scalar Foam::poroDem::solidVolumeKernel::rawSum
 (
     const std::size_t i,
@@ -441,13 +448,7 @@ Foam::scalar Foam::poroDem::solidVolumeKernel::rawSum
 {
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    const scalar skin = skinFactor*rr;
-    if (magSqr(xr - anchor_[i]) > skin*skin)
-    {
-        collect(xr, particleSupport*rr, skin, candidates_[i]);
-        anchor_[i] = xr;
-    }
-    return rawWeights(xr, rr, candidates_[i]);
+    return rawWeights(xr, rr, keptCandidates(i, xr, rr));
 }
 
 

@@ -116,6 +116,9 @@ class solidVolumeKernel
     //- The cells in reach of x within H + skin, in bin-scan order (skin 0:
     //  exactly those with q < 1), with their data
     void collect(const point& x, scalar Hp, scalar skin, candidateList& out) const;
+    //- Ball i's kept candidates (xr, rr in the kernel's frame), rebuilt
+    //  with the skin when it moved beyond it
+    const candidateList& keptCandidates(std::size_t i, const point& xr, scalar rr);
     //- The unnormalised weights over a candidate list into weights_
     //  (padded size); their sum over the real candidates
     scalar rawWeights(const point& x, scalar r, const candidateList& candidates) const;
