@@ -285,8 +285,9 @@ set_tests_properties(app.poroDemFoam.parallelTriaxial PROPERTIES TIMEOUT 240
 # reordered and with mpirun -np 2; both continued from the serial
 # consolidated state, serial and parallel: the deposited porosity, p, Us,
 # the balls' p, the tables compared write by write; reconstructPar's case
-# in ParaView's reader; the serial-only options refused (tolerances in the
-# script).
+# in ParaView's reader; the serial-only options refused; the parallel run
+# stopped in the middle of the shear and continued on 2 ranks from
+# processor*/<t>: rows and final state identical (tolerances in the script).
 add_test(NAME app.poroDemFoam.parallelMeshDarcy
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelMeshDarcy "${tutorials}/undrainedTriaxial" "${scratch}/parallelMeshDarcy")
 set_tests_properties(app.poroDemFoam.parallelMeshDarcy PROPERTIES TIMEOUT 400

@@ -54,9 +54,9 @@ void connectMeshDarcyOutput
     (
         [md, w]
         {
-            // (parallel: no meshDarcyState is written; continuing is refused)
+            // (parallel: each rank's own, in its processor directory)
             const bool wrote = md->writeFields(w->particles);
-            return wrote && !Pstream::parRun() ? wordList{"meshDarcyState"} : wordList();
+            return wrote ? wordList{"meshDarcyState"} : wordList();
         }
     );
     output.setParticlePressure

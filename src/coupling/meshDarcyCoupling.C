@@ -264,13 +264,6 @@ void meshDarcyCoupling::activate(dem::World& world, const char* what)
 
 void meshDarcyCoupling::resume(dem::World& world, const char* what)
 {
-    if (view_)
-    {
-        FatalErrorInFunction
-            << "couplingModel meshDarcy: a coupled stage continued in parallel (" << what << " from "
-            << startDir_ << ") runs serial only in this version: the processor directories hold no"
-            << " meshDarcyState (doc/parallel.md)" << exit(FatalError);
-    }
     readState(world);
     table_.open(loadWallNames(world), true, lastUpdate_);
     Info<< "meshDarcy: " << what << " continues from " << (startDir_/meshDarcyState::fileName_)
@@ -566,11 +559,10 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     );
     x.write();
 
-    // The exact restart state (resumeShearing reads it back); not in
-    // parallel (a per-processor state is not written: continuing a coupled
-    // stage in parallel is refused)
-    if (view_) return true;
+    // The exact restart state (resumeShearing reads it back); parallel:
+    // each rank's in processor<N>/<t>/uniform, its cells
     meshDarcyState s;
+    s.ranks = Pstream::nProcs();
     s.lastUpdate = lastUpdate_;
     s.fluidSteps = fluidSteps_;
     s.couplingInterval = couplingInterval_;
@@ -582,8 +574,15 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
     s.p = fluid_.p().primitiveField();
     s.epsilonDot = fluid_.epsilonDot().primitiveField();
     s.wallLoads = loads_.loads();
-    s.forceIds = loads_.particleForces().ids();
-    s.forces = loads_.particleForces().forces();
+    if (view_)
+    {
+        gatherParticleForces(s.forceIds, s.forces);
+    }
+    else
+    {
+        s.forceIds = loads_.particleForces().ids();
+        s.forces = loads_.particleForces().forces();
+    }
     s.skeleton = storage_.skeletonSource();
     if (s.skeleton)
     {

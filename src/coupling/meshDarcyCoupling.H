@@ -59,7 +59,9 @@ Description
     Restart: writeFields() also writes <time>/uniform/meshDarcyState (17
     digits); resumeShearing, resumeUndrainedLoading and a continued static
     scene read it back (p is not reset) and continue bit-identically
-    (tests/foam/restartMeshDarcy, doc/meshDarcy.md).
+    (tests/foam/restartMeshDarcy, doc/meshDarcy.md). In parallel each rank
+    writes and reads processor<N>/<time>/uniform/meshDarcyState, its cells
+    and every ball's held force (tests/foam/parallelMeshDarcy, part D).
 
     The mesh is stretched so that its volume equals the cell's (the faceted
     cylinder patch is inscribed in its circle: the stretch uses the radius
@@ -210,6 +212,10 @@ class meshDarcyCoupling
     //- The largest radius of the owned particles over all ranks
     static scalar globalMaxRadius(const dem::Particles& particles);
 
+    //- Parallel restart: the held particle forces of all ranks, one per
+    //  id, sorted by id, on every rank (collective)
+    void gatherParticleForces(std::vector<dem::ParticleId>& ids, std::vector<dem::Vec3>& forces) const;
+
     //- The mesh's frame (meshStretch::frame) to the storage and the map
     void useFrame();
     //- One fluid step over deltaT_f
@@ -217,6 +223,7 @@ class meshDarcyCoupling
     //- Switch the fluid on with p = 0 on the current state (`what` for the log)
     void activate(dem::World& world, const char* what);
     //- Continue a coupled stage from <startTime>/uniform/meshDarcyState
+    //  (parallel: processor<N>/<startTime>/uniform/meshDarcyState)
     void resume(dem::World& world, const char* what);
     void readState(dem::World& world);
     //- One row of the time series

@@ -1,8 +1,11 @@
 // meshDarcyCoupling in a parallel run (doc/parallel.md, "meshDarcy in
 // parallel"): what it refuses, the balls each part of the mesh maps
-// (meshParticleView), and the pressure at the balls for the cloud.
+// (meshParticleView), the pressure at the balls for the cloud and the
+// particle forces of the restart state.
 #include "meshDarcyCoupling.H"
 #include "meshFramePositions.H"
+
+#include <map>
 
 namespace Foam
 {
@@ -59,6 +62,45 @@ const dem::Particles& meshDarcyCoupling::mapped(const dem::World& world, scalar 
     const auto t = timers_.time(tView_);
     view_->build(world.particles, reach);
     return view_->particles();
+}
+
+
+void meshDarcyCoupling::gatherParticleForces
+(
+    std::vector<dem::ParticleId>& ids,
+    std::vector<dem::Vec3>& forces
+) const
+{
+    // Each rank holds the forces of its owned balls and ghosts of the last
+    // fluid step (the ghosts' are the owners' bits); the continued run may
+    // own other balls than this one, so every rank writes the whole set.
+    const std::vector<dem::ParticleId>& heldIds = loads_.particleForces().ids();
+    const std::vector<dem::Vec3>& held = loads_.particleForces().forces();
+    List<scalarList> all(Pstream::nProcs());
+    scalarList& mine = all[Pstream::myProcNo()];
+    mine.setSize(4*label(held.size()));
+    for (std::size_t i = 0; i < held.size(); ++i)
+    {
+        mine[4*i] = scalar(heldIds[i]);     // (ids < 2^53: exact)
+        for (direction d = 0; d < 3; ++d) mine[4*i + 1 + d] = held[i][d];
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    std::map<dem::ParticleId, dem::Vec3> byId;
+    for (const scalarList& r : all)
+    {
+        for (label k = 0; k + 3 < r.size(); k += 4)
+        {
+            byId.emplace(dem::ParticleId(r[k]), dem::Vec3(r[k + 1], r[k + 2], r[k + 3]));
+        }
+    }
+    ids.clear();
+    forces.clear();
+    for (const auto& f : byId)
+    {
+        ids.push_back(f.first);
+        forces.push_back(f.second);
+    }
 }
 
 

@@ -2,6 +2,7 @@
 
 #include "OSspecific.H"
 #include "error.H"
+#include "Pstream.H"
 
 #include <charconv>
 #include <cstdlib>
@@ -41,6 +42,7 @@ void meshDarcyState::write(const fileName& dir) const
     mkDir(dir);
     std::ofstream os(dir/fileName_);
     os  << std::setprecision(std::numeric_limits<double>::max_digits10);
+    if (ranks > 1) os << "ranks " << ranks << '\n';
     os  << "lastUpdate " << lastUpdate << "\nfluidSteps " << fluidSteps
         << "\ncouplingInterval " << couplingInterval << "\ntimeStep " << timeStep
         << "\ngeometry";
@@ -148,7 +150,24 @@ void meshDarcyState::read
         forAll(f, i) f[i] = number(std::string(key) + " of cell " + std::to_string(i));
     };
 
-    expect("lastUpdate");
+    // "ranks N" (a parallel run's part) or the serial state
+    const std::string first = token("'ranks' or 'lastUpdate'");
+    ranks = 1;
+    if (first == "ranks")
+    {
+        ranks = label(count("ranks", 0));
+        expect("lastUpdate");
+    }
+    else if (first != "lastUpdate")
+    {
+        bad("expected 'ranks' or 'lastUpdate', read '" + first + "'");
+    }
+    if (ranks != Pstream::nProcs())
+    {
+        bad("it was written by a run on " + std::to_string(ranks) + " rank(s) (each with its part of the"
+            " mesh), this run has " + std::to_string(Pstream::nProcs()) + ": a coupled stage continues on"
+            " the number of ranks that wrote it (doc/parallel.md)");
+    }
     lastUpdate = number("lastUpdate");
     expect("fluidSteps");
     fluidSteps = label(count("fluidSteps", 0));

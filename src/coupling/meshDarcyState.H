@@ -8,6 +8,10 @@ Description
     solid volume, p and epsilonDot, the held wall loads and particle forces
     and (sourceParticles skeleton) the skeleton's solid volume and rattlers.
 
+    In parallel each rank writes and reads its own file (its cells; the
+    times, geometry and wall loads are the same on every rank, the particle
+    forces the whole set, gathered by the coupling).
+
     read() takes every entry as a token: numbers with std::from_chars
     (exact, as written), finite, counts as signed (no wrap-around) and no
     larger than the rest of the file can hold; a bad entry stops the run
@@ -38,6 +42,11 @@ namespace poroDem
 struct meshDarcyState
 {
     static const char* const fileName_;    //!< "meshDarcyState"
+
+    //- The ranks of the run that wrote it: a parallel run writes "ranks N"
+    //  first and its own cells (processor<N>/<t>/uniform); read() refuses a
+    //  state of another number of ranks than this run's
+    label ranks = 1;
 
     scalar lastUpdate = 0;          //!< world time of the last fluid step
     label fluidSteps = 0;
