@@ -73,6 +73,15 @@ add_test(NAME cases.okada2007.test08short
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/okadaShortTest "$ENV{PORODEM_DIR}/cases/okada2007"
             "${scratch}/okada2007")
 set_tests_properties(cases.okada2007.test08short PROPERTIES TIMEOUT 600)
+# cases/okada2007/makeTable3 (issue 22) on synthetic summaries made from
+# Tables 2-3: the paper's own numbers give 14 of 14 classes, every target
+# ok and steady-state lines equal to the paper's (delta e 0); every e0
+# shifted by 0.03 shifts both lines by 0.03 and fails the e0 and line
+# targets; a partial set leaves README.md alone (tests/foam/okadaTable3)
+add_test(NAME cases.okada2007.makeTable3
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/okadaTable3 "$ENV{PORODEM_DIR}/cases/okada2007"
+            "${scratch}/okadaTable3")
+set_tests_properties(cases.okada2007.makeTable3 PROPERTIES TIMEOUT 120)
 
 # Bad input stops poroDemFoam with a message naming the problem.
 add_test(NAME app.poroDemFoam.badInput
