@@ -197,12 +197,19 @@ void meshDarcyCoupling::resumeUndrainedLoading(lab::TriaxialCell& cell)
 }
 
 
+std::shared_ptr<undrainedWalls> meshDarcyCoupling::undrainedWallsOf(const lab::TriaxialCell& cell) const
+{
+    auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
+    walls->setLocalKappa(localWaterKappa(fluid_, storage_));
+    return walls;
+}
+
+
 void meshDarcyCoupling::waterStiffenWalls(lab::TriaxialCell& cell)
 {
     // The stage's stress servos (it keeps them: targets, errors, restart
     // state) solved together with the water (waterStiffenedServo.H)
-    auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
-    walls->setLocalKappa(localWaterKappa(fluid_, storage_, waterKappa(fluid_, storage_, cell, active_)));
+    auto walls = undrainedWallsOf(cell);
     for (dem::Wall* w : {static_cast<dem::Wall*>(&cell.bottom()), static_cast<dem::Wall*>(&cell.top()),
                          static_cast<dem::Wall*>(&cell.cylinder())})
     {
@@ -462,8 +469,7 @@ std::shared_ptr<dem::WallController> meshDarcyCoupling::radialController
     // stress. The plates move at their rates (ShearStage): the feedforward.
     auto servo = std::dynamic_pointer_cast<lab::StressServo>(radialStressServo(cell, confiningStress));
     if (!servo) return radialStressServo(cell, confiningStress);
-    auto walls = std::make_shared<undrainedWalls>(waterKappa(fluid_, storage_, cell, active_));
-    walls->setLocalKappa(localWaterKappa(fluid_, storage_, waterKappa(fluid_, storage_, cell, active_)));
+    auto walls = undrainedWallsOf(cell);
     const lab::TriaxialCell* c = &cell;
     auto plateArea = [c] { return constant::mathematical::pi*sqr(c->radius()); };
     walls->addMovingWall(cell.bottom(), 1, plateArea);

@@ -162,6 +162,8 @@ namespace Foam
 namespace poroDem
 {
 
+class undrainedWalls;
+
 class meshDarcyCoupling
 :
     public lab::PorePressureCoupling,
@@ -275,6 +277,9 @@ public:
     //- The stage's stress servos of the cell's walls, with the water
     //  (undrainedWalls, waterStiffenedServo.H)
     void waterStiffenWalls(lab::TriaxialCell& cell);
+    //- The cell's walls with the water (whole and local stiffness of the
+    //  live state), to register the servos with
+    std::shared_ptr<undrainedWalls> undrainedWallsOf(const lab::TriaxialCell& cell) const;
     std::shared_ptr<dem::WallController> radialController
     (
         lab::TriaxialCell& cell,

@@ -7,10 +7,7 @@ namespace Foam
 namespace poroDem
 {
 
-// The water's stiffness per volume for the wall control (waterStiffenedServo.H):
-// kappa = w Kf/Vvoid, w = 1 if every patch of p is impermeable (closed), else
-// T/(T + dt) with T = H^2/c_v the water's drainage time over the cell's
-// height (c_v = k Kf/(rhoW g n)); 0 while the fluid is off
+// (c_v = k Kf/(rhoW g n): T = H^2/c_v the drainage time over the cell's height)
 std::function<double()> waterKappa
 (
     const darcyPressure& fluid,
@@ -46,16 +43,14 @@ std::function<double()> waterKappa
 // over in one implicit step, l = sqrt(c_v dt) (at least one cell, h = cbrt
 // of the mean cell volume), w Kf/min(Vvoid, n A l); kappa when the whole
 // water is within reach. Measured (doc/meshDarcy.md, "Real water")
-std::function<double(double, double)> localWaterKappa
+std::function<double(double, double, double)> localWaterKappa
 (
     const darcyPressure& fluid,
-    const storageSource& storage,
-    const std::function<double()>& kappa
+    const storageSource& storage
 )
 {
-    return [&fluid, &storage, kappa](const double A, const double dt)
+    return [&fluid, &storage](const double A, const double dt, const double k)
     {
-        const scalar k = kappa();
         const scalar V = storage.voidVolume();
         if (!(k > 0) || !(V > 0)) return 0.0;
         const scalar Vmesh = gSum(storage.V());

@@ -33,13 +33,13 @@ std::function<double()> waterKappa
     const bool& active
 );
 
-//- localKappa(A, dt) [Pa/m3] of undrainedWalls::setLocalKappa: the water of
-//  the layer a wall of area A drains over within dt
-std::function<double(double, double)> localWaterKappa
+//- localKappa(A, dt, kappa) [Pa/m3] of undrainedWalls::setLocalKappa: the
+//  water of the layer a wall of area A drains over within dt (kappa: the
+//  whole water's of the step, waterKappa's value)
+std::function<double(double, double, double)> localWaterKappa
 (
     const darcyPressure& fluid,
-    const storageSource& storage,
-    const std::function<double()>& kappa
+    const storageSource& storage
 );
 
 } // End namespace poroDem

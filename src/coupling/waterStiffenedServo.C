@@ -47,7 +47,7 @@ double undrainedWalls::compression(const std::size_t i, const double time, const
 }
 
 
-void undrainedWalls::setLocalKappa(std::function<double(double, double)> localKappa)
+void undrainedWalls::setLocalKappa(std::function<double(double, double, double)> localKappa)
 {
     localKappa_ = std::move(localKappa);
 }
@@ -95,7 +95,7 @@ void undrainedWalls::solve(const double dt)
         c[j] = double(std::max<std::size_t>(s.wall->contacts, 1))*s.servo->contactStiffness(*s.wall, dt)/A[j];
         // The water a wall compresses on its own within one step: that of
         // the layer it drains over, not all of it (the feedback's stiffness)
-        const double lk = localKappa_ && kappa > 0 ? localKappa_(A[j], dt) : 0.0;
+        const double lk = localKappa_ && kappa > 0 ? localKappa_(A[j], dt, kappa) : 0.0;
         if (!std::isfinite(lk)) dem::fail("undrainedWalls: the local water stiffness is not finite: ", lk);
         servos_[j].local = std::max(lk - kappa, 0.0)*A[j];
         cl[j] = c[j] + servos_[j].local;

@@ -30,7 +30,7 @@ Description
     The feedback's water is not all of it: within one DEM step the pressure
     equalises only over l = sqrt(c_v dt), so a wall moving on its own (the
     differences between the servos) compresses the water of the layer next
-    to it as well. setLocalKappa gives that stiffness, localKappa(A_j, dt)
+    to it as well. setLocalKappa gives that stiffness, localKappa(A_j, dt, kappa)
     >= kappa (the coupling: w Kf/min(Vvoid, n A_j max(l, h)), h the cell
     size), and the feedback solves
 
@@ -95,12 +95,13 @@ public:
     //  this step counts if it comes before the servos in world.walls.
     void addMovingWall(const dem::Wall& wall, double inward, std::function<double()> area);
 
-    //- localKappa(A, dt): the water's stiffness per volume [Pa/m3] that a
-    //  wall of area A moving alone meets within a step dt (the water of the
-    //  layer it drains over in dt: >= kappa()); the feedback of each servo
-    //  then takes (localKappa - kappa) A besides its contacts. Unset: kappa
-    //  (the water equalises within the step)
-    void setLocalKappa(std::function<double(double, double)> localKappa);
+    //- localKappa(A, dt, kappa): the water's stiffness per volume [Pa/m3]
+    //  that a wall of area A moving alone meets within a step dt (the water
+    //  of the layer it drains over in dt: >= kappa, the whole water's of
+    //  this step, passed in so that it is evaluated once a step); the
+    //  feedback of each servo then takes (localKappa - kappa) A besides its
+    //  contacts. Unset: kappa (the water equalises within the step)
+    void setLocalKappa(std::function<double(double, double, double)> localKappa);
 
     //- The local water's stiffness (localKappa - kappa) A of servo i this
     //  step [Pa/m]
@@ -132,7 +133,7 @@ private:
     };
 
     std::function<double()> kappa_;
-    std::function<double(double, double)> localKappa_;
+    std::function<double(double, double, double)> localKappa_;
     std::vector<servoWall> servos_;
     std::vector<movingWall> moving_;
     double solvedTime_, solvedDt_;

@@ -199,7 +199,7 @@ int isotropicStep(bool water, double& u, int maxSteps, std::size_t topContacts =
     if (water)
     {
         auto walls = std::make_shared<undrainedWalls>([w] { return w->kappa(); });
-        if (localA > 0) walls->setLocalKappa([w, localA](double A, double) { return w->kappa() + localA/A; });
+        if (localA > 0) walls->setLocalKappa([localA](double A, double, double kappa) { return kappa + localA/A; });
         c->bottom().setController(std::make_shared<undrainedWallServo>(walls, bottom, c->bottom()));
         c->top().setController(std::make_shared<undrainedWallServo>(walls, top, c->top()));
         c->cylinder().setController(std::make_shared<undrainedWallServo>(walls, radial, c->cylinder()));
