@@ -91,8 +91,8 @@ FULL_CYCLES = MAX_CYCLES
 # The plate servo's gain at CSR >= HIGH_CSR: there the specimen softens
 # within its first cycle (r_u 0.55-0.75 after one period) and the default
 # gain 0.5 lags the target into an overshoot at the extension peak (medium,
-# real water, CSR 0.4: +6.1 %, constantVolume +7.3 %; servoAlpha 0.3:
-# +13.3 %, 0.8: +1.7 %, measured on that specimen); the series uses 0.8
+# real water, CSR 0.4: +6.1 %, constantVolume +7.3 %; servoAlpha 0.8:
+# +1.7 %, the set's run; 0.3: +13.3 %, a hand run); the series uses 0.8
 # there (stage entry servoAlpha), the default elsewhere
 HIGH_CSR, SERVO_ALPHA_HIGH_CSR = 0.4, 0.8
 # The rate dependence (full set): the loose specimen, constantVolume, at
