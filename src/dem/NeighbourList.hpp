@@ -93,6 +93,8 @@ public:
 
     // Call after changing radii or teleporting particles or walls.
     void invalidate() { valid_ = false; }
+    // Whether the list has been built (a parallel continuation starts without one).
+    bool built() const { return valid_; }
 
     // Whether update() would rebuild: an owned particle or a wall moved too far.
     bool needsBuild(const Particles& p, const std::vector<std::unique_ptr<Wall>>& walls) const;

@@ -73,6 +73,14 @@ void simulation::writeTableRow()
     // (not before the first step of a restarted run: no forces known yet)
     if (shear_ && world_.stepCount() > 0 && world_.time() >= progress_.nextOutput - 0.5*world_.timeStep())
     {
+        // A parallel continuation reads no neighbour list (it is rebuilt by
+        // ids at the first step): build it here, as that step would, so that
+        // a row written before the first step counts the contacts.
+        if (world_.maxOverRanks(world_.neighbours().built() ? 0.0 : 1.0) > 0.0)
+        {
+            communicator_->migrate(world_);
+            world_.updateNeighbours();
+        }
         // (a parallel run: the ghosts at the state reached, for the contacts
         // counted: coordination, contact stress; serial: no-op)
         communicator_->exchangeGhostPositions(world_);
