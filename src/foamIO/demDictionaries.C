@@ -3,6 +3,7 @@
 #include "dem/SphereGeometry.hpp"
 #include "IFstream.H"
 #include "OSspecific.H"
+#include "clockTime.H"
 
 #include "dem/Error.hpp"
 #include "demGuard.H"
@@ -361,7 +362,27 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
         spec.forceTimeStep = demProperties.getOrDefault<bool>("forceTimeStep", false);
         setTimeStep(demProperties, runTime, world);
         Info<< "Generating the specimen ..." << endl;
-        scene.generation = guarded(particles, [&] { return lab::generateSpecimen(*scene.cell, spec); });
+        // A line at most every 10 s of wall-clock time: large specimens take minutes
+        clockTime clock;
+        scalar lastLine = 0;
+        const auto progress = [&](const lab::GenerationProgress& g) {
+            const scalar elapsed = clock.elapsedTime();
+            if (elapsed - lastLine < 10) return;
+            lastLine = elapsed;
+            Info<< "  generation: " << g.phase << " step " << label(g.step) << " of at most " << label(g.steps)
+                << ", elapsed " << label(elapsed) << " s";
+            if (g.unbalancedForceRatio > 0)
+            {
+                Info<< ", unbalanced-force ratio " << g.unbalancedForceRatio << " (stops below "
+                    << spec.relaxTolerance << ")";
+            }
+            else
+            {
+                Info<< ", growth ETA " << label(elapsed*(g.steps - g.step)/g.step) << " s";
+            }
+            Info<< endl;
+        };
+        scene.generation = guarded(particles, [&] { return lab::generateSpecimen(*scene.cell, spec, progress); });
         scene.generated = true;
         Info<< "Specimen: " << label(scene.generation.nParticles) << " balls, packed void ratio "
             << scene.generation.packedVoidRatio << ", relaxed in " << label(scene.generation.relaxSteps)

@@ -8,6 +8,7 @@
 #include "laboratory/TriaxialCell.hpp"
 
 #include <cstdint>
+#include <functional>
 
 namespace lab
 {
@@ -70,5 +71,19 @@ struct GenerationReport
 // the full-size balls (unless forceTimeStep). After an error the world's
 // particles are unspecified. A specimen that is not jammed at full size
 // (loose: few contacts) relaxes for maxRelaxSteps and reports a ratio near 1.
-GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec);
+//
+// `progress`, if set, is called every progressInterval steps of growth and
+// of relaxation, for a caller that shows long generations (10^5 balls and
+// more) as they go: the phase ("growth" or "relaxation"), the steps done and
+// the most the phase takes, and the unbalanced-force ratio (relaxation only;
+// 0 in growth).
+struct GenerationProgress
+{
+    const char* phase;
+    std::size_t step, steps;
+    double unbalancedForceRatio;
+};
+constexpr std::size_t progressInterval = 500;
+GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
+                                  const std::function<void(const GenerationProgress&)>& progress = {});
 }

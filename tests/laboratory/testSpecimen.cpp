@@ -8,6 +8,7 @@
 //     below 1 % of r, the contact law restored, and the list's touching pairs
 //     equal the brute-force set (the growth never outran the neighbour skin);
 //   - same seed -> bitwise identical positions, different seed -> different;
+//   - the progress callback reports growth and relaxation, changes nothing;
 //   - bad input (diameter, density, void ratio, radiusFactor, N that cannot
 //     fit, a time step too large for the balls) throws dem::Error naming it.
 #include "laboratory/Specimen.hpp"
@@ -220,6 +221,35 @@ TEST(Specimen, SameSeedSamePositionsOtherSeedDifferent)
     }
     EXPECT_EQ(same, xa.size()) << "same seed, same binary: positions must agree bit for bit";
     EXPECT_GT(differentFromC, xa.size()*9/10) << "another seed must give another specimen";
+}
+
+// The progress callback sees every progressInterval-th growth step and the
+// relaxation's checks at that interval, in order, and changes nothing: the
+// specimen is bit for bit the one generated without it.
+TEST(Specimen, ProgressReportsThePhasesAndChangesNothing)
+{
+    Lab a, b;
+    lab::SpecimenSpec s = quickSpec(0.900, 11);
+    s.growthSteps = 2000;
+    s.maxRelaxSteps = 1000;
+    s.relaxTolerance = 1e-9;  // (never reached: the relaxation runs its 1000 steps)
+    std::vector<lab::GenerationProgress> seen;
+    lab::generateSpecimen(*a.cell, s, [&](const lab::GenerationProgress& g) { seen.push_back(g); });
+    lab::generateSpecimen(*b.cell, s);
+    ASSERT_EQ(seen.size(), 2000/lab::progressInterval + 1000/lab::progressInterval);
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+        EXPECT_STREQ(seen[k].phase, "growth");
+        EXPECT_EQ(seen[k].step, (k + 1)*lab::progressInterval);
+        EXPECT_EQ(seen[k].steps, 2000u);
+    }
+    for (std::size_t k = 4; k < seen.size(); ++k)
+    {
+        EXPECT_STREQ(seen[k].phase, "relaxation");
+        EXPECT_EQ(seen[k].step, (k - 3)*lab::progressInterval);
+        EXPECT_GT(seen[k].unbalancedForceRatio, 0.0);
+    }
+    EXPECT_EQ(positionsById(a.world.particles), positionsById(b.world.particles));
 }
 
 TEST(Specimen, BadInputThrowsNamingTheProblem)
