@@ -284,8 +284,20 @@ void meshDarcyCoupling::readState(dem::World& world)
 {
     meshDarcyState s;
     s.skeleton = storage_.skeletonSource();
-    s.read(startDir_, mesh_.nCells(), motion_->geometrySize(), label(loads_.loads().size()),
-           world.time(), world.timeStep());
+    // A state of this number of ranks: its parts, exactly; of another (a
+    // serial state decomposed, a parallel one reconstructed or decomposed
+    // again): the whole mesh's, and this rank takes its cells
+    const label written = meshDarcyState::ranksIn(startDir_, Pstream::nProcs());
+    const bool whole = written != Pstream::nProcs();
+    s.read(startDir_, whole && written > 1 ? meshDarcyState::wholeFileName_ : meshDarcyState::fileName_, whole,
+           whole ? returnReduce(mesh_.nCells(), sumOp<label>()) : mesh_.nCells(), motion_->geometrySize(),
+           label(loads_.loads().size()), world.time(), world.timeStep());
+    if (whole)
+    {
+        if (Pstream::parRun()) s.restrictTo(cellAddressing());
+        Info<< "meshDarcy: the state was written by a run on " << written << " rank(s): each of the "
+            << Pstream::nProcs() << " takes its cells from the whole mesh's" << nl;
+    }
     lastUpdate_ = s.lastUpdate;
     fluidSteps_ = s.fluidSteps;
     couplingInterval_ = s.couplingInterval;
@@ -596,6 +608,12 @@ bool meshDarcyCoupling::writeFields(const dem::Particles& particles) const
         s.rattlers = storage_.skeleton().rattlerIds();
     }
     s.write(runTime_.timePath()/"uniform");
+    if (Pstream::parRun())
+    {
+        // For a run on another number of ranks: the whole mesh's state
+        const meshDarcyState w = s.gathered(cellAddressing(), returnReduce(mesh_.nCells(), sumOp<label>()));
+        if (Pstream::master()) w.write(runTime_.timePath()/"uniform", meshDarcyState::wholeFileName_);
+    }
     return true;
 }
 

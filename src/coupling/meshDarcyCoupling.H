@@ -138,6 +138,7 @@ SourceFiles
 #include "fvMesh.H"
 #include <limits>
 #include "volFields.H"
+#include "labelIOList.H"
 #include "dictionary.H"
 
 #include "darcyPressure.H"
@@ -217,6 +218,11 @@ class meshDarcyCoupling
     //- Parallel restart: the held particle forces of all ranks, one per
     //  id, sorted by id, on every rank (collective)
     void gatherParticleForces(std::vector<dem::ParticleId>& ids, std::vector<dem::Vec3>& forces) const;
+
+    //- Parallel: this rank's cells' indices in the whole mesh
+    //  (processor<N>/constant/polyMesh/cellProcAddressing, read once)
+    const labelList& cellAddressing() const;
+    mutable std::unique_ptr<labelIOList> cellAddressing_;
 
     //- The mesh's frame (meshStretch::frame) to the storage and the map
     void useFrame();

@@ -38,6 +38,25 @@ void meshDarcyCoupling::checkParallel(const dictionary& coeffs) const
 }
 
 
+const labelList& meshDarcyCoupling::cellAddressing() const
+{
+    if (!cellAddressing_)
+    {
+        // written by decomposePar beside the processor's mesh
+        cellAddressing_.reset(new labelIOList(IOobject("cellProcAddressing", mesh_.facesInstance(),
+                                                       polyMesh::meshSubDir, mesh_, IOobject::MUST_READ,
+                                                       IOobject::NO_WRITE, false)));
+        if (cellAddressing_->size() != mesh_.nCells())
+        {
+            FatalErrorInFunction
+                << cellAddressing_->objectPath() << " has " << cellAddressing_->size() << " entries, the mesh "
+                << mesh_.nCells() << " cells: decompose the case again (decomposePar -force)" << exit(FatalError);
+        }
+    }
+    return *cellAddressing_;
+}
+
+
 scalar meshDarcyCoupling::globalMaxRadius(const dem::Particles& P)
 {
     scalar rMax = 0;

@@ -18,6 +18,55 @@ namespace poroDem
 {
 
 const char* const meshDarcyState::fileName_ = "meshDarcyState";
+const char* const meshDarcyState::wholeFileName_ = "meshDarcyStateWhole";
+
+
+label meshDarcyState::ranksIn(const fileName& dir, const label fallback)
+{
+    std::ifstream in(dir/fileName_);
+    std::string key;
+    long long n = 0;
+    if (!(in >> key)) return fallback;
+    if (key != "ranks") return 1;
+    return (in >> n) && n > 0 ? label(n) : fallback;
+}
+
+
+meshDarcyState meshDarcyState::gathered(const labelUList& addressing, const label nCells) const
+{
+    meshDarcyState w(*this);
+    w.ranks = 1;
+    const label nProcs = Pstream::nProcs();
+    List<labelList> addr(nProcs);
+    addr[Pstream::myProcNo()] = addressing;
+    Pstream::gatherList(addr);
+    for (scalarField* f : {&w.Vvoid, &w.Vs, &w.p, &w.epsilonDot})
+    {
+        List<scalarField> parts(nProcs);
+        parts[Pstream::myProcNo()] = *f;
+        Pstream::gatherList(parts);
+        f->clear();
+        if (!Pstream::master()) continue;
+        f->setSize(nCells, 0);
+        for (label r = 0; r < nProcs; ++r)
+        {
+            forAll(addr[r], i) (*f)[addr[r][i]] = parts[r][i];
+        }
+    }
+    return w;
+}
+
+
+void meshDarcyState::restrictTo(const labelUList& addressing)
+{
+    for (scalarField* f : {&Vvoid, &Vs, &p, &epsilonDot, &VsSkeleton})
+    {
+        if (f->empty()) continue;
+        scalarField part(addressing.size());
+        forAll(addressing, i) part[i] = (*f)[addressing[i]];
+        f->transfer(part);
+    }
+}
 
 
 void meshDarcyState::bad(const std::string& what) const
@@ -37,10 +86,10 @@ void meshDarcyState::rangeError(const std::string& entry, const scalar v, const 
 }
 
 
-void meshDarcyState::write(const fileName& dir) const
+void meshDarcyState::write(const fileName& dir, const char* name) const
 {
     mkDir(dir);
-    std::ofstream os(dir/fileName_);
+    std::ofstream os(dir/name);
     os  << std::setprecision(std::numeric_limits<double>::max_digits10);
     if (ranks > 1) os << "ranks " << ranks << '\n';
     os  << "lastUpdate " << lastUpdate << "\nfluidSteps " << fluidSteps
@@ -77,7 +126,7 @@ void meshDarcyState::write(const fileName& dir) const
     }
     if (!os.flush())
     {
-        FatalErrorInFunction << "cannot write " << (dir/fileName_) << exit(FatalError);
+        FatalErrorInFunction << "cannot write " << (dir/name) << exit(FatalError);
     }
 }
 
@@ -85,6 +134,8 @@ void meshDarcyState::write(const fileName& dir) const
 void meshDarcyState::read
 (
     const fileName& dir,
+    const char* name,
+    const bool anyRanks,
     const label nCells,
     const label nGeometry,
     const label nLoads,
@@ -92,8 +143,14 @@ void meshDarcyState::read
     const scalar worldTimeStep
 )
 {
-    file_ = dir/fileName_;
+    file_ = dir/name;
     std::ifstream in(file_);
+    if (!in && name == wholeFileName_)
+    {
+        bad("no such file: the state's parts are of a run on another number of ranks, and the whole"
+            " mesh's state that such a run continues from is written by the master of a parallel run"
+            " at every write time of a coupled stage (doc/parallel.md)");
+    }
     if (!in) bad("no such file (written at every write time of a coupled stage)");
     in.seekg(0, std::ios::end);
     const std::streamoff fileSize = in.tellg();
@@ -162,11 +219,11 @@ void meshDarcyState::read
     {
         bad("expected 'ranks' or 'lastUpdate', read '" + first + "'");
     }
-    if (ranks != Pstream::nProcs())
+    if (!anyRanks && ranks != Pstream::nProcs())
     {
         bad("it was written by a run on " + std::to_string(ranks) + " rank(s) (each with its part of the"
-            " mesh), this run has " + std::to_string(Pstream::nProcs()) + ": a coupled stage continues on"
-            " the number of ranks that wrote it (doc/parallel.md)");
+            " mesh), this run has " + std::to_string(Pstream::nProcs()) + ": a part continues on the number"
+            " of ranks that wrote it, another number from " + wholeFileName_ + " (doc/parallel.md)");
     }
     lastUpdate = number("lastUpdate");
     expect("fluidSteps");

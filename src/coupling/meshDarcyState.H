@@ -10,7 +10,11 @@ Description
 
     In parallel each rank writes and reads its own file (its cells; the
     times, geometry and wall loads are the same on every rank, the particle
-    forces the whole set, gathered by the coupling).
+    forces the whole set, gathered by the coupling), and the master also
+    writes the whole mesh's state, meshDarcyStateWhole (the serial format,
+    the cells in the whole mesh's order), for a run on another number of
+    ranks: reconstructPar and decomposePar copy it with <t>/uniform, and
+    each rank takes its cells by its cellProcAddressing (restrictTo).
 
     read() takes every entry as a token: numbers with std::from_chars
     (exact, as written), finite, counts as signed (no wrap-around) and no
@@ -42,10 +46,17 @@ namespace poroDem
 struct meshDarcyState
 {
     static const char* const fileName_;    //!< "meshDarcyState"
+    static const char* const wholeFileName_;    //!< "meshDarcyStateWhole"
+
+    //- The number of ranks that wrote dir/meshDarcyState (its "ranks N"
+    //  line; 1 without it); `fallback` if the file cannot be read (read()
+    //  then reports it)
+    static label ranksIn(const fileName& dir, label fallback);
 
     //- The ranks of the run that wrote it: a parallel run writes "ranks N"
     //  first and its own cells (processor<N>/<t>/uniform); read() refuses a
-    //  state of another number of ranks than this run's
+    //  part of another number of ranks than this run's (that run reads the
+    //  whole mesh's state instead, meshDarcyCoupling::readState)
     label ranks = 1;
 
     scalar lastUpdate = 0;          //!< world time of the last fluid step
@@ -62,16 +73,29 @@ struct meshDarcyState
     scalarField VsSkeleton;
     std::vector<dem::ParticleId> rattlers;
 
-    //- Write to dir/meshDarcyState
-    void write(const fileName& dir) const;
+    //- Write to dir/name
+    void write(const fileName& dir, const char* name = fileName_) const;
+
+    //- Parallel: the whole mesh's state on the master (the per-cell fields
+    //  placed by each rank's cellProcAddressing into nCells cells; the rest
+    //  is the same on every rank); empty fields elsewhere. Collective.
+    meshDarcyState gathered(const labelUList& addressing, label nCells) const;
+
+    //- Keep the cells of this rank's part (addressing: its cells' indices
+    //  in the whole mesh)
+    void restrictTo(const labelUList& addressing);
 
     //- Read dir/meshDarcyState: nCells cells, a geometry of nGeometry
     //  entries (3: the cylinder's radius, bottom, top), nLoads wall loads
     //  and the skeleton's entries if skeleton is set; the restart time
     //  (lastUpdate not later) and DEM step for the range checks
+    //  (name: the file in dir; anyRanks: a whole mesh's state, read by a
+    //  run on any number of ranks)
     void read
     (
         const fileName& dir,
+        const char* name,
+        bool anyRanks,
         label nCells,
         label nGeometry,
         label nLoads,
