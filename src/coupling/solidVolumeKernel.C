@@ -439,6 +439,13 @@ Foam::poroDem::solidVolumeKernel::keptCandidates(const std::size_t i, const poin
 }
 
 
+void Foam::poroDem::solidVolumeKernel::holdWeights(const std::size_t nParticles)
+{
+    heldWeights_.clear();
+    heldAt_.assign(nParticles, std::size_t(-1));
+}
+
+
 Foam::scalar Foam::poroDem::solidVolumeKernel::rawSum
 (
     const std::size_t i,
@@ -448,7 +455,14 @@ Foam::scalar Foam::poroDem::solidVolumeKernel::rawSum
 {
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    return rawWeights(xr, rr, keptCandidates(i, xr, rr));
+    const candidateList& candidates = keptCandidates(i, xr, rr);
+    const scalar sum = rawWeights(xr, rr, candidates);
+    if (i < heldAt_.size())
+    {
+        heldAt_[i] = heldWeights_.size();
+        heldWeights_.insert(heldWeights_.end(), weights_.begin(), weights_.begin() + candidates.cells.size());
+    }
+    return sum;
 }
 
 
@@ -469,12 +483,21 @@ void Foam::poroDem::solidVolumeKernel::depositWithSum
         return;
     }
     const candidateList& candidates = candidates_[i];
-    rawWeights(toRef(x), r*radiusScale_, candidates);
+    const scalar* w = nullptr;
+    if (i < heldAt_.size() && heldAt_[i] != std::size_t(-1))
+    {
+        w = heldWeights_.data() + heldAt_[i];   // rawSum's, the same bits
+    }
+    else
+    {
+        rawWeights(toRef(x), r*radiusScale_, candidates);
+        w = weights_.data();
+    }
     const scalar inv = 1/sum;
     const std::vector<label>& cells = candidates.cells;
     for (std::size_t j = 0; j < cells.size(); ++j)
     {
-        Vs[cells[j]] += Vp*(weights_[j]*inv);
+        Vs[cells[j]] += Vp*(w[j]*inv);
     }
 }
 

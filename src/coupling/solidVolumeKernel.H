@@ -167,7 +167,9 @@ public:
 
     //- A parallel run (the ball's cells on several ranks): the sum of
     //  particle i's unnormalised weights over this rank's cells (its
-    //  candidates rebuilt as depositParticle does) ...
+    //  candidates rebuilt as depositParticle does), the weights held for
+    //  depositWithSum (not computed twice; holdWeights(n) first) ...
+    void holdWeights(std::size_t nParticles);
     scalar rawSum(std::size_t i, const point& x, scalar r);
 
     //- ... and Vs[c] += Vp w_c with the sum over all ranks (centreCell -1:
@@ -194,6 +196,11 @@ public:
     //  -V sum p_c grad w_c is minus the derivative of sum p_c Vs_c)
     void weighWithGradients(const point& x, scalar r, label centreCell) const;
     const std::vector<vector>& gradients() const { return gradients_; }
+
+    //- The raw weights rawSum computed, per particle from heldAt_[i]
+    //  (npos: none), for depositWithSum
+    std::vector<scalar> heldWeights_;
+    std::vector<std::size_t> heldAt_;
 
     //- The candidates are those of these ids (the last sync(), in this order)
     bool synced(const std::vector<dem::ParticleId>& ids) const;

@@ -368,6 +368,7 @@ void Foam::poroDem::solidVolumeMap::depositAcrossRanks
     const std::size_t n = particles.size();
     std::vector<double> sum(n, 0.0);
     std::vector<label> centre(n, -1);
+    kernel_.holdWeights(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (include && !(*include)[i]) continue;
