@@ -59,7 +59,8 @@ meshParticleView::meshParticleView(const fvMesh& mesh)
 :
     mesh_(mesh),
     sentIndex_(Pstream::nProcs()),
-    receivedIndex_(Pstream::nProcs())
+    receivedIndex_(Pstream::nProcs()),
+    receivedIds_(Pstream::nProcs())
 {}
 
 
@@ -94,6 +95,35 @@ void meshParticleView::build(const dem::Particles& owned, const scalar reach)
     forAll(send, r) send[r].transfer(out[r]);
     exchange(send, recv);
 
+    // The same balls from the same ranks in the same order as at the last
+    // build (between migrations, most fluid steps): only their motion is new
+    bool same = true;
+    forAll(recv, r)
+    {
+        const std::vector<dem::ParticleId>& ids = receivedIds_[r];
+        same = same && std::size_t(recv[r].size()) == ids.size()*recordSize;
+        for (std::size_t j = 0; same && j < ids.size(); ++j)
+        {
+            const scalar* q = recv[r].cdata() + j*recordSize;
+            const std::size_t i = receivedIndex_[r][j];
+            same = dem::ParticleId(q[0]) == ids[j] && q[7] == particles_.radius[i] && q[8] == particles_.density[i];
+        }
+    }
+    if (same)
+    {
+        forAll(recv, r)
+        {
+            for (std::size_t j = 0; j < receivedIds_[r].size(); ++j)
+            {
+                const scalar* q = recv[r].cdata() + j*recordSize;
+                const std::size_t i = receivedIndex_[r][j];
+                particles_.x[i] = dem::Vec3(q[1], q[2], q[3]);
+                particles_.v[i] = dem::Vec3(q[4], q[5], q[6]);
+            }
+        }
+        return;
+    }
+
     // (rank, record) of every particle received, sorted by id
     struct record { dem::ParticleId id; label rank; label k; };
     std::vector<record> all;
@@ -121,7 +151,12 @@ void meshParticleView::build(const dem::Particles& owned, const scalar reach)
         byK[a.rank][a.k/recordSize] = i;
         if (a.rank != me) ++halo_;
     }
-    for (label r = 0; r < nProcs; ++r) receivedIndex_[r] = byK[r];
+    for (label r = 0; r < nProcs; ++r)
+    {
+        receivedIndex_[r] = byK[r];
+        receivedIds_[r].resize(byK[r].size());
+        for (std::size_t j = 0; j < byK[r].size(); ++j) receivedIds_[r][j] = particles_.id[byK[r][j]];
+    }
 }
 
 

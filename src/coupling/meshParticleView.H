@@ -52,6 +52,11 @@ class meshParticleView
     //- Owned particles of the last build (their ids, for the error)
     std::vector<dem::ParticleId> ownedIds_;
 
+    //- By rank: the ids received from there (in message order) at the
+    //  last build; the same again: positions and velocities updated in
+    //  place (no sort, no new particle set)
+    std::vector<std::vector<dem::ParticleId>> receivedIds_;
+
     label halo_ = 0;
 
 public:
