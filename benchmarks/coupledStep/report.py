@@ -65,7 +65,7 @@ def size(work, n):
     e0 = float(number(r"consolidated: e0 = (\S+)", log, "e0"))
     m = re.search(r"stage finished at t = (\S+) s after (\S+) s wall-clock", log)
     tc, wc = float(m.group(1)), float(m.group(2))
-    dt = float(number(r"DEM time step (\S+) s = [0-9.]+ x", log, "DEM step"))
+    dt = float(number(r"DEM time step (\S+) s", log, "DEM step"))
     total = float(read(base + "/consolidated/wallClock"))
     (wd, nd, _), (w1, n1, m1), (w10, n10, m10) = (shear(base + "/" + r) for r in ("dry", "interval1", "interval10"))
     if m1 != 1 or m10 < 2:

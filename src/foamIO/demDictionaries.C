@@ -12,6 +12,7 @@
 #include "triaxialIO.H"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <fstream>
 #include <random>
@@ -430,9 +431,18 @@ void setTimeStep(const dictionary& demProperties, const Time& runTime, dem::Worl
     }
     // The offending entry is controlDict's deltaT: report it there.
     guarded(runTime.controlDict(), [&] { world.setTimeStep(dt, force); });
-    Info<< "DEM time step " << world.timeStep() << " s = "
-        << world.timeStep()/world.criticalTimeStep() << " x sqrt(m_min/k_max)"
-        << (force ? " (forced)" : "") << nl;
+    const scalar critical = world.criticalTimeStep();
+    Info<< "DEM time step " << world.timeStep() << " s";
+    if (std::isfinite(critical))
+    {
+        Info<< " = " << world.timeStep()/critical << " x sqrt(m_min/k_max)";
+    }
+    else
+    {
+        // a specimen to generate: the generation checks it against its balls
+        Info<< " (no particles yet: checked against the balls generated)";
+    }
+    Info<< (force ? " (forced)" : "") << nl;
 }
 
 } // End namespace demIO
