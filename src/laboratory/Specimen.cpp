@@ -333,7 +333,8 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
 
         world.step();
         if ((spec.velocityResetInterval > 0 && k % spec.velocityResetInterval == 0) || k == growthSteps)
-            for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }        if (progress && k % progressInterval == 0) progress({"growth", k, growthSteps, 0.0});
+            for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
+        if (progress && k % progressInterval == 0) progress({"growth", k, growthSteps, 0.0});
     }
     // From here the radii are fixed and the list's own criterion is exact.
     if (growthSteps == 0)
@@ -348,7 +349,8 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
         const std::size_t steps = std::min(relaxCheckInterval, spec.maxRelaxSteps - report.relaxSteps);
         world.run(steps);
         report.relaxSteps += steps;
-        report.unbalancedForceRatio = unbalancedForceRatio(world);        if (progress && report.relaxSteps % progressInterval == 0)
+        report.unbalancedForceRatio = unbalancedForceRatio(world);
+        if (progress && report.relaxSteps % progressInterval == 0)
             progress({"relaxation", report.relaxSteps, spec.maxRelaxSteps, report.unbalancedForceRatio});
     }
     return report;
