@@ -154,18 +154,21 @@ def entry(path, key):
     return float(d[key])
 
 
-def inertialNumbers(case=".", ruBelow=0.5):
+def inertialNumbers(case=".", ruBelow=0.5, demProperties=None):
     """The inertial number I = |d eps_a/dt| d sqrt(rho/p') (GDR MiDi 2004:
     quasi-static below ~1e-3) of a triaxial test's rows (triaxial.dat; the
     rate from successive rows, p' their mean; d ballDiameter, rho density of
     constant/demProperties): (its maximum over the rows while u < ruBelow
-    sigma'3,0, of the summary, before liquefaction; its maximum over them
-    all, which grows without bound as p' -> 0 at liquefaction)."""
-    text = open(os.path.join(case, "constant", "demProperties")).read()
+    sigma'3,0 (of the summary, or of the first row), before liquefaction; its maximum over them
+    all, which grows without bound as p' -> 0 at liquefaction).
+    demProperties: the file with ballDiameter, if not the case's own (a
+    shear that reads its specimen's state has none)."""
+    text = open(demProperties or os.path.join(case, "constant", "demProperties")).read()
     d = float(re.search(r"ballDiameter\s+([0-9.eE+-]+);", text).group(1))
     rho = float(re.search(r"^\s*density\s+([0-9.eE+-]+);", text, re.M).group(1))
-    s30 = float(summary(case)["sigma3Eff0"])
     rows = triaxial(case)
+    s = summary(case)       # sigma3Eff0: cyclic summaries; a monotonic shear: its first row
+    s30 = float(s["sigma3Eff0"]) if "sigma3Eff0" in s else rows[0]["sigma3Eff"]
     before = every = 0.0
     for a, b in zip(rows, rows[1:]):
         p = max(0.5*(a["pEff"] + b["pEff"]), 1e-9*s30)

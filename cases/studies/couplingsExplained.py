@@ -112,8 +112,7 @@ def figure(rows, path, strain):
     axes[0].set_yticklabels([r["key"] for r in rows], fontsize=8)
     fig.suptitle("Why the couplings differ: one measurement-sphere reading changed at a time (orange), meshDarcy "
                  "(blue), the reference (black, dotted); shear to %g %%" % (100*strain), fontsize=9)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
-    fig.savefig(path, dpi=130)
+    studyLib.saveFigure(fig, path, dpi=130, rect=(0, 0, 1, 0.95))
     plt.close(fig)
 
 

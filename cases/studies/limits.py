@@ -116,8 +116,7 @@ def figure(study, runs, done, path):
             axes[i][j].legend(fontsize=7)
         axes[0][j].set_title(label, fontsize=7)
     fig.suptitle("meshDarcy against its limits, same specimens, shear to %g %%" % (100*hi), fontsize=9)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
-    fig.savefig(path, dpi=120)
+    studyLib.saveFigure(fig, path, dpi=120, rect=(0, 0, 1, 0.95))
     plt.close(fig)
 
 

@@ -3,6 +3,7 @@
 specimen size. Run by cases/studies/Allrun (see its header, or -h).
 
     studies.py [-quick | -tiny] [-work DIR] [-out DIR] [-only run|report]
+               [-sections pareto,stability,limits,liquefaction,size]
 
 Sets: full (default), -quick (<= 10 min on two cores, every figure coarser),
 -tiny (CTest: seconds, checks that the scripts run). Runs go to
@@ -16,6 +17,7 @@ import itertools
 import math
 import os
 import platform
+import re
 import subprocess
 import sys
 import time
@@ -28,6 +30,8 @@ import studyLib  # noqa: E402
 import curveError  # noqa: E402
 import couplingsExplained  # noqa: E402
 import limits  # noqa: E402
+import liquefaction  # noqa: E402
+import okadaSize  # noqa: E402
 import seedEnsemble  # noqa: E402
 
 SIGMA3 = 20e3           # [Pa] the confining stress of the tutorial
@@ -132,9 +136,14 @@ SETS = {
         msIntervals=[1, 2, 5, 10], msRadii=[1.5, 3], msRadiusInterval=10,
         msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e6, 2.1e7, 2.1e8, 2.1e9], stabK=[1e-7, 1e-5, 1e-3, 1e-2, 1e-1, 1.0],
+        stabDt=[0.5, 2, 4, 8], stabDtK=[1e-7, 1e-3, 1.0],
         stabStrain=0.01, stabTimeout=1800, limitSeeds=[1, 2, 3], limitStrain=0.10,
         sizes=[(475, [1, 2, 3, 4, 5]), (4000, [1, 2, 3, 4, 5]), (30000, [1, 2, 3])], sizeStrain=0.10,
-        sizeCouplings=["meshDarcy", "measurementSphere"]),
+        # the measurement spheres' sizes in the paper's set-up (okadaSize.py,
+        # as issue 19 asks), not the tutorial's: ~4.5 h less
+        sizeCouplings=["meshDarcy"],
+        okadaTests=[4, 8, 14], okadaSizes=[(None, [1, 2, 3, 4, 5]), (4000, [1, 2, 3, 4, 5])], okadaStrain=0.10,
+        looseSeeds=[1, 2, 3], looseStrain=0.10, looseWrites=40),
     "quick": dict(
         seeds=[1, 2, 3], strain=0.01, chaosFloor=True,
         reference=dict(mesh=1, ci=1),
@@ -142,16 +151,22 @@ SETS = {
         mdMappings=[], mdDeltaT=[],
         msIntervals=[1, 10], msRadii=[1.5, 3], msRadiusInterval=10, msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e7, 2.1e9], stabK=[1e-7, 1e-4, 1e-2, 1.0], stabStrain=0.002, stabTimeout=45,
+        stabDt=[2, 4, 8], stabDtK=[1e-4],
         limitSeeds=[1, 2, 3], limitStrain=0.003,
-        sizes=[(475, [1, 2, 3]), (4000, [1, 2, 3])], sizeStrain=0.005, sizeCouplings=["meshDarcy"]),
+        sizes=[(475, [1, 2, 3]), (4000, [1, 2, 3])], sizeStrain=0.005, sizeCouplings=["meshDarcy"],
+        okadaTests=[4, 8, 14], okadaSizes=[(None, [1, 2]), (4000, [1])], okadaStrain=0.005,
+        looseSeeds=[1, 2], looseStrain=0.10, looseWrites=20),
     "tiny": dict(
         seeds=[1, 2], strain=0.0005, chaosFloor=True,
         reference=dict(mesh=1, ci=5),
         mdIntervals=[5, 10], mdMeshes=[], mdMeshInterval=10, mdMappings=[], mdDeltaT=[],
         msIntervals=[10], msRadii=[], msRadiusInterval=10, msOptions=MS_READINGS[:1],
         stabKf=[2.1e6, 2.1e9], stabK=[1e-3], stabStrain=0.0002, stabTimeout=30,
+        stabDt=[8], stabDtK=[1e-3],
         limitSeeds=[1, 2], limitStrain=0.0002,
-        sizes=[(475, [1, 2]), (700, [1, 2])], sizeStrain=0.0003, sizeCouplings=["meshDarcy"]),
+        sizes=[(475, [1, 2]), (700, [1, 2])], sizeStrain=0.0003, sizeCouplings=["meshDarcy"],
+        okadaTests=[4], okadaSizes=[(None, [1, 2]), (700, [1])], okadaStrain=0.0003,
+        looseSeeds=[1], looseStrain=0.0005, looseWrites=3),
 }
 
 
@@ -184,27 +199,50 @@ class Study:
         self.name, self.S, self.work = name, S, work
         self.runs = []
         self.specimens = {}
+        self.specimenRuns = {}
 
-    def specimen(self, balls, seed):
-        key = (balls, seed)
+    def specimen(self, balls, seed, packedVoidRatio=None):
+        key = (balls, seed) if packedVoidRatio is None else (balls, seed, packedVoidRatio)
         if key not in self.specimens:
-            case = os.path.join(self.work, "specimens", "N%d-s%d" % (balls, seed))
+            name = "N%d-s%d" % (balls, seed) + ("" if packedVoidRatio is None else "-e%g" % packedVoidRatio)
+            case = os.path.join(self.work, "specimens", name)
             self.specimens[key] = case
-            self.runs.append(studyLib.Run("specimen N%d seed %d" % (balls, seed), case,
-                                          lambda c=case, b=balls, s=seed: studyLib.makeSpecimen(c, b, s),
-                                          estimate=1.5*(balls/475)**1.1))
+            run = studyLib.Run("specimen %s" % name, case,
+                               lambda c=case, b=balls, s=seed, e=packedVoidRatio: studyLib.makeSpecimen(c, b, s, e),
+                               estimate=1.5*(balls/475)**1.1)
+            run.section = "specimens"
+            self.runs.append(run)
+            self.specimenRuns[case] = run
         return self.specimens[key]
 
-    def shear(self, group, v, balls, seed, strain, transport=None, outcome=False, timeout=None):
-        spec = self.specimen(balls, seed)
+    def add(self, run, section, needs=()):
+        """A run of a section (-sections), with the runs it needs (its specimen)."""
+        run.section, run.needs = section, list(needs)
+        self.runs.append(run)
+        return run
+
+    def shear(self, group, v, balls, seed, strain, transport=None, outcome=False, timeout=None, section=None,
+              packedVoidRatio=None, force=False, writes=None):
+        spec = self.specimen(balls, seed, packedVoidRatio)
         case = os.path.join(self.work, group, v.key, "N%d-s%d" % (balls, seed))
         run = studyLib.Run("%s/%s N%d seed %d" % (group, v.key, balls, seed), case,
                            lambda: studyLib.makeShear(case, spec, strain, v.coupling, transport, v.mesh, v.dt,
-                                                      v.drained),
+                                                      v.drained, force, writes),
                            estimate=min(shearEstimate(strain, balls, v.coupling, v.mesh, v.dt, transport), timeout or 1e9),
                            errorIsOutcome=outcome, timeout=timeout)
-        self.runs.append(run)
+        self.add(run, section or group, [self.specimenRuns[spec]])
         return case
+
+    def selected(self, sections):
+        """The runs of the given sections and the specimens they need, in plan order."""
+        if not sections:
+            return self.runs
+        keep = set()
+        for r in self.runs:
+            if getattr(r, "section", None) in sections:
+                keep.add(id(r))
+                keep.update(id(n) for n in getattr(r, "needs", ()))
+        return [r for r in self.runs if id(r) in keep]
 
     def plan(self):
         S = self.S
@@ -225,21 +263,29 @@ class Study:
         self.paretoSeeds["reference"] = S["seeds"]
         self.pareto["reference"] = self.pareto[same[0].key] if same else self.pareto["reference"]
         self.stability = []
+        # Kf x k at the tutorial's DEM step, and the time-step axis: Kf x the
+        # factors stabDt on deltaT at the conductivities stabDtK (forced past
+        # the solver's 0.5 x critical-step refusal, to see where it breaks)
+        points = [(kf, k, 1.0) for kf, k in itertools.product(S["stabKf"], S["stabK"])]
+        points += [(kf, k, f) for f, k, kf in itertools.product(S["stabDt"], S["stabDtK"], S["stabKf"])]
         for model in ("meshDarcy", "measurementSphere"):
-            for kf, k in itertools.product(S["stabKf"], S["stabK"]):
+            for kf, k, f in points:
                 c = meshDarcy(10) if model == "meshDarcy" else measurementSphere(1)
-                v = Variant("%s-Kf%g-k%g" % ("md" if model == "meshDarcy" else "ms", kf, k), "", c)
+                v = Variant("%s-Kf%g-k%g%s" % ("md" if model == "meshDarcy" else "ms", kf, k,
+                                               "" if f == 1.0 else "-dt%g" % f), "", c, dt=f)
                 case = self.shear("stability", v, 475, S["seeds"][0], S["stabStrain"],
                                   transport={"fluidBulkModulus": kf, "permeability": k}, outcome=True,
-                                  timeout=S["stabTimeout"])
-                self.stability.append((model, kf, k, case))
+                                  timeout=S["stabTimeout"], force=f > 1.0)
+                self.stability.append((model, kf, k, f, case))
         self.limits = limits.plan(self, Variant, meshDarcy)
+        self.loose = liquefaction.plan(self, Variant, meshDarcy)
         self.size = {}
         for model in S["sizeCouplings"]:
             v = Variant("md-ci10" if model == "meshDarcy" else "ms-ci1", model,
                         meshDarcy(10) if model == "meshDarcy" else measurementSphere(1))
             for balls, seeds in S["sizes"]:
                 self.size[(model, balls)] = [self.shear("size", v, balls, s, S["sizeStrain"]) for s in seeds]
+        self.okada = okadaSize.plan(self)
         return self.runs
 
 
@@ -346,8 +392,8 @@ def analysePareto(st):
 
 def analyseStability(st):
     out = []
-    for model, kf, k, case in st.stability:
-        o = dict(model=model, Kf=kf, k=k, case=case)
+    for model, kf, k, f, case in st.stability:
+        o = dict(model=model, Kf=kf, k=k, dtFactor=f, case=case)
         if not done(case):
             o.update(outcome="not run", detail=open(os.path.join(case, studyLib.FAILED)).read().strip()
                      if os.path.exists(os.path.join(case, studyLib.FAILED)) else "")
@@ -363,6 +409,10 @@ def analyseStability(st):
         except Exception:
             pass
         log = open(os.path.join(case, "log.poroDemFoam"), errors="replace").read()
+        m = re.findall(r"DEM time step (\S+) s = (\S+) x sqrt\(m_min/k_max\)", log)
+        o["dtOverCritical"] = float(m[0][1]) if m else None
+        if m and dt:        # the step the run used over the critical one (meshDarcy may lower it)
+            o["usedOverCritical"] = dt/(float(m[0][0])/float(m[0][1]))
         if i["status"] == "timeout":
             o.update(outcome="too slow", detail="stopped after %d s wall-clock (the time-step limits of the stiff "
                      "fluid: DEM step %s s, couplingInterval %s)" % (st.S["stabTimeout"], dt, n))
@@ -370,6 +420,8 @@ def analyseStability(st):
             err = i.get("error", "")
             if "nan" in err.lower() or "not finite" in err.lower():
                 o.update(outcome="NaN", detail=err)
+            elif "unstable" in err.lower():     # the neighbour list caught balls moving too far in a step
+                o.update(outcome="blew up", detail=err)
             elif c is None or len(c["eps"]) <= 1:
                 o.update(outcome="refused", detail=err)
             else:
@@ -411,11 +463,20 @@ def analyseSize(st):
         nballs = studyLib.results.summary(ok[0]).get("nParticles", balls)
         cpu = [shearCost(c)[0] for c in ok]
         wall = [shearCost(c)[1] for c in ok]
+        summ = [studyLib.results.summary(c) for c in ok]
+        phi = [float(x["peakFrictionAngle"]) for x in summ]
+        tss = [float(x["steadyStateDeviator"])/1e3 for x in summ]
+        sd = (lambda x: float(np.std(x, ddof=1)) if len(x) > 1 else float("nan"))
+        inertial = max(studyLib.inertialNumber(c, s) for c, s in zip(ok, specs))
+        specWall = [info(s)["wall"] for s in specs if done(s)]
         rows.append(dict(model=model, N=int(nballs), runs=len(ok), e0=mean["e0"], e0Spread=spread["e0"],
                          cpu=float(np.mean(cpu)), wall=float(np.mean(wall)), specimenCpu=float(np.mean(gen)),
                          peakU=mean["peakU"], peakUSpread=spread["peakU"], peakT=mean["peakT"],
                          peakTSpread=spread["peakT"], finalU=mean["finalU"], finalUSpread=spread["finalU"],
-                         classes=spread["class"]))
+                         classes=spread["class"], phi=float(np.mean(phi)), phiSpread=sd(phi),
+                         tss=float(np.mean(tss)), tssSpread=sd(tss), inertial=inertial,
+                         specimenWall=float(np.mean(specWall)) if specWall else float("nan"),
+                         specimenCpuMax=float(max(gen)) if gen else float("nan")))
     return rows
 
 
@@ -462,6 +523,7 @@ PART_LABELS = {"step.neighbours": "neighbour build", "step.contacts": "contact f
                "fluidUpdate.solve": "fluid solve", "fluidUpdate.forces": "mesh -> particle forces",
                "step.couplingUpdate.other": "coupling update, other", "step.output": "output"}
 OUTCOME_STYLE = {"stable": ("o", "C2"), "refused": ("x", "C7"), "NaN": ("X", "C3"), "u beyond bound": ("^", "C1"),
+                 "blew up": ("P", "C9"),
                  "sigma3 off": ("s", "C4"), "balls outside": ("D", "C5"), "too slow": ("v", "C8"),
                  "crashed": ("*", "C3"), "not run": ("+", "k")}
 
@@ -537,9 +599,8 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
     fig.legend(h, l, loc="lower center", ncol=4, fontsize=7)
     fig.suptitle("Speed against error, undrained triaxial test 4 (475 balls) to %g %% axial strain; %s"
                  % (100*st.S["strain"], st.reference.label), fontsize=9)
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
     files["pareto"] = os.path.join(out, "pareto.png")
-    fig.savefig(files["pareto"], dpi=130)
+    studyLib.saveFigure(fig, files["pareto"], dpi=130, rect=(0, 0.1, 1, 1))
     plt.close(fig)
     # curves of the reference and defaults
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
@@ -558,9 +619,8 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
         ax.legend(fontsize=7)
     fig.suptitle("mean over the specimens (band: min-max) of the reference and the two default couplings",
                  fontsize=9)
-    fig.tight_layout()
     files["curves"] = os.path.join(out, "curves.png")
-    fig.savefig(files["curves"], dpi=130)
+    studyLib.saveFigure(fig, files["curves"], dpi=130)
     plt.close(fig)
     # cost split
     fig, ax = plt.subplots(figsize=(8, 4.8))
@@ -577,16 +637,15 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
     ax.set_title("cost of one step, by part (default settings; meshDarcy couplingInterval 10,\n"
                  "measurementSphere the tutorial's, interval 1; mean over the specimens)", fontsize=9)
     ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
     files["costSplit"] = os.path.join(out, "costSplit.png")
-    fig.savefig(files["costSplit"], dpi=130)
+    studyLib.saveFigure(fig, files["costSplit"], dpi=130)
     plt.close(fig)
     # stability map
     fig, axes = plt.subplots(1, 2, figsize=(11, 5.0), sharey=True)
     for ax, model in zip(axes, ("meshDarcy", "measurementSphere")):
         seen = set()
         for o in stab:
-            if o["model"] != model:
+            if o["model"] != model or o["dtFactor"] != 1.0:
                 continue
             m, col = OUTCOME_STYLE.get(o["outcome"], ("?", "k"))
             ax.plot(o["k"], o["Kf"], m, color=col, ms=10, label=o["outcome"] if o["outcome"] not in seen else None)
@@ -602,10 +661,10 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
     axes[0].set_ylabel("fluid bulk modulus Kf [Pa]")
     fig.suptitle("stability, undrained shear of test 4 (475 balls) to %g %%: outcome per run" %
                  (100*st.S["stabStrain"]), fontsize=9)
-    fig.tight_layout()
     files["stabilityMap"] = os.path.join(out, "stabilityMap.png")
-    fig.savefig(files["stabilityMap"], dpi=130)
+    studyLib.saveFigure(fig, files["stabilityMap"], dpi=130)
     plt.close(fig)
+    files["stabilityTimeStep"] = stabilityTimeStepFigure(plt, st, stab, os.path.join(out, "stabilityTimeStep.png"))
     # specimen size
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
     for model, (m, col) in style.items():
@@ -631,11 +690,105 @@ def figures(st, out, pareto, front, spread, stab, size, parts, bars):
         ax.legend(fontsize=7)
     fig.suptitle("specimen size: cost and spread of peak u and t across seeds, shear to %g %%"
                  % (100*st.S["sizeStrain"]), fontsize=9)
-    fig.tight_layout()
     files["specimenSize"] = os.path.join(out, "specimenSize.png")
-    fig.savefig(files["specimenSize"], dpi=130)
+    studyLib.saveFigure(fig, files["specimenSize"], dpi=130)
     plt.close(fig)
     return files
+
+
+def stabilityTimeStepFigure(plt, st, stab, path):
+    """The time-step axis: per coupling (rows) and conductivity (columns) the
+    outcome against the deltaT factor and Kf; the solver's refusal limit
+    (0.5 x the critical step) as a line."""
+    ks = st.S["stabDtK"]
+    fig, axes = plt.subplots(2, len(ks), figsize=(4.6*len(ks) + 1.5, 7.4), squeeze=False, sharex=True, sharey=True)
+    for i, model in enumerate(("meshDarcy", "measurementSphere")):
+        for j, k in enumerate(ks):
+            ax = axes[i][j]
+            seen = set()
+            for o in stab:
+                if o["model"] != model or o["k"] != k:
+                    continue
+                m, col = OUTCOME_STYLE.get(o["outcome"], ("?", "k"))
+                ax.plot(o["dtFactor"], o["Kf"], m, color=col, ms=10,
+                        label=o["outcome"] if o["outcome"] not in seen else None)
+                seen.add(o["outcome"])
+            lim = refusalFactor(stab)
+            if lim:
+                ax.axvline(lim, color="k", ls=":", lw=1, label="solver's limit 0.5 x critical step")
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.grid(alpha=0.3, which="both")
+            ax.margins(0.15)
+            ax.set_title("%s, k = %g m/s" % (model, k), fontsize=9)
+            ax.legend(fontsize=6, loc="best")
+            if i == 1:
+                ax.set_xlabel("deltaT / the tutorial's 6e-6 s")
+            if j == 0:
+                ax.set_ylabel("fluid bulk modulus Kf [Pa]")
+    fig.suptitle("stability against the DEM time step (forced beyond the solver's limit), test 4 (475 balls), "
+                 "shear to %g %%" % (100*st.S["stabStrain"]), fontsize=9)
+    studyLib.saveFigure(fig, path, dpi=130)
+    plt.close(fig)
+    return path
+
+
+def timeStepConclusions(st, stab):
+    """The time-step axis in words, from the outcomes: per coupling and k, the
+    largest deltaT factor stable at every Kf and the first one that is not."""
+    L = ["### The time-step axis\n", "![time step](stabilityTimeStep.png)\n",
+         "deltaT × %s of the tutorial's 6e-6 s (the runs above at factor 1) at k = %s m/s, every Kf; "
+         "`forceTimeStep yes` beyond factor 1, so that a step above the solver's limit (it refuses deltaT > "
+         "0.5 × the critical step sqrt(m_min/k_max), damping included, unless forced: factor %s here) is run "
+         "and its outcome seen; the couplings' own limits stay (meshDarcy lowers the step to its stable coupling "
+         "step, whose estimate includes the contacts, unless `forceCouplingInterval`; the measurement spheres "
+         "refuse a step beyond their water spring's limit): what a user who sets deltaT gets. Columns "
+         "`deltaT / critical step` (the log's `DEM time step` line) and `used / critical` (the step the run "
+         "took).\n"
+         % (", ".join(g(f) for f in st.S["stabDt"]), ", ".join(g(k) for k in st.S["stabDtK"]),
+            g(refusalFactor(stab))), ""]
+    for model in ("meshDarcy", "measurementSphere"):
+        for k in st.S["stabDtK"]:
+            sel = [o for o in stab if o["model"] == model and o["k"] == k and o["outcome"] != "not run"]
+            parts = []
+            for kf in sorted({o["Kf"] for o in sel}):
+                runs = sorted([o for o in sel if o["Kf"] == kf], key=lambda o: o["dtFactor"])
+                bad = [o for o in runs if o["outcome"] != "stable"]
+                good = [o["dtFactor"] for o in runs if not bad or o["dtFactor"] < bad[0]["dtFactor"]]
+                parts.append("Kf %s: %s%s" % (
+                    g(kf), "stable to × %s" % g(max(good)) if good else "not stable at × %s" % g(runs[0]["dtFactor"]),
+                    "" if not bad else ", × %s %s (requested %s critical steps, used %s)" % (
+                        g(bad[0]["dtFactor"]), bad[0]["outcome"], g(bad[0].get("dtOverCritical")),
+                        g(bad[0].get("usedOverCritical")))))
+            if len({o["dtFactor"] for o in sel}) > 1:
+                L.append("- %s, k = %s m/s: %s." % (model, g(k), "; ".join(parts)))
+    lowered = [o for o in stab if o["model"] == "meshDarcy" and o["dtFactor"] > 1 and o.get("usedOverCritical")
+               and o["usedOverCritical"] < 0.999*o["dtOverCritical"]]
+    if lowered:
+        L.append("- meshDarcy lowered the forced step itself in %d of %d runs of the axis (used %s–%s critical "
+                 "steps against the %s–%s requested): its stable coupling step bounds the DEM step, so the "
+                 "requested factor does not reach the DEM there." % (
+                     len(lowered), len([o for o in stab if o["model"] == "meshDarcy" and o["dtFactor"] > 1]),
+                     g(min(o["usedOverCritical"] for o in lowered)), g(max(o["usedOverCritical"] for o in lowered)),
+                     g(min(o["dtOverCritical"] for o in lowered)), g(max(o["dtOverCritical"] for o in lowered))))
+    broke = [o for o in stab if o["dtFactor"] > 1 and o["outcome"] in ("blew up", "NaN", "balls outside",
+                                                                      "u beyond bound")]
+    if broke:
+        L.append("- Why (%d runs of the axis broke): beyond about two critical steps an explicit step cannot "
+                 "follow a contact's oscillation (velocity Verlet is stable to 2/ω, damping lowers it): the "
+                 "balls gain energy and the neighbour list or the outcome checks catch it. The fix is the step the solver asks for (≤ 0.5 critical "
+                 "steps, its refusal without `forceTimeStep`); meshDarcy lowers the step further itself where "
+                 "the fluid is stiff, the measurement spheres refuse a step beyond their explicit water-spring "
+                 "limit." % len(broke))
+    L.append("")
+    return L
+
+
+def refusalFactor(stab):
+    """The deltaT factor at which deltaT reaches 0.5 x the critical step (the
+    solver refuses beyond it unless forceTimeStep), from a factor-1 run's log."""
+    r = [o["dtOverCritical"] for o in stab if o.get("dtOverCritical") and o["dtFactor"] == 1.0]
+    return 0.5/r[0] if r else None
 
 
 def fitExponent(size, model):
@@ -655,6 +808,8 @@ def report(st, out, command, elapsed):
     files = figures(st, out, pareto, front, spread, stab, size, parts, bars)
     explained = couplingsExplained.section(st, pareto, done, out, g, mdTable, writeDat)
     explained += limits.section(st, st.limits, done, out, g, mdTable, writeDat)
+    st.looseSection = liquefaction.section(st, st.loose, done, out, g, mdTable, writeDat)
+    st.okadaSection = okadaSize.section(st, st.okada, done, out, g, mdTable, writeDat)
     pcols = ["key", "model", "n", "default", "interval", "deltaT", "cpu", "wall", "errorU", "errorUSpread", "errorT",
              "errorTSpread", "errorUFinal", "errorBalance", "noDifference", "front", "peakU", "peakT", "classes", "classMatch"]
     writeDat(os.path.join(out, "pareto.dat"), pcols, pareto,
@@ -665,10 +820,11 @@ def report(st, out, command, elapsed):
     ccols = ["model", "N", "runs"] + parts
     crow = [dict(model=b["model"], N=b["N"], runs=b["runs"], **b["parts"]) for b in bars]
     writeDat(os.path.join(out, "costSplit.dat"), ccols, crow, "timers per DEM step [s] (total / steps), mean over runs")
-    scols = ["model", "Kf", "k", "outcome", "interval", "deltaT", "cpu", "detail"]
+    scols = ["model", "Kf", "k", "dtFactor", "dtOverCritical", "usedOverCritical", "outcome", "interval", "deltaT", "cpu", "detail"]
     writeDat(os.path.join(out, "stability.dat"), scols, stab, "stability map: outcome per run")
-    zcols = ["model", "N", "runs", "e0", "e0Spread", "cpu", "wall", "specimenCpu", "peakU", "peakUSpread", "peakT",
-             "peakTSpread", "finalU", "finalUSpread", "classes"]
+    zcols = ["model", "N", "runs", "e0", "e0Spread", "cpu", "wall", "specimenCpu", "specimenCpuMax", "specimenWall",
+             "peakU", "peakUSpread", "peakT", "peakTSpread", "finalU", "finalUSpread", "phi", "phiSpread", "tss",
+             "tssSpread", "inertial", "classes"]
     writeDat(os.path.join(out, "specimenSize.dat"), zcols, size, "specimen size: means and spreads over the seeds [kPa, s]")
     ens = [c for c in st.pareto["reference"] if done(c)]
     if ens:
@@ -721,8 +877,7 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
     name = st.name
     L = []
     L.append("# Studies: speed against error, cost, stability, specimen size (issue 19)\n")
-    L.append("Generated by `cases/studies/Allrun%s` — do not edit by hand; rerun it.\n"
-             % ("" if name == "full" else " -" + name))
+    L.append("Generated by `%s` — do not edit by hand; rerun it.\n" % command)
     L.append("- set: **%s**%s" % (name, " (the reduced set: small strains, few seeds, coarse sweeps)" if name != "full" else ""))
     L.append("- commit: `%s`" % gitInfo())
     L.append("- date: %s" % datetime.datetime.now().strftime("%Y-%m-%d %H:%M"))
@@ -833,13 +988,17 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
              "`sphereModulus` is under `waterStrain sphere`) × k (permeability). Outcome: **refused** (the "
              "solver stopped at start-up with a message), **NaN**, **u beyond bound** (|u| > %g kPa = 5 σ3), "
              "**balls outside** (a ball centre beyond the walls at the last state), **sigma3 off** (total σ3 "
-             "beyond 20 kPa ± %d %% after the first tenth of the run), **too slow** (stopped after %d s: the stiff "
+             "beyond 20 kPa ± %d %% after the first tenth of the run), **blew up** (the solver stopped: balls "
+             "moved further in a step than the neighbour list allows, an unstable DEM step), **too slow** (stopped after %d s: the stiff "
              "fluid's step limits), **stable** otherwise. Table: `stability.dat`.\n"
              % (S["seeds"][0], 100*S["stabStrain"], U_BOUND/1e3, int(100*SIGMA3_TOL), S["stabTimeout"]))
-    L.append(mdTable(["model", "Kf", "k", "outcome", "interval", "deltaT", "cpu", "detail"],
-                     ["coupling", "Kf [Pa]", "k [m/s]", "outcome", "interval used", "DEM step used [s]", "CPU [s]",
-                      "detail"], [dict(o, detail=o["detail"] if len(o["detail"]) < 300 else o["detail"][:300] + " …")
-                                  for o in stab]))
+    L.append(mdTable(["model", "Kf", "k", "dtFactor", "dtOverCritical", "usedOverCritical", "outcome", "interval",
+                      "deltaT", "cpu", "detail"],
+                     ["coupling", "Kf [Pa]", "k [m/s]", "deltaT factor", "deltaT / critical step", "used / critical",
+                      "outcome",
+                      "interval used", "DEM step used [s]", "CPU [s]", "detail"],
+                     [dict(o, detail=o["detail"] if len(o["detail"]) < 300 else o["detail"][:300] + " …")
+                      for o in stab]))
     counts = {}
     for o in stab:
         counts.setdefault(o["model"], {}).setdefault(o["outcome"], 0)
@@ -848,14 +1007,19 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
                               for m, c in counts.items()) + ".\n")
     bad = [o for o in stab if o["outcome"] != "stable"]
     if bad:
-        L.append("Not stable: " + "; ".join("%s Kf %s k %s: %s" % (o["model"], g(o["Kf"]), g(o["k"]), o["outcome"])
+        L.append("Not stable: " + "; ".join("%s Kf %s k %s%s: %s" % (o["model"], g(o["Kf"]), g(o["k"]), "" if
+                                                                     o["dtFactor"] == 1.0 else " deltaT × %g" %
+                                                                     o["dtFactor"], o["outcome"])
                                             for o in bad) + ".\n")
+    L += timeStepConclusions(st, stab)
     stiff = sorted({(o["Kf"], o["deltaT"], o["interval"]) for o in stab
-                    if o["model"] == "meshDarcy" and o.get("deltaT") and o["deltaT"] < 6e-6 - 1e-12})
+                    if o["model"] == "meshDarcy" and o.get("deltaT") and o["dtFactor"] == 1.0
+                    and o["deltaT"] < 6e-6 - 1e-12})
     for kf, dt, n in stiff:
         L.append("meshDarcy at Kf = %s Pa ran with the DEM step lowered to %.3g s and couplingInterval %s "
                  "(the solver's own limits for the stiff fluid)." % (g(kf), dt, n))
     L.append("")
+    L += st.looseSection
     # size
     L.append("## Specimen size\n")
     L.append("![specimen size](specimenSize.png)\n")
@@ -865,11 +1029,14 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
              "consolidation tolerance 5 %% for the scaled sizes, as the benchmark), meshDarcy couplingInterval "
              "10, shear to %g %%; peak and final u, t over that range. Table: `specimenSize.dat`.\n"
              % (100*S["sizeStrain"]))
-    L.append(mdTable(["model", "N", "runs", "e0", "cpu", "wall", "specimenCpu", "peakU", "peakUSpread", "peakT",
-                      "peakTSpread", "classes"],
+    L.append(mdTable(["model", "N", "runs", "e0", "cpu", "wall", "specimenCpu", "specimenWall", "peakU", "peakUSpread",
+                      "peakT", "peakTSpread", "phi", "tss", "inertial", "classes"],
                      ["coupling", "N", "seeds", "e0 (mean)", "shear CPU [s]", "shear wall [s]",
-                      "generation + consolidation CPU [s]", "peak u [kPa]", "spread", "peak t [kPa]", "spread",
-                      "classes"], size))
+                      "generation + consolidation CPU [s]", "its wall [s]", "peak u [kPa]", "spread", "peak t [kPa]",
+                      "spread", "peak φ′ [°]", "steady-state t [kPa]", "inertial number (max)", "classes"], size,
+                     {"phi": lambda r: "%s ± %s" % (g(r.get("phi")), g(r.get("phiSpread"))),
+                      "tss": lambda r: "%s ± %s" % (g(r.get("tss")), g(r.get("tssSpread"))),
+                      "inertial": lambda r: "%.2g" % r["inertial"] if r.get("runs") else "—"}))
     sz = [r for r in size if r.get("runs")]
     if len(sz) > 1:
         L.append("\nThe consolidated void ratio is not the same at every N (mean e0 %s): the scaled specimens "
@@ -880,7 +1047,16 @@ def readme(st, out, command, elapsed, pareto, front, spread, stab, size, parts, 
         if math.isfinite(ex):
             L.append("\n%s: shear CPU time ∝ N^%.2f (fit over %s)." % (model, ex, ", ".join(
                 str(r["N"]) for r in size if r["model"] == model and r.get("runs"))))
+    if sz:
+        big = max(sz, key=lambda r: r["N"])
+        imax = max(r["inertial"] for r in sz)
+        L.append("\nThe largest specimen (N = %d): generation + drained consolidation %s CPU (the slowest of its "
+                 "%d seeds %s), %s wall-clock on this machine; the shear's largest inertial number before "
+                 "liquefaction over all sizes %.2g (%s 1e-3)." % (
+                     big["N"], studyLib.hms(big["specimenCpu"]), big["runs"], studyLib.hms(big["specimenCpuMax"]),
+                     studyLib.hms(big["specimenWall"]), imax, "below" if imax < 1e-3 else "NOT below"))
     L.append("")
+    L += st.okadaSection
     L.append(NOT_COVERED[name] if name in NOT_COVERED else NOT_COVERED["quick"])
     L.append("\n## Tools\n")
     L.append(TOOLS)
@@ -917,18 +1093,21 @@ later work:
   solver at Kf = 2.1e6 Pa: deltaT × interval beyond the spheres' explicit
   water-spring limit, 4.3e-6 s per DEM step at interval 20). A mesh of four ball diameters and "the coarsest mesh that
   still works" are not searched for.
-- **Specimen size.** Quick: 475 and 4000 balls, 3 seeds, meshDarcy only, to
-  0.5 %. The issue's N ≈ 20 000–30 000, 5/5/3 specimens, measurementSphere
-  in the okada2007 set-up, class frequencies, peak φ′ and steady-state t,
-  the inertial number and "from which N the class no longer depends on the
-  specimen" need the full set to 10 % (hours).
-- **Stability.** Only Kf × k at one DEM step, with the default
-  pressureInterpolation (cellPoint: the Kf 2.1e9, k 1e-7 point drifts; the
-  limits section runs it with `kernel`); the time-step factor axis and the
-  loose, liquefying test are not run. The limits (stiff water against
-  constantVolume, drained plates against drained) run to 0.3 % only. The
-  explicit limit of measurementSphere is mapped only as far as these points
-  go.
+- **Specimen size.** Quick: meshDarcy at 475 and 4000 balls, 3 seeds, to
+  0.5 %; the measurement spheres in the okada2007 set-up (tests 4, 8, 14) at
+  the paper's size on 2 seeds and at 4000 balls on 1, to 0.5 %. The issue's
+  N ≈ 20 000–30 000, 5/5/3 specimens (5/5 for okada2007), the classes, peak
+  φ′ and steady-state t of a shear to 10 % and "from which N the class no
+  longer depends on the specimen" need the full set (hours; its size
+  section alone: `-sections size`).
+- **Stability.** Kf × k at the tutorial's DEM step, and the time-step axis
+  (deltaT × 2, 4, 8, forced past the solver's refusal) at k = 1e-4 m/s
+  only; the full set has deltaT × 0.5–8 at k = 1e-7, 1e-3 and 1 m/s. The
+  default pressureInterpolation (cellPoint: the Kf 2.1e9, k 1e-7 point
+  drifts; the limits section runs it with `kernel`). The limits (stiff
+  water against constantVolume, drained plates against drained) run to
+  0.3 % only. The explicit limit of measurementSphere is mapped only as far
+  as these points go.
 - **Section 5** (why the couplings differ) runs one reading at a time at
   1 % strain on 3 specimens, where the effect of a reading on peak u is
   measurable; its effect on the class and the steady state (10 %) needs the
@@ -945,10 +1124,12 @@ later work:
 """,
 }
 
-TOOLS = """- `cases/studies/Allrun [-quick] [-work DIR] [-out DIR] [-only run|report]`:
-  runs the set (resumable: a run is finished when its `study.done` exists,
-  written only after success; a failed run is reported and the others go
-  on), then writes this report.
+TOOLS = """- `cases/studies/Allrun [-quick] [-work DIR] [-out DIR] [-only run|report]
+  [-sections a,b]`: runs the set (resumable: a run is finished when its
+  `study.done` exists, written only after success; a failed run is reported
+  and the others go on; `-sections` runs only those sections, of pareto,
+  stability, limits, liquefaction, size, and their specimens), then writes
+  this report from every finished run.
 - `cases/studies/seedEnsemble.py run <case> -k K` (any generated-specimen
   case, e.g. `tutorials/undrainedTriaxial`, `cases/okada2007/test04`) or
   `seedEnsemble.py stats <cases...>`: a case on K seeds, the mean and
@@ -960,6 +1141,11 @@ TOOLS = """- `cases/studies/Allrun [-quick] [-work DIR] [-out DIR] [-only run|re
 """
 
 
+# -sections: what each run belongs to (issue 19's sections 2 and 5: pareto;
+# 3: size, with the okada2007 runs; 4: stability, limits, liquefaction)
+SECTIONS = ("pareto", "stability", "limits", "liquefaction", "size")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-quick", action="store_true")
@@ -969,7 +1155,13 @@ def main():
     ap.add_argument("-out")
     ap.add_argument("-only", choices=("run", "report"))
     ap.add_argument("-clean", action="store_true", help="remove the work directory first (no resuming)")
+    ap.add_argument("-sections", help="run only these sections (comma-separated: %s) and the specimens they "
+                    "need; the report covers every finished run" % ",".join(SECTIONS))
     a = ap.parse_args()
+    sections = [s for s in (a.sections or "").split(",") if s]
+    bad = [s for s in sections if s not in SECTIONS]
+    if bad:
+        ap.error("unknown section(s) %s; the sections: %s" % (", ".join(bad), ", ".join(SECTIONS)))
     name = "tiny" if a.tiny else "quick" if a.quick else "full"
     work = os.path.abspath(a.work or os.path.join(studyLib.REPO, "build", "studies", name))
     out = os.path.abspath(a.out or (os.path.join(work, "report") if name == "tiny"
@@ -978,20 +1170,25 @@ def main():
         import shutil
         shutil.rmtree(work)
     st = Study(name, SETS[name], work)
-    runs = st.plan()
+    st.plan()
+    runs = st.selected(sections)
     t0 = st.t0 = time.time()
     ok = True
     if a.only != "report":
         ok = studyLib.Runner(runs).go()
     elapsed = time.time() - t0
-    command = "cases/studies/Allrun" + ("" if name == "full" else " -" + name)
+    command = "cases/studies/Allrun" + ("" if name == "full" else " -" + name) + \
+        (" -sections " + ",".join(sections) if sections else "")
     if a.only != "run":
         report(st, out, command, elapsed)
         need = ["README.md", "pareto.png", "pareto.dat", "paretoFront.dat", "costSplit.png", "costSplit.dat",
                 "couplings.png", "couplings.dat", "limits.png", "limits.dat",
-                "stabilityMap.png", "stability.dat", "specimenSize.png", "specimenSize.dat"]
+                "stabilityMap.png", "stabilityTimeStep.png", "stability.dat", "specimenSize.png", "specimenSize.dat",
+                "liquefaction.png", "liquefaction.dat", "okadaSize.png", "okadaSize.dat"]
         missing = [f for f in need if not os.path.isfile(os.path.join(out, f))]
-        if missing:
+        if missing and sections:    # a partial set: the other sections' files come with their runs
+            print("studies: no report files yet for the sections not run: " + ", ".join(missing))
+        elif missing:
             print("studies: report files missing: " + ", ".join(missing))
             ok = False
         print("studies: wrote %s (README.md, *.dat, *.png)" % out)

@@ -137,11 +137,13 @@ def timeDirs(case):
 # Cases
 # ----------------------------------------------------------------------------
 
-def makeSpecimen(case, balls, seed):
+def makeSpecimen(case, balls, seed, packedVoidRatio=None):
     """Generation + drained consolidation of a specimen of about `balls` balls
     (the tutorial's for 475, deriveCase.py's scaled copy otherwise) with the
-    given seed; the shearing stage removed. For the scaled sizes the
-    consolidation tolerance is 5 % (benchmarks/coupledStep: they creep)."""
+    given seed (and packedVoidRatio, if given, instead of the tutorial's
+    0.87; the ball count then follows it); the shearing stage removed. For
+    the scaled sizes the consolidation tolerance is 5 % (benchmarks/coupledStep:
+    they creep)."""
     if os.path.exists(case):
         shutil.rmtree(case)
     out = subprocess.run([sys.executable, DERIVE, TUTORIAL, case, str(balls)], capture_output=True, text=True)
@@ -150,6 +152,8 @@ def makeSpecimen(case, balls, seed):
     with open(os.path.join(case, "deriveCase.txt"), "w") as f:
         f.write(out.stdout)
     setSeed(case, seed)
+    if packedVoidRatio is not None:
+        setEntry(os.path.join(case, "constant", "demProperties"), "packedVoidRatio", float(packedVoidRatio))
     lp = os.path.join(case, "constant", "loadingProperties")
     with open(lp) as f:
         text = f.read()
@@ -164,11 +168,16 @@ def makeSpecimen(case, balls, seed):
     return ["blockMesh", "poroDemFoam"]
 
 
-def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaTFactor=1.0, drainedPatches=()):
+def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaTFactor=1.0, drainedPatches=(),
+              forceTimeStep=False, writes=None):
     """A shear of the consolidated specimen to `strain` with a coupling
     (couplingProperties dict), the water (transportProperties entries to
     change), the mesh (cell-count factor per direction) and the patches
-    whose p is held at 0 (drained; the others stay impermeable)."""
+    whose p is held at 0 (drained; the others stay impermeable);
+    forceTimeStep: deltaT above the solver's limit (0.5 x its critical step)
+    is run, not refused (the stability map's time-step axis); writes: the
+    state written about that many times over the shear (else the
+    tutorial's writeInterval)."""
     if os.path.exists(case):
         shutil.rmtree(case)
     t = timeDirs(specimen)[-1]
@@ -201,7 +210,8 @@ def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaT
     a = text.index("particles\n{")
     b = text.index("\n}\n", a) + 3
     text = (text[:a] + "particles\n{\n    type        state;\n    density     %s;\n}\n" % density + text[b:]
-            + "\ntiming yes;      // cases/studies: postProcessing/timing\n")
+            + "\ntiming yes;      // cases/studies: postProcessing/timing\n"
+            + ("forceTimeStep yes;   // cases/studies: the stability map's time-step axis\n" if forceTimeStep else ""))
     with open(dp, "w") as f:
         f.write(text)
     lp = os.path.join(case, "constant", "loadingProperties")
@@ -218,6 +228,9 @@ def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaT
     shearing = re.sub(r"(\baxialStrain\s+)[^;]*;", lambda m: m.group(1) + "%.10g;" % strain, shearing)
     a, b = stageSpan(spec, "consolidation", specimen)
     text = spec[:a] + shearing + spec[b:]
+    if writes:      # the shear lasts strain x 0.2 m / axialRate [s] (the cell's height)
+        duration = strain*0.2/(float(rate)/scale)
+        setEntry(cd, "writeInterval", "%.6g" % (duration/writes))
     with open(lp, "w") as f:
         f.write(text)
     with open(os.path.join(case, "constant", "couplingProperties"), "w") as f:
@@ -427,22 +440,70 @@ def particlesOutside(case):
     """Balls whose centre is beyond a wall of the triaxial cell at the last
     written state (uniform/demParticles.dat, demWalls.dat); None if unknown."""
     for t in reversed(timeDirs(case)):
-        u = os.path.join(case, t, "uniform")
-        if os.path.exists(os.path.join(u, "demParticles.dat")) and os.path.exists(os.path.join(u, "demWalls.dat")):
-            walls = {}
-            for line in open(os.path.join(u, "demWalls.dat")):
-                if not line.startswith("#"):
-                    f = line.split()
-                    walls[f[0]] = float(f[2])
-            height = 0.2
-            zb, zt, R = walls.get("bottom", 0.0), height - walls.get("top", 0.0), walls.get("cylinder", 0.05)
-            out = 0
-            for line in open(os.path.join(u, "demParticles.dat")):
-                if line.startswith("#"):
-                    continue
-                f = line.split()
-                x, y, z = float(f[1]), float(f[2]), float(f[3])
-                if not (zb <= z <= zt and math.hypot(x, y) <= R) or not all(map(math.isfinite, (x, y, z))):
-                    out += 1
-            return out
+        n = outsideAt(case, t)
+        if n is not None:
+            return n
     return None
+
+
+def particlesOutsideEver(case):
+    """(the most balls outside the walls at any written state, its time, how
+    many states were checked); (None, None, 0) if no state was written."""
+    worst, when, checked = None, None, 0
+    for t in timeDirs(case):
+        n = outsideAt(case, t)
+        if n is None:
+            continue
+        checked += 1
+        if worst is None or n > worst:
+            worst, when = n, t
+    return worst, when, checked
+
+
+def outsideAt(case, t):
+    """Balls beyond the walls (or with a non-finite centre) in time directory
+    t; None if it holds no DEM state."""
+    u = os.path.join(case, t, "uniform")
+    if not (os.path.exists(os.path.join(u, "demParticles.dat")) and os.path.exists(os.path.join(u, "demWalls.dat"))):
+        return None
+    walls = {}
+    for line in open(os.path.join(u, "demWalls.dat")):
+        if not line.startswith("#"):
+            f = line.split()
+            walls[f[0]] = float(f[2])
+    height = 0.2
+    zb, zt, R = walls.get("bottom", 0.0), height - walls.get("top", 0.0), walls.get("cylinder", 0.05)
+    out = 0
+    for line in open(os.path.join(u, "demParticles.dat")):
+        if line.startswith("#"):
+            continue
+        f = line.split()
+        x, y, z = float(f[1]), float(f[2]), float(f[3])
+        if not all(map(math.isfinite, (x, y, z))) or not (zb <= z <= zt and math.hypot(x, y) <= R):
+            out += 1
+    return out
+
+
+def saveFigure(fig, path, dpi=130, rect=None):
+    """Lay out and save a figure; if an axis has nothing to show (a section
+    whose runs have not finished: log axes without positive data), it is
+    saved with linear axes and a note instead of failing the report."""
+    try:
+        fig.tight_layout(**({"rect": rect} if rect else {}))
+        fig.savefig(path, dpi=dpi)
+    except ValueError:
+        for ax in fig.axes:
+            ax.set_xscale("linear")
+            ax.set_yscale("linear")
+            if not ax.has_data():
+                ax.text(0.5, 0.5, "no finished runs", transform=ax.transAxes, ha="center")
+        fig.savefig(path, dpi=dpi)
+
+
+
+def inertialNumber(case, specimen=None):
+    """The largest inertial number of a shear before liquefaction
+    (poroDemResults.inertialNumbers), the ball diameter from the specimen's
+    demProperties when the shear reads a state."""
+    return results.inertialNumbers(case, demProperties=os.path.join(specimen or case, "constant",
+                                                                     "demProperties"))[0]
