@@ -21,15 +21,35 @@ import studyLib
 LOOSE_E = 0.914     # Table 2, test 1: the loosest packing of the paper
 
 
+# The shear with the rolling restraint it was consolidated with (as tests
+# 1-8), and without it (`rolling none` in the shearing stage, as tests 9-14
+# shear; without their drained re-consolidation): the looser behaviour.
+VARIANTS = [("md-loose", "with the rolling restraint", None),
+            ("md-loose-noRolling", "without the rolling restraint", {"rolling": "none"})]
+ZERO = 0.05     # p' below 5 % of p'0: "p' -> 0" (the summary's peak friction angle ignores such states)
+
+
 def plan(study, Variant, meshDarcy):
     S = study.S
-    v = Variant("md-loose", "meshDarcy couplingInterval 10, packed e %g (test 1's)" % LOOSE_E, meshDarcy(10))
-    return [study.shear("liquefaction", v, 475, s, S["looseStrain"], packedVoidRatio=LOOSE_E, outcome=True,
-                        writes=S["looseWrites"]) for s in S["looseSeeds"]]
+    out = {}
+    for key, label, entries in VARIANTS:
+        v = Variant(key, "meshDarcy couplingInterval 10, packed e %g (test 1's), %s" % (LOOSE_E, label),
+                    meshDarcy(10))
+        v.shearEntries = entries
+        out[key] = [study.shear("liquefaction", v, 475, s, S["looseStrain"], packedVoidRatio=LOOSE_E,
+                                outcome=True, writes=S["looseWrites"]) for s in S["looseSeeds"]]
+    return out
 
 
-def analyse(study, cases, done):
+def analyse(study, runs, done):
     target = study.S["looseStrain"]
+    rows = []
+    for key, label, _ in VARIANTS:
+        rows += [dict(r, variant=key, shear=label) for r in analyseCases(runs[key], target, done)]
+    return rows
+
+
+def analyseCases(cases, target, done):
     rows = []
     for case in cases:
         seed = int(case.rsplit("-s", 1)[1])
@@ -66,6 +86,7 @@ def analyse(study, cases, done):
                  sigma3Dev=float(np.max(np.abs(c["sigma3"] - 20e3))/20e3),
                  behaviour=s.get("behaviour", "?"))
         r["liquefied"] = r["pEndRatio"] < 0.25     # the loose class's p'f/p'0 criterion (TriaxialTest.hpp)
+        r["throughZero"] = r["pMinRatio"] < ZERO
         if info["status"] != 0:
             r.update(outcome="stopped", detail=info.get("error", ""))
         elif not finite:
@@ -80,18 +101,20 @@ def analyse(study, cases, done):
     return rows
 
 
-def figure(cases, done, path):
+def figure(runs, done, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
-    for i, case in enumerate(c for c in cases if done(c)):
+    cases = [(k, c) for k, _, _ in VARIANTS for c in runs[k] if done(c)]
+    for i, (key, case) in enumerate(cases):
         try:
             a = studyLib.results.arrays(os.path.join(case, "postProcessing", "triaxial", "0", "triaxial.dat"))
         except Exception:
             continue
         e = 100*a["axialStrain"]
-        lab = "seed %s" % case.rsplit("-s", 1)[1]
+        lab = "%s, seed %s" % (key.replace("md-loose", "restraint").replace("restraint-noRolling", "no restraint"),
+                               case.rsplit("-s", 1)[1])
         axes[0].plot(e, a["porePressure"]/1e3, color="C%d" % i, label=lab + ": u")
         axes[0].plot(e, a["pEff"]/1e3, "--", color="C%d" % i, label=lab + ": p'")
         axes[1].plot(a["pEff"]/1e3, a["q"]/1e3, color="C%d" % i, label=lab)
@@ -110,51 +133,62 @@ def figure(cases, done, path):
     plt.close(fig)
 
 
-def section(study, cases, done, out, g, mdTable, writeDat):
-    rows = analyse(study, cases, done)
-    cols = ["seed", "N", "e0", "outcome", "strain", "reached", "finite", "outside", "states", "peakU", "pEndRatio",
-            "pMinRatio", "coordStart", "coordMin", "coordEnd", "sigma3Dev", "behaviour", "cpu", "detail"]
+def section(study, runs, done, out, g, mdTable, writeDat):
+    rows = analyse(study, runs, done)
+    cols = ["variant", "seed", "N", "e0", "outcome", "strain", "reached", "finite", "outside", "states", "peakU",
+            "pEndRatio", "pMinRatio", "throughZero", "liquefied", "coordStart", "coordMin", "coordEnd", "sigma3Dev",
+            "behaviour", "cpu", "detail"]
     writeDat(os.path.join(out, "liquefaction.dat"), cols, rows,
-             "the loose, liquefying test with meshDarcy: per seed (peakU [kPa]; pEndRatio, pMinRatio: p' at the "
-             "end (mean over the last 10 %) and its minimum over p'0; outside: the most balls beyond the walls at "
-             "any of `states` written states; sigma3Dev: max |sigma3 - 20 kPa| / 20 kPa; cpu [s])")
-    figure(cases, done, os.path.join(out, "liquefaction.png"))
+             "the loose, liquefying test with meshDarcy: per shear and seed (peakU [kPa]; pEndRatio, pMinRatio: "
+             "p' at the end (mean over the last 10 %) and its minimum over p'0; throughZero: pMinRatio < 0.05; "
+             "liquefied: pEndRatio < 0.25; outside: the most balls beyond the walls at any of `states` written "
+             "states; sigma3Dev: max |sigma3 - 20 kPa| / 20 kPa; cpu [s])")
+    figure(runs, done, os.path.join(out, "liquefaction.png"))
     L = ["## The loose, liquefying test (meshDarcy)\n", "![liquefaction](liquefaction.png)\n",
          "The tutorial's specimen generated at test 1's packed void ratio %g (the loosest of Table 2), "
-         "consolidated drained to 20 kPa, sheared undrained with meshDarcy's defaults (couplingInterval 10) to "
-         "%g %% on seeds %s, its state written %d times over the shear. A run passes when it reaches the end, "
-         "every u, t, σ3 and p′ is finite and no ball is outside the walls at any written state. Table: "
+         "consolidated drained to 20 kPa with the rolling restraint, sheared undrained with meshDarcy's defaults "
+         "(couplingInterval 10) to %g %% on seeds %s, with the restraint (as tests 1–8) and without it (`rolling "
+         "none` in the shearing stage, as tests 9–14 shear, without their drained re-consolidation), the state "
+         "written %d times over the shear. A run passes when it reaches the end, every u, t, σ3 and p′ is "
+         "finite and no ball is outside the walls at any written state. `p′ → 0`: p′ fell below %g p′0 at some "
+         "row; `liquefied`: p′ at the end below 0.25 p′0 (the loose class's criterion). Table: "
          "`liquefaction.dat`.\n" % (LOOSE_E, 100*study.S["looseStrain"],
-                                     ", ".join(map(str, study.S["looseSeeds"])), study.S["looseWrites"])]
-    L.append(mdTable(["seed", "N", "e0", "outcome", "strain", "finite", "outside", "states", "peakU", "pEndRatio",
-                      "pMinRatio", "coordStart", "coordMin", "coordEnd", "sigma3Dev", "behaviour", "cpu", "detail"],
-                     ["seed", "N", "e0", "outcome", "strain reached", "all finite", "balls outside (max)",
-                      "states checked", "peak u [kPa]", "p'end/p'0", "p'min/p'0", "coordination at start", "min",
-                      "end", "max \\|σ3 − 20 kPa\\|/20 kPa", "class", "CPU [s]", "detail"],
+                                     ", ".join(map(str, study.S["looseSeeds"])), study.S["looseWrites"], ZERO)]
+    L.append(mdTable(["shear", "seed", "N", "e0", "outcome", "strain", "finite", "outside", "states", "peakU",
+                      "pEndRatio", "pMinRatio", "throughZero", "liquefied", "coordStart", "coordMin", "coordEnd",
+                      "sigma3Dev", "behaviour", "cpu", "detail"],
+                     ["shear", "seed", "N", "e0", "outcome", "strain reached", "all finite", "balls outside (max)",
+                      "states checked", "peak u [kPa]", "p'end/p'0", "p'min/p'0", "p′ → 0", "liquefied",
+                      "coordination at start", "min", "end", "max \\|σ3 − 20 kPa\\|/20 kPa", "class", "CPU [s]",
+                      "detail"],
                      [dict(r, strain=g(100*r["strain"]) + " %" if r.get("strain") is not None else "—",
                            detail=r.get("detail", "")[:300]) for r in rows]))
     ran = [r for r in rows if r["outcome"] != "not run"]
     if not ran:
         return L + ["\nNo run of this section has finished.\n"]
-    end = [r for r in ran if r["outcome"] == "to the end"]
-    liq = [r for r in ran if r.get("liquefied")]
     L.append("\n**What it says** (computed from the table):\n")
-    L.append("- %d of %d runs reached %g %% with every value finite and no ball outside the walls at any of the "
-             "written states%s." % (len(end), len(ran), 100*study.S["looseStrain"], "" if len(end) == len(ran) else
-                                    "; not: " + "; ".join("seed %d: %s (%s)" % (r["seed"], r["outcome"],
-                                                                                r.get("detail", ""))
-                                                          for r in ran if r not in end)))
-    if liq:
-        L.append("- %d of %d liquefied (p′ at the end below 25 %% of p′0: %s; the smallest p′ of a run %s–%s of "
-                 "p′0), the coordination number falling from %s–%s to %s–%s at its lowest: the contacts vanish "
-                 "and the run goes on." % (
-                     len(liq), len(ran), ", ".join(g(r["pEndRatio"]) for r in liq),
-                     g(min(r["pMinRatio"] for r in liq)), g(max(r["pMinRatio"] for r in liq)),
-                     g(min(r["coordStart"] for r in liq)), g(max(r["coordStart"] for r in liq)),
-                     g(min(r["coordMin"] for r in liq)), g(max(r["coordMin"] for r in liq))))
-    nl = [r for r in ran if "pEndRatio" in r and not r.get("liquefied")]
-    if nl:
-        L.append("- Not liquefied at this strain (p′ at the end over p′0): " + ", ".join(
-            "seed %d %s" % (r["seed"], g(r["pEndRatio"])) for r in nl) + ".")
+    for key, label, _ in VARIANTS:
+        sel = [r for r in ran if r["variant"] == key]
+        if not sel:
+            continue
+        end = [r for r in sel if r["outcome"] == "to the end"]
+        zero = [r for r in sel if r.get("throughZero")]
+        liq = [r for r in sel if r.get("liquefied")]
+        L.append("- Sheared %s: %d of %d runs reached %g %% with every value finite and no ball outside the walls "
+                 "at any written state%s. p′ → 0 in %d (%s), the coordination number falling to %s at its lowest "
+                 "(from %s at the start); liquefied at the end in %d (p′end/p′0 %s); classes %s." % (
+                     label, len(end), len(sel), 100*study.S["looseStrain"], "" if len(end) == len(sel) else
+                     "; not: " + "; ".join("seed %d: %s (%s)" % (r["seed"], r["outcome"], r.get("detail", ""))
+                                           for r in sel if r not in end),
+                     len(zero), ", ".join("seed %d: p′min/p′0 %s" % (r["seed"], g(r["pMinRatio"])) for r in zero)
+                     or "none",
+                     ", ".join(g(r["coordMin"]) for r in sel if "coordMin" in r),
+                     ", ".join(g(r["coordStart"]) for r in sel if "coordStart" in r), len(liq),
+                     ", ".join(g(r["pEndRatio"]) for r in sel if "pEndRatio" in r),
+                     ", ".join(r.get("behaviour", "?") for r in sel)))
+    both = [r for r in ran if r.get("throughZero") and r["outcome"] == "to the end"]
+    if both:
+        L.append("- So meshDarcy runs through p′ → 0 (the contacts' load gone, the water carrying σ3) and on to "
+                 "the end in %d run(s) without a NaN or a ball leaving the cell." % len(both))
     L.append("")
     return L

@@ -119,6 +119,7 @@ def figure(rows, strain, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker  # noqa: F401
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.4))
     tests = sorted({r["test"] for r in rows})
     for i, test in enumerate(tests):
@@ -145,6 +146,7 @@ def figure(rows, strain, path):
                             label=cls if (i == 0 and r is sel[0]) else None)
                 bottom += f
     axes[0].set_xscale("log")
+    axes[0].xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     axes[0].set_xlabel("balls N")
     axes[0].set_ylabel("spread over the specimens (sample std)")
     axes[1].set_xscale("log")
@@ -214,6 +216,13 @@ def section(study, runs, done, out, g, mdTable, writeDat):
             ("the class no longer depends on the specimen from N = %d (every specimen of that size and above "
              "shows %s)" % (n, sel[-1]["majority"])) if n else "the class still depends on the specimen at the "
             "largest N run (or too few specimens to say)", g(cpuExponent(rows, test), "%.2f")))
+    dens = ["test %d: %s" % (test, ", ".join("%s at N = %d" % (g(r["e0"]), r["N"]) for r in
+                                          sorted([x for x in done_ if x["test"] == test], key=lambda x: x["N"])))
+            for test in S["okadaTests"] if len([x for x in done_ if x["test"] == test]) > 1]
+    if dens:
+        L.append("- e0 after consolidation (mean): %s. Where it falls with N the scaled specimens consolidate "
+                 "denser (as the tutorial's, benchmarks/coupledStep/README.md), so a change of class or strength "
+                 "with N mixes the size with the density." % "; ".join(dens))
     L.append("- How sure: all K specimens in one class bound its frequency below by 0.025^(1/K) at 95 %% "
              "(K = 3: %.2f, K = 5: %.2f); a class statement from 3 or 5 specimens says the class is the usual "
              "one, not that it always is." % (binomialInterval(3, 3)[0], binomialInterval(5, 5)[0]))

@@ -81,6 +81,7 @@ class Variant:
     def __init__(self, key, label, coupling, mesh=1.0, dt=1.0, default=False, seeds=None, drained=()):
         self.key, self.label, self.coupling, self.mesh, self.dt, self.default = key, label, coupling, mesh, dt, default
         self.drained = drained  # patches with p = 0 (fixedValue) instead of impermeable
+        self.shearEntries = None    # entries added to the shearing stage (liquefaction.py)
         self.seeds = seeds      # None: all seeds of the set
         self.model = coupling["model"]
 
@@ -136,7 +137,7 @@ SETS = {
         msIntervals=[1, 2, 5, 10], msRadii=[1.5, 3], msRadiusInterval=10,
         msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e6, 2.1e7, 2.1e8, 2.1e9], stabK=[1e-7, 1e-5, 1e-3, 1e-2, 1e-1, 1.0],
-        stabDt=[0.5, 2, 4, 8], stabDtK=[1e-7, 1e-3, 1.0],
+        stabDt=[0.5, 1.5, 2, 4, 8], stabDtK=[1e-7, 1e-3, 1.0],
         stabStrain=0.01, stabTimeout=1800, limitSeeds=[1, 2, 3], limitStrain=0.10,
         sizes=[(475, [1, 2, 3, 4, 5]), (4000, [1, 2, 3, 4, 5]), (30000, [1, 2, 3])], sizeStrain=0.10,
         # the measurement spheres' sizes in the paper's set-up (okadaSize.py,
@@ -151,7 +152,7 @@ SETS = {
         mdMappings=[], mdDeltaT=[],
         msIntervals=[1, 10], msRadii=[1.5, 3], msRadiusInterval=10, msOptions=MS_READINGS,
         stabKf=[2.1e5, 2.1e7, 2.1e9], stabK=[1e-7, 1e-4, 1e-2, 1.0], stabStrain=0.002, stabTimeout=45,
-        stabDt=[2, 4, 8], stabDtK=[1e-4],
+        stabDt=[1.5, 3, 8], stabDtK=[1e-4],
         limitSeeds=[1, 2, 3], limitStrain=0.003,
         sizes=[(475, [1, 2, 3]), (4000, [1, 2, 3])], sizeStrain=0.005, sizeCouplings=["meshDarcy"],
         okadaTests=[4, 8, 14], okadaSizes=[(None, [1, 2]), (4000, [1])], okadaStrain=0.005,
@@ -227,7 +228,7 @@ class Study:
         case = os.path.join(self.work, group, v.key, "N%d-s%d" % (balls, seed))
         run = studyLib.Run("%s/%s N%d seed %d" % (group, v.key, balls, seed), case,
                            lambda: studyLib.makeShear(case, spec, strain, v.coupling, transport, v.mesh, v.dt,
-                                                      v.drained, force, writes),
+                                                      v.drained, force, writes, v.shearEntries),
                            estimate=min(shearEstimate(strain, balls, v.coupling, v.mesh, v.dt, transport), timeout or 1e9),
                            errorIsOutcome=outcome, timeout=timeout)
         self.add(run, section or group, [self.specimenRuns[spec]])
@@ -701,7 +702,8 @@ def stabilityTimeStepFigure(plt, st, stab, path):
     outcome against the deltaT factor and Kf; the solver's refusal limit
     (0.5 x the critical step) as a line."""
     ks = st.S["stabDtK"]
-    fig, axes = plt.subplots(2, len(ks), figsize=(4.6*len(ks) + 1.5, 7.4), squeeze=False, sharex=True, sharey=True)
+    fig, axes = plt.subplots(2, len(ks), figsize=(max(8.5, 4.6*len(ks) + 1.5), 7.4), squeeze=False, sharex=True,
+                             sharey=True)
     for i, model in enumerate(("meshDarcy", "measurementSphere")):
         for j, k in enumerate(ks):
             ax = axes[i][j]
@@ -726,7 +728,7 @@ def stabilityTimeStepFigure(plt, st, stab, path):
                 ax.set_xlabel("deltaT / the tutorial's 6e-6 s")
             if j == 0:
                 ax.set_ylabel("fluid bulk modulus Kf [Pa]")
-    fig.suptitle("stability against the DEM time step (forced beyond the solver's limit), test 4 (475 balls), "
+    fig.suptitle("stability against the DEM time step (forced beyond the solver's limit),\ntest 4 (475 balls), "
                  "shear to %g %%" % (100*st.S["stabStrain"]), fontsize=9)
     studyLib.saveFigure(fig, path, dpi=130)
     plt.close(fig)
@@ -1101,13 +1103,18 @@ later work:
   longer depends on the specimen" need the full set (hours; its size
   section alone: `-sections size`).
 - **Stability.** Kf × k at the tutorial's DEM step, and the time-step axis
-  (deltaT × 2, 4, 8, forced past the solver's refusal) at k = 1e-4 m/s
-  only; the full set has deltaT × 0.5–8 at k = 1e-7, 1e-3 and 1 m/s. The
+  (deltaT × 1.5, 3, 8, forced past the solver's refusal) at k = 1e-4 m/s
+  only; the full set has deltaT × 0.5, 1.5, 2, 4, 8 at k = 1e-7, 1e-3 and 1 m/s. The
   default pressureInterpolation (cellPoint: the Kf 2.1e9, k 1e-7 point
   drifts; the limits section runs it with `kernel`). The limits (stiff
   water against constantVolume, drained plates against drained) run to
   0.3 % only. The explicit limit of measurementSphere is mapped only as far
   as these points go.
+- **The loose test.** Quick: 2 seeds (full: 3) to 10 %, with and without
+  the rolling restraint in the shear; the specimen is the tutorial's at
+  test 1's packed e, not test 1 of cases/okada2007 itself (its coupling is
+  measurementSphere; the drained re-consolidation of tests 9-14 before a
+  shear without the restraint is not run).
 - **Section 5** (why the couplings differ) runs one reading at a time at
   1 % strain on 3 specimens, where the effect of a reading on peak u is
   measurable; its effect on the class and the steady state (10 %) needs the

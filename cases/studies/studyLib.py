@@ -169,7 +169,7 @@ def makeSpecimen(case, balls, seed, packedVoidRatio=None):
 
 
 def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaTFactor=1.0, drainedPatches=(),
-              forceTimeStep=False, writes=None):
+              forceTimeStep=False, writes=None, shearEntries=None):
     """A shear of the consolidated specimen to `strain` with a coupling
     (couplingProperties dict), the water (transportProperties entries to
     change), the mesh (cell-count factor per direction) and the patches
@@ -177,7 +177,8 @@ def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaT
     forceTimeStep: deltaT above the solver's limit (0.5 x its critical step)
     is run, not refused (the stability map's time-step axis); writes: the
     state written about that many times over the shear (else the
-    tutorial's writeInterval)."""
+    tutorial's writeInterval); shearEntries: entries added to the shearing
+    stage (`rolling none`: shear without the rolling restraint)."""
     if os.path.exists(case):
         shutil.rmtree(case)
     t = timeDirs(specimen)[-1]
@@ -226,6 +227,8 @@ def makeShear(case, specimen, strain, coupling, transport=None, mesh=1.0, deltaT
     scale = lengthScale(specimen)
     shearing = re.sub(r"(\baxialRate\s+)[^;]*;", lambda m: m.group(1) + "%.10g;" % (float(rate)/scale), shearing)
     shearing = re.sub(r"(\baxialStrain\s+)[^;]*;", lambda m: m.group(1) + "%.10g;" % strain, shearing)
+    for k, v in (shearEntries or {}).items():
+        shearing = shearing[:-1].rstrip() + "\n        %-23s %s;   // cases/studies\n    }" % (k, fmt(v))
     a, b = stageSpan(spec, "consolidation", specimen)
     text = spec[:a] + shearing + spec[b:]
     if writes:      # the shear lasts strain x 0.2 m / axialRate [s] (the cell's height)
