@@ -189,8 +189,19 @@ std::unique_ptr<lab::PorePressureCoupling> newMeasurementSphereCoupling
                 << " N/m per ball; doc/porePressure.md) limits the DEM step to " << w.timeStepLimit
                 << " s, but deltaT is " << world.timeStep() << " s (system/controlDict) with couplingInterval "
                 << p.couplingInterval << nl
-                << "    Use deltaT <= " << w.timeStepLimit << " s, or " << modulus << " <= " << w.maxWaterModulus
-                << " Pa (the paper reduces Ew to 2.1e6 Pa for this reason)"
+                << "    Use deltaT <= " << w.timeStepLimit << " s";
+            if (w.maxWaterModulus > 0)
+            {
+                FatalIOError
+                    << ", or " << modulus << " <= " << w.maxWaterModulus
+                    << " Pa (the paper reduces Ew to 2.1e6 Pa for this reason)";
+            }
+            else
+            {
+                // the contacts alone use up the stable step at this deltaT
+                FatalIOError<< " (no smaller " << modulus << " is stable at this deltaT)";
+            }
+            FatalIOError
                 << (p.couplingInterval > 1 ? ", or a smaller couplingInterval" : "") << exit(FatalIOError);
         }
     }
