@@ -349,8 +349,10 @@ solverPerformance darcyPressure::solveMatrix(fvScalarMatrix& pEqn)
     // solveSegregated: the boundary's diagonal and source added
     // (addBoundaryDiag, addBoundarySource without the coupled patches), the
     // solver, the diagonal restored, p's boundary values
-    scalarField saveDiag(pEqn.diag());
-    scalarField totalSource(pEqn.source());
+    scalarField& saveDiag = saveDiag_;
+    scalarField& totalSource = totalSource_;
+    saveDiag = pEqn.diag();
+    totalSource = pEqn.source();
     const lduAddressing& addr = pEqn.lduAddr();
     forAll(pEqn.internalCoeffs(), patchi)
     {
@@ -371,15 +373,24 @@ solverPerformance darcyPressure::solveMatrix(fvScalarMatrix& pEqn)
             totalSource[faceCells[facei]] += c[facei];
         }
     }
-    solverPerformance perf = lduMatrix::solver::New
-    (
-        p_.name(),
-        pEqn,
-        pEqn.boundaryCoeffs(),
-        pEqn.internalCoeffs(),
-        p_.boundaryField().scalarInterfaces(),
-        controls
-    )->solve(p_.primitiveFieldRef(), totalSource);
+    const lduInterfaceFieldPtrsList interfaces(p_.boundaryField().scalarInterfaces());
+    usedOwnPcg_ = ownPcg_ && pcgDIC::applies(pEqn, interfaces, controls);
+    solverPerformance perf =
+        usedOwnPcg_
+      ? pcg_.solve
+        (
+            p_.name(), pEqn, pEqn.boundaryCoeffs(), interfaces, controls,
+            p_.primitiveFieldRef(), totalSource
+        )
+      : lduMatrix::solver::New
+        (
+            p_.name(),
+            pEqn,
+            pEqn.boundaryCoeffs(),
+            pEqn.internalCoeffs(),
+            interfaces,
+            controls
+        )->solve(p_.primitiveFieldRef(), totalSource);
     if (solverPerformance::debug)
     {
         perf.print(Info.masterStream(mesh_.comm()));

@@ -29,7 +29,12 @@ Description
     computed after the last solve (kept while neither p nor the points
     changed: their event numbers, as OpenFOAM's own gradient cache). The
     matrix is the one fvm::laplacian assembles, bit for bit; any other
-    scheme is assembled by fvm::laplacian at every solve.
+    scheme is assembled by fvm::laplacian at every solve. The solver PCG
+    with the preconditioner DIC (the tutorials') runs on work arrays kept
+    here (pcgDIC: OpenFOAM's operations in their order, the same bits),
+    without the per-solve construction of solver and preconditioner and
+    their fields; any other solver, or a coupled patch, through
+    lduMatrix::solver::New.
 
     constant/transportProperties (all required, unknown entries are errors):
     \verbatim
@@ -62,6 +67,7 @@ SourceFiles
 #include "SolverPerformance.H"
 #include "fvMatricesFwd.H"
 #include "waterProperties.H"
+#include "pcgDIC.H"
 
 namespace Foam
 {
@@ -103,6 +109,16 @@ class darcyPressure
     mutable autoPtr<volVectorField> gradP_;
     mutable label gradPField_ = -1;
     mutable label gradPPoints_ = -1;
+
+    //- solveMatrix's work arrays (kept: no allocation per solve)
+    scalarField saveDiag_;
+    scalarField totalSource_;
+
+    //- PCG with DIC on kept work arrays (pcgDIC) where it applies;
+    //  false: OpenFOAM's lduMatrix::solver::New (the tests compare)
+    bool ownPcg_ = true;
+    bool usedOwnPcg_ = false;  // by the last solve
+    pcgDIC pcg_;
 
     //- The scheme of laplacian(Dp,p) in system/fvSchemes
     laplacianKind laplacianScheme() const;
@@ -175,6 +191,13 @@ public:
     //- Advance p over deltaT (> 0) with the current porosity and
     //  epsilonDot; returns the linear solver's performance
     solverPerformance solve(scalar deltaT);
+
+    //- true (default): PCG with DIC on kept work arrays (pcgDIC, the same
+    //  bits); false: through lduMatrix::solver::New (for the tests)
+    void setOwnPcg(bool own) { ownPcg_ = own; }
+
+    //- Whether the last solve ran pcgDIC
+    bool usedOwnPcg() const { return usedOwnPcg_; }
 };
 
 

@@ -3,7 +3,8 @@
 // equals fvm::laplacian(Dp, p)'s bit for bit (upper, diagonal, source,
 // boundary coefficients) for a nonlinear p with a fixedValue patch, after p
 // changes, after the mesh moves and after solves; gradP() equals
-// fvc::grad(p) bit for bit each time.
+// fvc::grad(p) bit for bit each time; darcyPressure's PCG with DIC gives
+// OpenFOAM's p, residuals and iterations bit for bit.
 #include "particleMeshMapTest.H"
 
 #include "darcyPressure.H"
@@ -65,6 +66,37 @@ void setP(Foam::poroDem::darcyPressure& fluid, const Foam::scalar a)
     }
     p.correctBoundaryConditions();
 }
+
+// darcyPressure's own PCG with DIC (pcgDIC) against OpenFOAM's
+// lduMatrix::solver::New: the same p, residuals and iterations, bit for bit
+void solvers(Foam::poroDem::darcyPressure& fluid)
+{
+    using namespace Foam;
+    setP(fluid, 0.3);
+    fluid.epsilonDot().primitiveFieldRef() = -2e-4;
+    const scalarField p0(fluid.p().primitiveField());
+    const solverPerformance own = fluid.solve(1e-3);
+    const bool usedOwn = fluid.usedOwnPcg();
+    const scalarField pOwn(fluid.p().primitiveField());
+    fluid.p().primitiveFieldRef() = p0;
+    fluid.p().correctBoundaryConditions();
+    fluid.setOwnPcg(false);
+    const solverPerformance foam = fluid.solve(1e-3);
+    const bool usedFoam = !fluid.usedOwnPcg();
+    fluid.setOwnPcg(true);
+    check(usedOwn && usedFoam, "pcgDIC ran for PCG/DIC, lduMatrix::solver::New when switched off", 0, 0);
+    const scalar d = maxDiff(pOwn, fluid.p().primitiveField());
+    check(d == 0 && own.nIterations() > 1, "pcgDIC = OpenFOAM's PCG/DIC bit for bit: p (iterations "
+          + std::to_string(own.nIterations()) + ")", d, 0);
+    check
+    (
+        own.nIterations() == foam.nIterations() && own.initialResidual() == foam.initialResidual()
+     && own.finalResidual() == foam.finalResidual() && own.solverName() == foam.solverName()
+     && own.converged() == foam.converged(),
+        "pcgDIC = OpenFOAM's PCG/DIC: iterations, residuals, name",
+        mag(own.finalResidual() - foam.finalResidual()), 0
+    );
+}
 }
 
 
@@ -101,6 +133,7 @@ void laplacian(context& c)
         fluid.epsilonDot().primitiveFieldRef() = 1e-4;
         for (int k = 0; k < 2; ++k) fluid.solve(1e-3);
         compare(fluid, "after two solves");
+        solvers(fluid);
     }
     mesh.movePoints(points0);
     rm(runTime.path()/runTime.constant()/"transportProperties");
