@@ -88,6 +88,7 @@ void SpherePairCandidates::build(const dem::Particles& particles, const std::vec
 
     for (std::size_t a = 0; a < n; ++a)
     {
+        const std::size_t run = candidates_.size();  // a's pairs start here
         const std::size_t c = cellOf_[a];
         const std::size_t ci = c/(dim[1]*dim[2]), cj = (c/dim[2])%dim[1], ck = c%dim[2];
         for (std::size_t i = (ci > 0 ? ci - 1 : 0); i <= std::min(ci + 1, dim[0] - 1); ++i)
@@ -104,7 +105,9 @@ void SpherePairCandidates::build(const dem::Particles& particles, const std::vec
                     candidates_.emplace_back(a, b);
             }
         }
+        // Grid-independent order: sorted by (a, b), and the runs of a come
+        // in the order of a already, so only a's run needs sorting
+        std::sort(candidates_.begin() + static_cast<std::ptrdiff_t>(run), candidates_.end());
     }
-    std::sort(candidates_.begin(), candidates_.end());  // grid-independent order
 }
 }
