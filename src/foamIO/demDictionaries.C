@@ -365,7 +365,10 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
         scene.generated = true;
         Info<< "Specimen: " << label(scene.generation.nParticles) << " balls, packed void ratio "
             << scene.generation.packedVoidRatio << ", relaxed in " << label(scene.generation.relaxSteps)
-            << " steps to unbalanced-force ratio " << scene.generation.unbalancedForceRatio << nl;
+            << " steps to unbalanced-force ratio " << scene.generation.unbalancedForceRatio
+            << "; grown in " << label(scene.generation.growthSteps) << " steps, friction at the end "
+            << scene.generation.finalGenerationFriction << ", mean wall stress "
+            << scene.generation.meanWallStress << " Pa" << nl;
     }
     else
     {

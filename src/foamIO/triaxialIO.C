@@ -47,7 +47,7 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     const dictionary& c = particles.subDict("specimenCoeffs");
     checkEntries(c, {"ballDiameter", "packedVoidRatio", "nParticles", "radiusFactor",
         "seed", "growthSteps", "maxRelaxSteps", "relaxTolerance", "velocityResetInterval",
-        "generationFriction", "generationRolling", "generationWallRolling"});
+        "generationFriction", "generationRolling", "generationWallRolling", "growth", "generationStress"});
     // Counts are read signed: a negative one would wrap to a huge size_t
     lab::SpecimenSpec s;
     s.density = particles.get<scalar>("density");
@@ -64,6 +64,43 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     // rearrange before they jam, so consolidation starts from a state near
     // the packed void ratio instead of a MPa-stressed frame (Table 2's e0).
     s.generationFriction = c.getOrDefault<scalar>("generationFriction", 0.05);
+    // growth: linear (default) or frictionDecrease (YADE's triaxial
+    // compaction, Specimen.cpp): it starts from the contact law's friction,
+    // so generationFriction must be absent, and needs generationStress
+    const word growth = c.getOrDefault<word>("growth", "linear");
+    if (growth == "frictionDecrease")
+    {
+        if (c.found("generationFriction"))
+        {
+            FatalIOErrorInFunction(c)
+                << "growth frictionDecrease starts from the contact law's friction (mu) and lowers it;"
+                << " remove generationFriction" << exit(FatalIOError);
+        }
+        if (!c.found("generationStress"))
+        {
+            FatalIOErrorInFunction(c)
+                << "growth frictionDecrease needs generationStress [Pa] (the mean wall stress the growth"
+                << " is servoed to, e.g. the consolidation stress)" << exit(FatalIOError);
+        }
+        s.growth = lab::GrowthProcedure::frictionDecrease;
+        s.generationFriction = -1.0;
+        s.generationStress = c.get<scalar>("generationStress");
+        if (!(s.generationStress > 0.0 && s.generationStress <= 1e9))
+        {
+            FatalIOErrorInFunction(c)
+                << "generationStress " << s.generationStress << " Pa must be in (0, 1e9]" << exit(FatalIOError);
+        }
+    }
+    else if (growth != "linear")
+    {
+        FatalIOErrorInFunction(c)
+            << "growth " << growth << " is not one of linear, frictionDecrease" << exit(FatalIOError);
+    }
+    else if (c.found("generationStress"))
+    {
+        FatalIOErrorInFunction(c)
+            << "generationStress is used by growth frictionDecrease only (growth is linear)" << exit(FatalIOError);
+    }
     s.generationRolling = c.getOrDefault<bool>("generationRolling", s.generationRolling);
     s.generationWallRolling = c.getOrDefault<bool>("generationWallRolling", s.generationWallRolling);
     return s;

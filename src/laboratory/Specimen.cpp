@@ -23,6 +23,25 @@
 //    relaxTolerance (checked every few steps) or maxRelaxSteps. A specimen
 //    that is not jammed at full size (few contacts, balls drifting: the
 //    ratio stays near 1) relaxes for maxRelaxSteps.
+//    growth frictionDecrease replaces the linear schedule by YADE's
+//    triaxial compaction (Chareyre's REFD, "radius expansion with friction
+//    decrease": TriaxialStressController's internalCompaction and the
+//    friction loop of its examples/triax-tutorial/script-session1.py). The
+//    radius grows each step by maxGrowth (1 - p/generationStress), maxGrowth
+//    = (r - rr)/growthSteps and p the mean wall stress of the last step
+//    ((sigma_a + 2 sigma_r)/3, walls fixed); once the packing carries the
+//    stress (p averaged over 100 steps within 5 % of it) the gain is 10x
+//    lower (YADE's finalMaxMultiplier, 1/10 of its maxMultiplier) and may
+//    shrink the balls, and the friction angle falls by 5 % (YADE's 0.95 per
+//    O.run(500)) from the law's, at most every 500 steps and only while the
+//    packing carries the stress (or after 20000 steps without a decrease), so
+//    the packing densifies under the stress until the balls reach full size,
+//    that is the packed void ratio (YADE's target porosity: here N, r and
+//    the cell fix it). Below 0.01 rad the friction is 0 and the balls grow at
+//    maxGrowth to full size (a packed e denser than frictionless jamming at
+//    the stress: compressed, as linear growth at mu 0). A packing looser
+//    than the law's friction can jam at the stress never carries it and
+//    reaches full size as a gas (as with linear growth).
 // During 2 and 3 the ball-ball friction may be replaced (generationFriction)
 // and the rolling resistance is off unless generationRolling: elastic,
 // unlimited rolling springs wound up by the large rearrangements of growth
@@ -167,6 +186,77 @@ void validate(const SpecimenSpec& s)
     if (!(s.relaxTolerance >= 0.0)) dem::fail("specimen: relaxTolerance must be >= 0, got ", s.relaxTolerance);
     if (!std::isfinite(s.generationFriction))
         dem::fail("specimen: generationFriction must be finite (< 0 for the contact law's), got ", s.generationFriction);
+    if (s.growth == GrowthProcedure::frictionDecrease)
+    {
+        if (!(s.generationStress > 0.0) || !std::isfinite(s.generationStress))
+            dem::fail("specimen: growth frictionDecrease needs a positive, finite generationStress, got ",
+                      s.generationStress);
+        if (s.generationFriction >= 0.0)
+            dem::fail("specimen: growth frictionDecrease starts from the contact law's friction; generationFriction (",
+                      s.generationFriction, ") must not be set");
+        if (s.radiusFactor >= 1.0 || s.growthSteps == 0)
+            dem::fail("specimen: growth frictionDecrease grows the balls: it needs radiusFactor < 1 and growthSteps "
+                      ">= 1 (got ", s.radiusFactor, " and ", s.growthSteps, ")");
+    }
+}
+
+// The radius servo and friction schedule of growth frictionDecrease (top of
+// the file). "Carries the stress": p averaged over a window of steps within
+// 5 % of it (single steps of a gas of growing balls hitting the walls reach
+// it too; their mean, the gas's kinetic pressure, is tens of Pa).
+class FrictionDecrease
+{
+public:
+    FrictionDecrease(double stress, double maxGrowth, double mu)
+        : stress_(stress), maxGrowth_(maxGrowth), phi_(std::atan(mu)), mu_(mu) {}
+
+    // Radius change for the next step from the mean wall stress p now.
+    double growth(double p)
+    {
+        sumP_ += p;
+        if (mu_ == 0.0) return maxGrowth_;
+        const double error = std::clamp(1.0 - p/stress_, -1.0, 1.0);
+        return (carried_ ? slowGain : 1.0)*maxGrowth_*error;
+    }
+
+    // After a step: true when the friction changed (then mu()). The friction
+    // falls only while the packing carries the stress (the balls catch up
+    // with each decrease first), or after a long wait (the servo's own
+    // error).
+    bool afterStep()
+    {
+        if (++inWindow_ < window) return false;
+        const bool carries = sumP_/static_cast<double>(window) >= (1.0 - stressTolerance)*stress_;
+        inWindow_ = 0;
+        sumP_ = 0.0;
+        carried_ = carried_ || carries;
+        if (!carried_ || mu_ == 0.0) return false;
+        sinceDecrease_ += window;
+        if (!(carries && sinceDecrease_ >= decreaseInterval) && sinceDecrease_ < maxWait) return false;
+        sinceDecrease_ = 0;
+        phi_ *= decreaseFactor;
+        mu_ = phi_ < minAngle ? 0.0 : std::tan(phi_);
+        return true;
+    }
+    double mu() const { return mu_; }
+
+private:
+    static constexpr std::size_t window = 100;        // [steps]
+    static constexpr double stressTolerance = 0.05;
+    static constexpr double slowGain = 0.1;           // YADE: finalMaxMultiplier/maxMultiplier
+    static constexpr double decreaseFactor = 0.95;    // YADE's triax-tutorial
+    static constexpr std::size_t decreaseInterval = 500;
+    static constexpr std::size_t maxWait = 20000;     // [steps] without a decrease
+    static constexpr double minAngle = 0.01;          // [rad]
+    double stress_, maxGrowth_, phi_, mu_;
+    bool carried_ = false;
+    std::size_t inWindow_ = 0, sinceDecrease_ = 0;
+    double sumP_ = 0.0;
+};
+
+double meanWallStress(const TriaxialCell& cell)
+{
+    return (cell.axialContactStress() + 2.0*cell.radialContactStress())/3.0;
 }
 }
 
@@ -314,15 +404,29 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec)
 
     double radiusNow = rr;
     const std::size_t growthSteps = spec.radiusFactor < 1.0 ? spec.growthSteps : 0;
-    for (std::size_t k = 1; k <= growthSteps; ++k)
+    const bool servo = spec.growth == GrowthProcedure::frictionDecrease;
+    FrictionDecrease refd(spec.generationStress, growthSteps > 0 ? (r - rr)/static_cast<double>(growthSteps) : 0.0,
+                          world.particleContact.mu);
+    std::size_t k = 0;
+    for (bool last = growthSteps == 0; !last;)
     {
-        const double radiusNext = k == growthSteps
-            ? r : rr + (r - rr)*static_cast<double>(k)/static_cast<double>(growthSteps);
-        if (k == growthSteps)
+        ++k;
+        double radiusNext;
+        if (servo)
+        {
+            radiusNext = std::max(rr, std::min(r, radiusNow + refd.growth(meanWallStress(cell))));
+            last = radiusNext >= r;
+        }
+        else
+        {
+            last = k == growthSteps;
+            radiusNext = last ? r : rr + (r - rr)*static_cast<double>(k)/static_cast<double>(growthSteps);
+        }
+        if (last)
             for (std::size_t i = 0; i < n; ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
         else
             for (std::size_t i = 0; i < n; ++i) setRadiusKeepingMass(i, radiusNext);
-        growthSinceBuild += radiusNext - radiusNow;
+        growthSinceBuild += std::max(0.0, radiusNext - radiusNow);
         radiusNow = radiusNext;
 
         double maxDisp2 = 0.0;
@@ -331,9 +435,11 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec)
         if (2.0*(growthSinceBuild + std::sqrt(maxDisp2)) >= skin) markBuild();
 
         world.step();
-        if ((spec.velocityResetInterval > 0 && k % spec.velocityResetInterval == 0) || k == growthSteps)
+        if (servo && refd.afterStep()) world.particleContact.mu = refd.mu();
+        if ((spec.velocityResetInterval > 0 && k % spec.velocityResetInterval == 0) || last)
             for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
     }
+    report.growthSteps = k;
     // From here the radii are fixed and the list's own criterion is exact.
     if (growthSteps == 0)
         for (std::size_t i = 0; i < n; ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
@@ -349,6 +455,8 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec)
         report.relaxSteps += steps;
         report.unbalancedForceRatio = unbalancedForceRatio(world);
     }
+    report.finalGenerationFriction = world.particleContact.mu;
+    report.meanWallStress = meanWallStress(cell);
     return report;
 }
 }

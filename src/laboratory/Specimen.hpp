@@ -11,6 +11,14 @@
 
 namespace lab
 {
+// How the radii grow back to full size (Specimen.cpp).
+enum class GrowthProcedure
+{
+    linear,           // over growthSteps, at generationFriction (the procedure before the option)
+    frictionDecrease  // YADE's triaxial compaction (REFD): growth servoed to generationStress,
+                      // then the friction lowered step by step until the balls reach full size
+};
+
 struct SpecimenSpec
 {
     double ballDiameter = 0.015;   // [m]
@@ -44,6 +52,15 @@ struct SpecimenSpec
     // wall springs alone made test 8's e0 0.79 against test 14's 0.76).
     // The walls' laws are restored at the end.
     bool generationWallRolling = true;
+    // frictionDecrease: the radii grow under a servo on the mean wall stress
+    // (generationStress), starting at the contact law's mu (generationFriction
+    // must then be < 0); once the packing carries the stress, the friction
+    // angle falls by 5 % every 500 steps while the servo keeps the stress,
+    // until the balls are full size: the packing then jams at the packed
+    // void ratio under generationStress (if the law's friction can hold it
+    // there; a looser packing than that stays a gas, as with linear growth).
+    GrowthProcedure growth = GrowthProcedure::linear;
+    double generationStress = 0.0;  // [Pa], > 0 with frictionDecrease
 };
 
 // Number of balls that give void ratio e in the whole cell (rounded down, so
@@ -59,6 +76,9 @@ struct GenerationReport
     std::size_t insertionAttempts = 0;
     std::size_t relaxSteps = 0;
     double unbalancedForceRatio = 0.0;
+    std::size_t growthSteps = 0;          // steps of the growth (frictionDecrease: as it took)
+    double finalGenerationFriction = 0.0; // ball-ball mu at the end of growth and relaxation
+    double meanWallStress = 0.0;          // (sigma_a + 2 sigma_r)/3 on the fixed walls at the end [Pa]
 };
 
 // Inserts the balls into `cell` (whose world must be empty of particles and
