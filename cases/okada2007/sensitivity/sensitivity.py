@@ -108,6 +108,11 @@ VARIANTS = [
 ]
 # Generation procedures tried for issue 22's second item (e0all only)
 NINE_TO_14 = tuple(range(9, 15))
+# YADE's triaxial compaction (growth frictionDecrease) to the consolidation
+# stress, from the contact law's mu (generationFriction goes)
+REFD = [sub(DEM, r"generationFriction\s+[^;]*;", "growth             frictionDecrease;\n"
+            "        generationStress   20e3;")]
+NO_WALL_ROLLING = [sub(DEM, r"(\n(\s*)generationRolling\s+no;)", r"\1\n\2generationWallRolling no;")]
 CANDIDATES = [
     ("consolidation path", "9-14 sheared after the consolidation with the restraint (no re-consolidation)",
      "noRelease9to14", noRelease(), NINE_TO_14, False, 1.0),
@@ -119,6 +124,12 @@ CANDIDATES = [
      None, False, 1.0),
     ("generation friction + path", "generationFriction 0, 9-14 without re-consolidation", "genFriction0noRelease",
      [entry(DEM, "generationFriction", 0.0)] + noRelease(), None, False, 1.0),
+    ("generation procedure", "growth frictionDecrease (YADE's triaxial compaction) to 20 kPa", "genREFD",
+     REFD, None, False, 1.0),
+    ("generation procedure", "growth frictionDecrease to 20 kPa, generationWallRolling no", "genREFDNoWallRolling",
+     REFD + NO_WALL_ROLLING, None, False, 1.0),
+    ("generation procedure + path", "growth frictionDecrease, generationWallRolling no, 9-14 without "
+     "re-consolidation", "genREFDNoWallRollingNoRelease", REFD + NO_WALL_ROLLING + noRelease(), None, False, 1.0),
 ]
 QUICK = ("reference", "zeta0.2", "rollingLimit0.1", "rollingLimit0.3", "genFriction0", "genFriction0.2", "growth16000", "genRolling",
          "genNoWallRolling", "consNone", "noRelease", "wallRate0.005", "poreForcesPaper", "coupling1")
@@ -495,7 +506,8 @@ def e0allTable(keys):
 
 
 E0ALL_KEYS = ("reference", "genNoWallRolling", "genNoWallRollingNoRelease", "noRelease9to14", "genFriction0",
-              "genFriction0noRelease", "genFriction0.2noRelease")
+              "genFriction0noRelease", "genFriction0.2noRelease", "genREFD", "genREFDNoWallRolling",
+              "genREFDNoWallRollingNoRelease")
 
 
 def main():
