@@ -54,11 +54,11 @@ struct SpecimenSpec
     bool generationWallRolling = true;
     // frictionDecrease: the radii grow under a servo on the mean wall stress
     // (generationStress), starting at the contact law's mu (generationFriction
-    // must then be < 0); once the packing carries the stress, the friction
-    // angle falls by 5 % every 500 steps while the servo keeps the stress,
-    // until the balls are full size: the packing then jams at the packed
-    // void ratio under generationStress (if the law's friction can hold it
-    // there; a looser packing than that stays a gas, as with linear growth).
+    // must then be < 0); the friction angle falls by 5 % at most every 500
+    // steps while the packing carries the stress, until the balls are full
+    // size: the packing then ends near its jamming point at the packed void
+    // ratio, with the friction it needed (a packing looser than the law's
+    // friction can hold stays a gas, as with linear growth; Specimen.cpp).
     GrowthProcedure growth = GrowthProcedure::linear;
     double generationStress = 0.0;  // [Pa], > 0 with frictionDecrease
 };
