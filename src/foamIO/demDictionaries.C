@@ -370,16 +370,17 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
             const scalar elapsed = clock.elapsedTime();
             if (elapsed - lastLine < 10) return;
             lastLine = elapsed;
-            Info<< "  generation: " << g.phase << " step " << label(g.step) << " of at most " << label(g.steps)
-                << ", elapsed " << label(elapsed) << " s";
+            Info<< "  generation: " << g.phase << " step " << label(g.step);
+            if (g.steps > 0) Info<< " of at most " << label(g.steps);
+            Info<< ", elapsed " << label(elapsed) << " s";
             if (g.unbalancedForceRatio > 0)
             {
                 Info<< ", unbalanced-force ratio " << g.unbalancedForceRatio << " (stops below "
                     << spec.relaxTolerance << ")";
             }
-            else
+            else if (g.steps > g.step)
             {
-                Info<< ", growth ETA " << label(elapsed*(g.steps - g.step)/g.step) << " s";
+                Info<< ", growth ETA " << label(elapsed*scalar(g.steps - g.step)/g.step) << " s";
             }
             Info<< endl;
         };

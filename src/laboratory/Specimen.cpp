@@ -439,7 +439,7 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
         if (servo && refd.afterStep()) world.particleContact.mu = refd.mu();
         if ((spec.velocityResetInterval > 0 && k % spec.velocityResetInterval == 0) || last)
             for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
-        if (progress && k % progressInterval == 0) progress({"growth", k, growthSteps, 0.0});
+        if (progress && k % progressInterval == 0) progress({"growth", k, servo ? 0 : growthSteps, 0.0});
     }
     report.growthSteps = k;
     // From here the radii are fixed and the list's own criterion is exact.

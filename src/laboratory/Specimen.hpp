@@ -95,7 +95,7 @@ struct GenerationReport
 // `progress`, if set, is called every progressInterval steps of growth and
 // of relaxation, for a caller that shows long generations (10^5 balls and
 // more) as they go: the phase ("growth" or "relaxation"), the steps done and
-// the most the phase takes, and the unbalanced-force ratio (relaxation only;
+// the most the phase takes (0: not known, growth frictionDecrease), and the unbalanced-force ratio (relaxation only;
 // 0 in growth).
 struct GenerationProgress
 {
