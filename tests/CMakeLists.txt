@@ -301,6 +301,16 @@ add_test(NAME app.poroDemFoam.parallelMeshDarcy
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelMeshDarcy "${tutorials}/undrainedTriaxial" "${scratch}/parallelMeshDarcy")
 set_tests_properties(app.poroDemFoam.parallelMeshDarcy PROPERTIES TIMEOUT 400
     PASS_REGULAR_EXPRESSION "parallelMeshDarcy: all checks passed")
+# The per-processor parts of a parallel run's restart state that do not make
+# a whole (a part missing, of another write, of another processor, counts
+# that do not add up; a serial run from reconstructPar's copy of processor0's
+# part; poroDemReconstructState on an interrupted part): a FatalError naming
+# the file, nothing written (tests/foam/badInputLib.sh).
+add_test(NAME app.poroDemFoam.badInputParallelRestart
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/badInputParallelRestart "${tutorials}/dem/settlingBox"
+        "${scratch}/badInputParallelRestart")
+set_tests_properties(app.poroDemFoam.badInputParallelRestart PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "badInputParallelRestart: 0 failure")
 
 # cyclic2
 # Issue 21, the plate servo with stiff water (tests/foam/cyclicStiffWater):

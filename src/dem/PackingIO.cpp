@@ -167,14 +167,15 @@ std::size_t addPacking(Particles& particles, const std::vector<SphereSpec>& sphe
     return spheres.size();
 }
 
-void writeParticleStates(const std::string& path, const Particles& p, double time)
+void writeParticleStates(const std::string& path, const Particles& p, double time, const std::string& note)
 {
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp);
         if (!out) fail("cannot write particle states to '", tmp, "'");
-        out << "# poroDEM particle states, time " << std::setprecision(17) << time << '\n'
-            << "# id x y z radius vx vy vz wx wy wz fx fy fz\n";
+        out << "# poroDEM particle states, time " << std::setprecision(17) << time << '\n';
+        if (!note.empty()) out << "# " << note << '\n';
+        out << "# id x y z radius vx vy vz wx wy wz fx fy fz\n";
         out << std::setprecision(17);
         for (std::size_t i = 0; i < p.size(); ++i)
         {
@@ -219,7 +220,7 @@ void checkCoincident(const std::string& path, const std::vector<ParticleState>& 
 }
 }
 
-std::vector<ParticleState> readParticleStates(const std::string& path)
+std::vector<ParticleState> readParticleStates(const std::string& path, bool allowEmpty)
 {
     LineReader r(path, "particle state");
     std::vector<ParticleState> states;
@@ -236,7 +237,7 @@ std::vector<ParticleState> readParticleStates(const std::string& path)
         if (!(s.radius > 0.0)) r.failHere("radius must be positive");
         states.push_back(s);
     }
-    if (states.empty()) fail("particle state file '", path, "' holds no particles");
+    if (states.empty() && !allowEmpty) fail("particle state file '", path, "' holds no particles");
     checkCoincident(path, states);
     return states;
 }
@@ -314,12 +315,17 @@ void writeHistory(std::ostream& out, const ContactHistory& h)
 
 }
 
-void writeContactStates(const std::string& path, const World& world)
+namespace
 {
-    writeContactStates(path, world, world.neighbours().state(world.particles));
+std::vector<std::string> namesOf(const std::vector<std::unique_ptr<Wall>>& walls)
+{
+    std::vector<std::string> names;
+    for (const auto& w : walls) names.push_back(w->name());
+    return names;
 }
 
-void writeContactStates(const std::string& path, const World& world, const NeighbourListState& s)
+void writeContacts(const std::string& path, double time, std::uint64_t steps, double timeStep,
+                   const NeighbourListState& s, const std::vector<std::string>& wallNames, const std::string& note)
 {
     const std::string tmp = path + ".tmp";
     {
@@ -328,10 +334,11 @@ void writeContactStates(const std::string& path, const World& world, const Neigh
         out << std::setprecision(17)
             << "# poroDEM contact state (restart): world time and step count, the neighbour list\n"
                "# (reference positions of its last build, candidate pairs in list order) and the\n"
-               "# contact histories: tangential spring force and rolling moment on the first body\n"
-            << "time " << world.time() << '\n'
-            << "steps " << world.stepCount() << '\n'
-            << "timeStep " << world.timeStep() << '\n'
+               "# contact histories: tangential spring force and rolling moment on the first body\n";
+        if (!note.empty()) out << "# " << note << '\n';
+        out << "time " << time << '\n'
+            << "steps " << steps << '\n'
+            << "timeStep " << timeStep << '\n'
             << "valid " << (s.valid ? 1 : 0) << '\n'
             << "builds " << s.builds << '\n'
             << "# id x y z: positions at the last build\n"
@@ -344,7 +351,7 @@ void writeContactStates(const std::string& path, const World& world, const Neigh
         out << "# name position: wall positions at the last build\n"
             << "wallReference " << s.wallPositionReference.size() << '\n';
         for (std::size_t w = 0; w < s.wallPositionReference.size(); ++w)
-            out << world.walls[w]->name() << ' ' << s.wallPositionReference[w] << '\n';
+            out << wallNames[w] << ' ' << s.wallPositionReference[w] << '\n';
         out << "# idA idB shear(x y z) rolling(x y z), idA < idB\n"
             << "pairs " << s.pairs.size() << '\n';
         for (const auto& p : s.pairs)
@@ -356,15 +363,37 @@ void writeContactStates(const std::string& path, const World& world, const Neigh
             << "wallPairs " << s.wallPairs.size() << '\n';
         for (const auto& p : s.wallPairs)
         {
-            out << p.particle << ' ' << world.walls[p.wall]->name();
+            out << p.particle << ' ' << wallNames[p.wall];
             writeHistory(out, p.history);
         }
         if (!out) fail("error while writing contact states to '", tmp, "'");
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename '", tmp, "' to '", path, "'");
 }
+}
+
+void writeContactStates(const std::string& path, const World& world)
+{
+    writeContactStates(path, world, world.neighbours().state(world.particles));
+}
+
+void writeContactStates(const std::string& path, const World& world, const NeighbourListState& s)
+{
+    writeContacts(path, world.time(), world.stepCount(), world.timeStep(), s, namesOf(world.walls), {});
+}
+
+void writeContactStates(const std::string& path, const ContactStateFile& f,
+                        const std::vector<std::string>& wallNames, const std::string& note)
+{
+    writeContacts(path, f.time, f.steps, f.timeStep, f.neighbours, wallNames, note);
+}
 
 ContactStateFile readContactStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls)
+{
+    return readContactStates(path, namesOf(walls));
+}
+
+ContactStateFile readContactStates(const std::string& path, const std::vector<std::string>& walls)
 {
     LineReader r(path, "contact state");
     ContactStateFile f;
@@ -394,7 +423,7 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
 
     auto wallIndex = [&](const std::string& name) {
         for (std::size_t w = 0; w < walls.size(); ++w)
-            if (walls[w]->name() == name) return static_cast<Index>(w);
+            if (walls[w] == name) return static_cast<Index>(w);
         r.bad("the name of a wall of the scene, got '" + name + "'");
     };
 
@@ -422,7 +451,7 @@ ContactStateFile readContactStates(const std::string& path, const std::vector<st
     }
     if (s.valid)
         for (std::size_t w = 0; w < walls.size(); ++w)
-            if (!found[w]) fail(path, ": no wallReference entry for wall ", walls[w]->name());
+            if (!found[w]) fail(path, ": no wallReference entry for wall ", walls[w]);
 
     const std::size_t nPairs = r.section("pairs", 8);
     s.pairs.resize(nPairs);

@@ -30,7 +30,10 @@ std::size_t addPacking(Particles& particles, const std::vector<SphereSpec>& sphe
 // Writes to `path` through a temporary file renamed at the end, so a reader
 // (or a crash) never sees a half-written file. Full precision: the file is
 // also a restart file.
-void writeParticleStates(const std::string& path, const Particles& particles, double time);
+// `note`, if not empty, is written as a comment line after the first (the
+// part header of a distributed run's restart, Restart.hpp).
+void writeParticleStates(const std::string& path, const Particles& particles, double time,
+                         const std::string& note = {});
 
 // One row of a particle state file.
 struct ParticleState
@@ -41,7 +44,8 @@ struct ParticleState
     Vec3 force = Vec3::Zero();  // of the last step
 };
 // Reads a file written by writeParticleStates (errors name file and line).
-std::vector<ParticleState> readParticleStates(const std::string& path);
+// An empty file is an error unless allowEmpty (a rank's part may hold none).
+std::vector<ParticleState> readParticleStates(const std::string& path, bool allowEmpty = false);
 
 // Wall states (name, position, rate, and the force, normal force and contact
 // count of the last step, which the servo and the measurements read before
@@ -68,4 +72,11 @@ void writeContactStates(const std::string& path, const World& world);
 void writeContactStates(const std::string& path, const World& world, const NeighbourListState& state);
 // Walls are matched by name to `walls`.
 ContactStateFile readContactStates(const std::string& path, const std::vector<std::unique_ptr<Wall>>& walls);
+// The same by wall names (in world order): for tools that merge restart
+// files without a scene (poroDemReconstructState).
+ContactStateFile readContactStates(const std::string& path, const std::vector<std::string>& wallNames);
+// Writes `f` (time, step count, time step, list state) with walls named
+// by wallNames; `note` as in writeParticleStates.
+void writeContactStates(const std::string& path, const ContactStateFile& f,
+                        const std::vector<std::string>& wallNames, const std::string& note = {});
 }

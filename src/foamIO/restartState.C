@@ -60,6 +60,23 @@ void beginStateWrite(const fileName& uniformDir)
 {
     const fileName marker = uniformDir/restartCompleteMarker;
     if (isFile(marker, false)) rm(marker);
+    // A parallel run: every rank's marker is gone before any rank writes its
+    // part, so a time whose markers are all there has every part of this
+    // write (a kill in between leaves a marker missing, never a mixture of
+    // this write's parts and an earlier write's of the same time).
+    if (Pstream::parRun())
+    {
+        bool removed = !isFile(marker, false);
+        reduce(removed, andOp<bool>());
+    }
+}
+
+
+wordList stateFiles(const fileName& uniformDir)
+{
+    wordList files;
+    readMarker(uniformDir, files);
+    return files;
 }
 
 

@@ -14,7 +14,10 @@ Description
       warning), checkContinuation stops the run (FatalError naming the
       missing file and how to start over deliberately).
     In a parallel run the rule holds for every processor* directory (each
-    rank checks its own; a time is complete when it is on every rank).
+    rank checks its own; a time is complete when it is on every rank). Each
+    rank's directory holds its part of the state (dem/Restart.hpp); the
+    ranks remove their markers together before any part is written, so
+    complete markers on every rank mean every part is of the same write.
 
 SourceFiles
     restartState.C
@@ -58,8 +61,12 @@ public:
 };
 
 //- Start of a write of uniformDir's restart state: the marker goes first
-//  (a crash from here on leaves the directory recognisably incomplete).
+//  (a crash from here on leaves the directory recognisably incomplete); in
+//  a parallel run on every rank before any rank goes on (a barrier).
 void beginStateWrite(const fileName& uniformDir);
+
+//- The files the marker of uniformDir lists (empty without a marker)
+wordList stateFiles(const fileName& uniformDir);
 
 //- End of it: the files (names in uniformDir) are synced to disk, then the
 //  marker listing them is written and synced.
