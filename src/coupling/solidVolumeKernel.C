@@ -47,7 +47,11 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
     }
     if (rMax == updateRMax_) return;
     updateRMax_ = rMax;
-    for (candidateList& c : candidates_) c = candidateList();
+    candCells_.clear();
+    std::fill(candSize_.begin(), candSize_.end(), 0);
+    std::fill(candCapacity_.begin(), candCapacity_.end(), 0);
+    std::fill(candStart_.begin(), candStart_.end(), 0);
+    candWaste_ = 0;
     std::fill(anchor_.begin(), anchor_.end(), point::uniform(GREAT));
 
     // H_c = support h_c, h_c = 2 R_c/sqrt(3): every point of a convex cell
@@ -69,6 +73,18 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
         H_[celli] = support_*2/std::sqrt(3.0)*std::sqrt(R2);
         invH2_[celli] = 1/sqr(H_[celli]);
         Hmax = max(Hmax, H_[celli]);
+    }
+    const label nCells = C.size();
+    cellX_.resize(nCells);
+    cellY_.resize(nCells);
+    cellZ_.resize(nCells);
+    cellV_.resize(nCells);
+    for (label c = 0; c < nCells; ++c)
+    {
+        cellX_[c] = C[c].x();
+        cellY_[c] = C[c].y();
+        cellZ_[c] = C[c].z();
+        cellV_[c] = refV_[c];
     }
 
     // Bins of size >= the largest support: the cells within reach of a
@@ -114,11 +130,10 @@ void Foam::poroDem::solidVolumeKernel::collect
     const point& x,
     const scalar Hp,
     const scalar skin,
-    candidateList& out
+    std::vector<label>& cells
 ) const
 {
     const vectorField& C = refC_;
-    std::vector<label>& cells = out.cells;
     cells.clear();
     label k[3];
     for (direction d = 0; d < 3; ++d)
@@ -141,58 +156,39 @@ void Foam::poroDem::solidVolumeKernel::collect
             }
         }
     }
-
-    // Their data, padded: centre 0, 1/H^2 1 (any finite q), volume 0
-    const std::size_t m = cells.size();
-    const std::size_t n = (m + padTo - 1)/padTo*padTo;
-    out.padded = n;
-    out.data.assign(5*n, 0.0);
-    double* __restrict d = out.data.data();
-    std::fill(d + 3*n, d + 4*n, 1.0);
-    for (std::size_t j = 0; j < m; ++j)
-    {
-        const label c = cells[j];
-        d[j] = C[c].x();
-        d[n + j] = C[c].y();
-        d[2*n + j] = C[c].z();
-        d[3*n + j] = invH2_[c];
-        d[4*n + j] = refV_[c];
-    }
 }
 
 
 namespace
 {
 // Wendland's C2 kernel psi = (1 - q)^4 (1 + 4q) (0 for q >= 1): the
-// unnormalised weights psi(q) V_c of the candidates (0 beyond the support
-// and for the padding), branch-free so that it vectorises (a clone per
-// instruction set: no FMA in any of them, so every clone gives the same
-// bits); the data contiguous and padded (n entries per block): no gathers,
-// no scalar remainder. Their sum over the first m.
+// unnormalised weights psi(q) V_c of the m candidates (0 beyond the
+// support), their cells' data gathered from the per-cell arrays;
+// branch-free so that it vectorises (a clone per instruction set: no FMA in
+// any of them, so every clone, and its scalar remainder, gives the same
+// bits). Their sum.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 double kernelWeights
 (
     const double x0, const double x1, const double x2, const double invHp2,
-    const double* __restrict data, const std::size_t n, const std::size_t m,
+    const Foam::label* __restrict cells, const std::size_t m,
+    const double* __restrict cx, const double* __restrict cy, const double* __restrict cz,
+    const double* __restrict invH2, const double* __restrict V,
     double* __restrict w
 )
 {
-    const double* __restrict cx = data;
-    const double* __restrict cy = data + n;
-    const double* __restrict cz = data + 2*n;
-    const double* __restrict invH2 = data + 3*n;
-    const double* __restrict V = data + 4*n;
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t k = 0; k < m; ++k)
     {
-        const double d0 = x0 - cx[k], d1 = x1 - cy[k], d2 = x2 - cz[k];
-        const double h = invH2[k] < invHp2 ? invH2[k] : invHp2;
+        const Foam::label c = cells[k];
+        const double d0 = x0 - cx[c], d1 = x1 - cy[c], d2 = x2 - cz[c];
+        const double h = invH2[c] < invHp2 ? invH2[c] : invHp2;
         double q2 = (d0*d0 + d1*d1 + d2*d2)*h;
         q2 = q2 < 1 ? q2 : 1;
         const double q = std::sqrt(q2);
         const double a = 1 - q;
-        w[k] = a*a*a*a*(1 + 4*q)*V[k];
+        w[k] = a*a*a*a*(1 + 4*q)*V[c];
     }
     // One sum in list order: the zeros of the cells beyond the support add
     // nothing exactly, so any candidate list (a restart builds its own)
@@ -208,14 +204,15 @@ Foam::scalar Foam::poroDem::solidVolumeKernel::rawWeights
 (
     const point& x,
     const scalar r,
-    const candidateList& candidates
+    const candidateView candidates
 ) const
 {
-    weights_.resize(candidates.padded);
+    weights_.resize(candidates.size);
     return kernelWeights
     (
         x.x(), x.y(), x.z(), 1/sqr(particleSupport*r),
-        candidates.data.data(), candidates.padded, candidates.cells.size(),
+        candidates.cells, candidates.size,
+        cellX_.data(), cellY_.data(), cellZ_.data(), invH2_.cdata(), cellV_.data(),
         weights_.data()
     );
 }
@@ -226,11 +223,11 @@ void Foam::poroDem::solidVolumeKernel::weighOver
     const point& x,
     const scalar r,
     const label centreCell,
-    const candidateList& candidates
+    const candidateView candidates
 ) const
 {
     // Every candidate keeps its entry (weight 0 beyond the support: adding
-    // it deposits nothing); the padding does not
+    // it deposits nothing)
     const scalar sum = rawWeights(x, r, candidates);
 
     if (!(sum > 0))
@@ -240,8 +237,7 @@ void Foam::poroDem::solidVolumeKernel::weighOver
         weights_.assign(1, 1.0);
         return;
     }
-    cells_ = candidates.cells;
-    weights_.resize(cells_.size());
+    cells_.assign(candidates.cells, candidates.cells + candidates.size);
     const scalar inv = 1/sum;
     for (scalar& w : weights_)
     {
@@ -250,7 +246,7 @@ void Foam::poroDem::solidVolumeKernel::weighOver
 }
 
 
-const Foam::poroDem::solidVolumeKernel::candidateList&
+Foam::poroDem::solidVolumeKernel::candidateView
 Foam::poroDem::solidVolumeKernel::scan
 (
     const point& x,
@@ -262,7 +258,7 @@ Foam::poroDem::solidVolumeKernel::scan
     xr = toRef(x);
     rr = r*radiusScale_;
     collect(xr, particleSupport*rr, 0, scanScratch_);
-    return scanScratch_;
+    return {scanScratch_.data(), scanScratch_.size()};
 }
 
 
@@ -275,7 +271,7 @@ void Foam::poroDem::solidVolumeKernel::weigh
 {
     point xr;
     scalar rr;
-    const candidateList& all = scan(x, r, xr, rr);
+    const candidateView all = scan(x, r, xr, rr);
     weighOver(xr, rr, centreCell, all);
 }
 
@@ -289,14 +285,14 @@ void Foam::poroDem::solidVolumeKernel::weighWithGradients
 {
     point xr;
     scalar rr;
-    const candidateList& all = scan(x, r, xr, rr);
+    const candidateView all = scan(x, r, xr, rr);
     gradientsOver(xr, rr, centreCell, all);
 }
 
 
 bool Foam::poroDem::solidVolumeKernel::synced(const std::vector<dem::ParticleId>& ids) const
 {
-    return ids == order_.ids() && candidates_.size() == ids.size();
+    return ids == order_.ids() && candSize_.size() == ids.size();
 }
 
 
@@ -313,13 +309,13 @@ void Foam::poroDem::solidVolumeKernel::weighWithGradients
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
     const scalar skin = skinFactor*rr;
-    if (i < candidates_.size() && magSqr(xr - anchor_[i]) <= skin*skin)
+    if (i < candSize_.size() && magSqr(xr - anchor_[i]) <= skin*skin)
     {
-        gradientsOver(xr, rr, centreCell, candidates_[i]);
+        gradientsOver(xr, rr, centreCell, kept(i));
         return;
     }
     collect(xr, particleSupport*rr, 0, scanScratch_);
-    gradientsOver(xr, rr, centreCell, scanScratch_);
+    gradientsOver(xr, rr, centreCell, {scanScratch_.data(), scanScratch_.size()});
 }
 
 
@@ -328,19 +324,19 @@ void Foam::poroDem::solidVolumeKernel::gradientsOver
     const point& xr,
     const scalar rr,
     const label centreCell,
-    const candidateList& candidates
+    const candidateView candidates
 ) const
 {
-    cells_.assign(candidates.cells.begin(), candidates.cells.end());
+    cells_.assign(candidates.cells, candidates.cells + candidates.size);
     const scalar invHp2 = 1/sqr(particleSupport*rr);
-    const std::size_t m = cells_.size(), n = candidates.padded;
+    const std::size_t m = cells_.size();
     weights_.resize(m);
     gradients_.resize(m);
-    const double* __restrict cx = candidates.data.data();
-    const double* __restrict cy = cx + n;
-    const double* __restrict cz = cx + 2*n;
-    const double* __restrict invH2 = cx + 3*n;
-    const double* __restrict V = cx + 4*n;
+    const double* __restrict cx = cellX_.data();
+    const double* __restrict cy = cellY_.data();
+    const double* __restrict cz = cellZ_.data();
+    const double* __restrict invH2 = invH2_.cdata();
+    const double* __restrict V = cellV_.data();
     // psi = (1 - q)^4 (1 + 4q), dpsi/dq = -20 q (1 - q)^3 and
     // dq/dx = h d/q (q^2 = |d|^2 h): grad psi = -20 (1 - q)^3 h d, regular
     // at q = 0. A candidate beyond the support (a = 0) weighs 0 with a zero
@@ -350,12 +346,13 @@ void Foam::poroDem::solidVolumeKernel::gradientsOver
     vector gradSum = Zero;
     for (std::size_t k = 0; k < m; ++k)
     {
-        const vector d(xr.x() - cx[k], xr.y() - cy[k], xr.z() - cz[k]);
-        const scalar h = min(invH2[k], invHp2);
+        const label c = cells_[k];
+        const vector d(xr.x() - cx[c], xr.y() - cy[c], xr.z() - cz[c]);
+        const scalar h = min(invH2[c], invHp2);
         const scalar q = std::sqrt(min(magSqr(d)*h, scalar(1)));
         const scalar a = 1 - q;
-        weights_[k] = a*a*a*a*(1 + 4*q)*V[k];
-        gradients_[k] = (-20*a*a*a*h*V[k])*d;
+        weights_[k] = a*a*a*a*(1 + 4*q)*V[c];
+        gradients_[k] = (-20*a*a*a*h*V[c])*d;
         sum += weights_[k];
         gradSum += gradients_[k];
     }
@@ -390,9 +387,48 @@ void Foam::poroDem::solidVolumeKernel::sync(const std::vector<dem::ParticleId>& 
 {
     if (order_.sync(ids))
     {
-        order_.remap(candidates_, candidateList());
+        std::vector<std::size_t> from(ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) from[i] = order_.from(i);
+        compact(from);
         order_.remap(anchor_, point::uniform(GREAT));
     }
+    else if (candWaste_ > candCells_.size()/2)
+    {
+        std::vector<std::size_t> from(candSize_.size());
+        for (std::size_t i = 0; i < from.size(); ++i) from[i] = i;
+        compact(from);
+    }
+}
+
+
+void Foam::poroDem::solidVolumeKernel::compact(const std::vector<std::size_t>& from)
+{
+    // The slots in the balls' order: the lists of balls near in memory near
+    // in memory (the DEM's spatial sort), and no waste
+    const std::size_t n = from.size();
+    std::vector<label> cells;
+    std::vector<std::size_t> start(n, 0);
+    std::vector<label> size(n, 0);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (from[i] != dem::IdOrder::none && from[i] < candSize_.size()) total += candSize_[from[i]];
+    }
+    cells.reserve(total);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        start[i] = cells.size();
+        const std::size_t j = from[i];
+        if (j == dem::IdOrder::none || j >= candSize_.size()) continue;
+        const label* c = candCells_.data() + candStart_[j];
+        cells.insert(cells.end(), c, c + candSize_[j]);
+        size[i] = candSize_[j];
+    }
+    candCells_.swap(cells);
+    candStart_.swap(start);
+    candCapacity_ = size;
+    candSize_.swap(size);
+    candWaste_ = 0;
 }
 
 
@@ -408,7 +444,7 @@ void Foam::poroDem::solidVolumeKernel::depositParticle
 {
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    const candidateList& candidates = keptCandidates(i, xr, rr);
+    const candidateView candidates = keptCandidates(i, xr, rr);
     const scalar sum = rawWeights(xr, rr, candidates);
     if (!(sum > 0))
     {
@@ -417,25 +453,36 @@ void Foam::poroDem::solidVolumeKernel::depositParticle
     }
     // Vp times the normalised weight, as weighOver and the mapping's loop
     const scalar inv = 1/sum;
-    const std::vector<label>& cells = candidates.cells;
-    for (std::size_t j = 0; j < cells.size(); ++j)
+    const label* cells = candidates.cells;
+    for (std::size_t j = 0; j < candidates.size; ++j)
     {
         Vs[cells[j]] += Vp*(weights_[j]*inv);
     }
 }
 
 
-const Foam::poroDem::solidVolumeKernel::candidateList&
+Foam::poroDem::solidVolumeKernel::candidateView
 Foam::poroDem::solidVolumeKernel::keptCandidates(const std::size_t i, const point& xr, const scalar rr)
 {
     // rebuilt when the ball moved more than the skin since they were made
     const scalar skin = skinFactor*rr;
     if (magSqr(xr - anchor_[i]) > skin*skin)
     {
-        collect(xr, particleSupport*rr, skin, candidates_[i]);
+        collect(xr, particleSupport*rr, skin, scanScratch_);
+        const label m = scanScratch_.size();
+        if (m > candCapacity_[i])
+        {
+            // To the end, with room to grow (the next rebuilds stay)
+            candWaste_ += candCapacity_[i];
+            candStart_[i] = candCells_.size();
+            candCapacity_[i] = m + m/8 + 4;
+            candCells_.resize(candStart_[i] + candCapacity_[i]);
+        }
+        std::copy(scanScratch_.begin(), scanScratch_.end(), candCells_.begin() + candStart_[i]);
+        candSize_[i] = m;
         anchor_[i] = xr;
     }
-    return candidates_[i];
+    return kept(i);
 }
 
 
@@ -455,12 +502,12 @@ Foam::scalar Foam::poroDem::solidVolumeKernel::rawSum
 {
     const point xr = toRef(x);
     const scalar rr = r*radiusScale_;
-    const candidateList& candidates = keptCandidates(i, xr, rr);
+    const candidateView candidates = keptCandidates(i, xr, rr);
     const scalar sum = rawWeights(xr, rr, candidates);
     if (i < heldAt_.size())
     {
         heldAt_[i] = heldWeights_.size();
-        heldWeights_.insert(heldWeights_.end(), weights_.begin(), weights_.begin() + candidates.cells.size());
+        heldWeights_.insert(heldWeights_.end(), weights_.begin(), weights_.begin() + candidates.size);
     }
     return sum;
 }
@@ -482,7 +529,7 @@ void Foam::poroDem::solidVolumeKernel::depositWithSum
         if (centreCell >= 0) Vs[centreCell] += Vp*1.0;   // as weighOver's fallback
         return;
     }
-    const candidateList& candidates = candidates_[i];
+    const candidateView candidates = kept(i);
     const scalar* w = nullptr;
     if (i < heldAt_.size() && heldAt_[i] != std::size_t(-1))
     {
@@ -494,8 +541,8 @@ void Foam::poroDem::solidVolumeKernel::depositWithSum
         w = weights_.data();
     }
     const scalar inv = 1/sum;
-    const std::vector<label>& cells = candidates.cells;
-    for (std::size_t j = 0; j < cells.size(); ++j)
+    const label* cells = candidates.cells;
+    for (std::size_t j = 0; j < candidates.size; ++j)
     {
         Vs[cells[j]] += Vp*(w[j]*inv);
     }

@@ -33,6 +33,7 @@ SourceFiles
 
 #include "dem/HeldById.hpp"
 
+#include <cstddef>
 #include <vector>
 
 namespace Foam
@@ -82,48 +83,69 @@ class solidVolumeKernel
         return refIdentity_ ? x : refOffset_ + point(cmptMultiply(refScale_, x));
     }
 
-    //- A ball's candidate cells and, contiguous for the weights' loop
-    //  (no gathers), their centres, 1/H_c^2 and volumes: five blocks of
-    //  `padded` entries (x, y, z, 1/H^2, V), padded with zero volumes to a
-    //  multiple of padTo (the avx512 loop takes 16 per iteration: no
-    //  scalar remainder), whose weights are exactly 0
-    struct candidateList
+    //- The cells' data in the kernel's frame, one array per quantity
+    //  (centre x, y, z and volume; 1/H_c^2 is invH2_): the weights' loop
+    //  gathers them by the candidates' indices, so a ball holds only those
+    std::vector<double> cellX_, cellY_, cellZ_, cellV_;
+
+    //- A ball's candidate cells (a view into the flat list, or a scan)
+    struct candidateView
     {
-        std::vector<label> cells;
-        std::vector<double> data;
-        std::size_t padded = 0;
+        const label* cells;
+        std::size_t size;
     };
-    static constexpr std::size_t padTo = 16;
 
     // Per particle (by id): the cells within its support plus a skin
-    // around the position it had then (candidates_, anchor_), so that a
-    // ball that moved less than the skin weighs only those, in the order
-    // of the bin scan (the same sums as a full scan)
+    // around the position it had then (anchor_), so that a ball that moved
+    // less than the skin weighs only those, in the order of the bin scan
+    // (the same sums as a full scan). One flat list for all balls: ball i's
+    // slot is candCells_[candStart_[i] ...], candSize_[i] used of
+    // candCapacity_[i]; a list that outgrows its slot moves to the end
+    // (candWaste_ counts the slots left behind; sync() compacts)
     dem::IdOrder order_;
-    std::vector<candidateList> candidates_;
+    std::vector<label> candCells_;
+    std::vector<std::size_t> candStart_;
+    std::vector<label> candSize_;
+    std::vector<label> candCapacity_;
+    std::size_t candWaste_ = 0;
     std::vector<point> anchor_;
-    //- The scans of weigh and weighWithGradients (kept to avoid reallocation)
-    mutable candidateList scanScratch_;
+    //- The scans of weigh and weighWithGradients, and a rebuild's list
+    //  (kept to avoid reallocation)
+    mutable std::vector<label> scanScratch_;
+
+    candidateView kept(std::size_t i) const
+    {
+        return {candCells_.data() + candStart_[i], std::size_t(candSize_[i])};
+    }
+
+    //- The flat list in the order of from (from[i]: ball i's slot before;
+    //  npos: none), each slot its list's size (the waste gone)
+    void compact(const std::vector<std::size_t>& from);
 
     //- The prologue of weigh and weighWithGradients: x and r in the
     //  kernel's frame (xr, rr) and the cells within its support, scanned
     //  into scanScratch_
-    const candidateList& scan(const point& x, scalar r, point& xr, scalar& rr) const;
+    candidateView scan(const point& x, scalar r, point& xr, scalar& rr) const;
     //- The weights and gradients over a candidate list (xr, rr in the
     //  kernel's frame) into cells_, weights_, gradients_
-    void gradientsOver(const point& xr, scalar rr, label centreCell, const candidateList& candidates) const;
+    void gradientsOver(const point& xr, scalar rr, label centreCell, candidateView candidates) const;
 
     //- The cells in reach of x within H + skin, in bin-scan order (skin 0:
-    //  exactly those with q < 1), with their data
-    void collect(const point& x, scalar Hp, scalar skin, candidateList& out) const;
+    //  exactly those with q < 1)
+    void collect(const point& x, scalar Hp, scalar skin, std::vector<label>& out) const;
     //- Ball i's kept candidates (xr, rr in the kernel's frame), rebuilt
     //  with the skin when it moved beyond it
-    const candidateList& keptCandidates(std::size_t i, const point& xr, scalar rr);
-    //- The unnormalised weights over a candidate list into weights_
-    //  (padded size); their sum over the real candidates
-    scalar rawWeights(const point& x, scalar r, const candidateList& candidates) const;
+    candidateView keptCandidates(std::size_t i, const point& xr, scalar rr);
+    //- The unnormalised weights over a candidate list into weights_;
+    //  their sum
+    scalar rawWeights(const point& x, scalar r, candidateView candidates) const;
     //- The weights over a candidate list
-    void weighOver(const point& x, scalar r, label centreCell, const candidateList& candidates) const;
+    void weighOver(const point& x, scalar r, label centreCell, candidateView candidates) const;
+
+    //- The raw weights rawSum computed, per particle from heldAt_[i]
+    //  (npos: none), for depositWithSum
+    std::vector<scalar> heldWeights_;
+    std::vector<std::size_t> heldAt_;
 
 public:
 
@@ -196,11 +218,6 @@ public:
     //  -V sum p_c grad w_c is minus the derivative of sum p_c Vs_c)
     void weighWithGradients(const point& x, scalar r, label centreCell) const;
     const std::vector<vector>& gradients() const { return gradients_; }
-
-    //- The raw weights rawSum computed, per particle from heldAt_[i]
-    //  (npos: none), for depositWithSum
-    std::vector<scalar> heldWeights_;
-    std::vector<std::size_t> heldAt_;
 
     //- The candidates are those of these ids (the last sync(), in this order)
     bool synced(const std::vector<dem::ParticleId>& ids) const;
