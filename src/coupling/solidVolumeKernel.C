@@ -60,8 +60,9 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
     const pointField& points = refPoints_;
     const vectorField& C = refC_;
     const labelListList& cellPoints = mesh_.cellPoints();
-    H_.setSize(mesh_.nCells());
-    invH2_.setSize(mesh_.nCells());
+    const label nCells = C.size();
+    H_.setSize(nCells);
+    cellInvH2_.assign(nCells + 1, 1.0);
     scalar Hmax = particleSupport*rMax;
     forAll(C, celli)
     {
@@ -71,14 +72,14 @@ void Foam::poroDem::solidVolumeKernel::update(const scalar rMax)
             R2 = max(R2, magSqr(points[pointi] - C[celli]));
         }
         H_[celli] = support_*2/std::sqrt(3.0)*std::sqrt(R2);
-        invH2_[celli] = 1/sqr(H_[celli]);
+        cellInvH2_[celli] = 1/sqr(H_[celli]);
         Hmax = max(Hmax, H_[celli]);
     }
-    const label nCells = C.size();
-    cellX_.resize(nCells);
-    cellY_.resize(nCells);
-    cellZ_.resize(nCells);
-    cellV_.resize(nCells);
+    // (the padding's cell: centre 0, 1/H^2 1 (any finite q), volume 0)
+    cellX_.assign(nCells + 1, 0.0);
+    cellY_.assign(nCells + 1, 0.0);
+    cellZ_.assign(nCells + 1, 0.0);
+    cellV_.assign(nCells + 1, 0.0);
     for (label c = 0; c < nCells; ++c)
     {
         cellX_[c] = C[c].x();
@@ -162,24 +163,24 @@ void Foam::poroDem::solidVolumeKernel::collect
 namespace
 {
 // Wendland's C2 kernel psi = (1 - q)^4 (1 + 4q) (0 for q >= 1): the
-// unnormalised weights psi(q) V_c of the m candidates (0 beyond the
-// support), their cells' data gathered from the per-cell arrays;
-// branch-free so that it vectorises (a clone per instruction set: no FMA in
-// any of them, so every clone, and its scalar remainder, gives the same
-// bits). Their sum.
+// unnormalised weights psi(q) V_c of the n candidates (0 beyond the
+// support and for the padding), their cells' data gathered from the
+// per-cell arrays; branch-free so that it vectorises (a clone per
+// instruction set: no FMA in any of them, so every clone gives the same
+// bits; n a multiple of 16: no scalar remainder). Their sum over the first m.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 double kernelWeights
 (
     const double x0, const double x1, const double x2, const double invHp2,
-    const Foam::label* __restrict cells, const std::size_t m,
+    const Foam::label* __restrict cells, const std::size_t n, const std::size_t m,
     const double* __restrict cx, const double* __restrict cy, const double* __restrict cz,
     const double* __restrict invH2, const double* __restrict V,
     double* __restrict w
 )
 {
-    for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t k = 0; k < n; ++k)
     {
         const Foam::label c = cells[k];
         const double d0 = x0 - cx[c], d1 = x1 - cy[c], d2 = x2 - cz[c];
@@ -197,6 +198,15 @@ double kernelWeights
     for (std::size_t k = 0; k < m; ++k) sum += w[k];
     return sum;
 }
+
+}
+
+
+std::size_t Foam::poroDem::solidVolumeKernel::padScratch() const
+{
+    const std::size_t m = scanScratch_.size();
+    scanScratch_.resize(padded(m), label(cellV_.size()) - 1);
+    return m;
 }
 
 
@@ -207,12 +217,12 @@ Foam::scalar Foam::poroDem::solidVolumeKernel::rawWeights
     const candidateView candidates
 ) const
 {
-    weights_.resize(candidates.size);
+    weights_.resize(candidates.padded);
     return kernelWeights
     (
         x.x(), x.y(), x.z(), 1/sqr(particleSupport*r),
-        candidates.cells, candidates.size,
-        cellX_.data(), cellY_.data(), cellZ_.data(), invH2_.cdata(), cellV_.data(),
+        candidates.cells, candidates.padded, candidates.size,
+        cellX_.data(), cellY_.data(), cellZ_.data(), cellInvH2_.data(), cellV_.data(),
         weights_.data()
     );
 }
@@ -227,7 +237,7 @@ void Foam::poroDem::solidVolumeKernel::weighOver
 ) const
 {
     // Every candidate keeps its entry (weight 0 beyond the support: adding
-    // it deposits nothing)
+    // it deposits nothing); the padding does not
     const scalar sum = rawWeights(x, r, candidates);
 
     if (!(sum > 0))
@@ -238,6 +248,7 @@ void Foam::poroDem::solidVolumeKernel::weighOver
         return;
     }
     cells_.assign(candidates.cells, candidates.cells + candidates.size);
+    weights_.resize(cells_.size());
     const scalar inv = 1/sum;
     for (scalar& w : weights_)
     {
@@ -258,7 +269,8 @@ Foam::poroDem::solidVolumeKernel::scan
     xr = toRef(x);
     rr = r*radiusScale_;
     collect(xr, particleSupport*rr, 0, scanScratch_);
-    return {scanScratch_.data(), scanScratch_.size()};
+    const std::size_t m = padScratch();
+    return {scanScratch_.data(), m, scanScratch_.size()};
 }
 
 
@@ -315,7 +327,7 @@ void Foam::poroDem::solidVolumeKernel::weighWithGradients
         return;
     }
     collect(xr, particleSupport*rr, 0, scanScratch_);
-    gradientsOver(xr, rr, centreCell, {scanScratch_.data(), scanScratch_.size()});
+    gradientsOver(xr, rr, centreCell, {scanScratch_.data(), scanScratch_.size(), scanScratch_.size()});
 }
 
 
@@ -335,7 +347,7 @@ void Foam::poroDem::solidVolumeKernel::gradientsOver
     const double* __restrict cx = cellX_.data();
     const double* __restrict cy = cellY_.data();
     const double* __restrict cz = cellZ_.data();
-    const double* __restrict invH2 = invH2_.cdata();
+    const double* __restrict invH2 = cellInvH2_.data();
     const double* __restrict V = cellV_.data();
     // psi = (1 - q)^4 (1 + 4q), dpsi/dq = -20 q (1 - q)^3 and
     // dq/dx = h d/q (q^2 = |d|^2 h): grad psi = -20 (1 - q)^3 h d, regular
@@ -412,7 +424,7 @@ void Foam::poroDem::solidVolumeKernel::compact(const std::vector<std::size_t>& f
     std::size_t total = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (from[i] != dem::IdOrder::none && from[i] < candSize_.size()) total += candSize_[from[i]];
+        if (from[i] != dem::IdOrder::none && from[i] < candSize_.size()) total += padded(candSize_[from[i]]);
     }
     cells.reserve(total);
     for (std::size_t i = 0; i < n; ++i)
@@ -421,12 +433,13 @@ void Foam::poroDem::solidVolumeKernel::compact(const std::vector<std::size_t>& f
         const std::size_t j = from[i];
         if (j == dem::IdOrder::none || j >= candSize_.size()) continue;
         const label* c = candCells_.data() + candStart_[j];
-        cells.insert(cells.end(), c, c + candSize_[j]);
+        cells.insert(cells.end(), c, c + padded(candSize_[j]));
         size[i] = candSize_[j];
     }
     candCells_.swap(cells);
     candStart_.swap(start);
-    candCapacity_ = size;
+    candCapacity_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) candCapacity_[i] = padded(size[i]);
     candSize_.swap(size);
     candWaste_ = 0;
 }
@@ -469,13 +482,14 @@ Foam::poroDem::solidVolumeKernel::keptCandidates(const std::size_t i, const poin
     if (magSqr(xr - anchor_[i]) > skin*skin)
     {
         collect(xr, particleSupport*rr, skin, scanScratch_);
-        const label m = scanScratch_.size();
-        if (m > candCapacity_[i])
+        const label m = padScratch();
+        const label n = scanScratch_.size();
+        if (n > candCapacity_[i])
         {
             // To the end, with room to grow (the next rebuilds stay)
             candWaste_ += candCapacity_[i];
             candStart_[i] = candCells_.size();
-            candCapacity_[i] = m + m/8 + 4;
+            candCapacity_[i] = n + padTo;
             candCells_.resize(candStart_[i] + candCapacity_[i]);
         }
         std::copy(scanScratch_.begin(), scanScratch_.end(), candCells_.begin() + candStart_[i]);

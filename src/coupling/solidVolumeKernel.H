@@ -49,9 +49,6 @@ class solidVolumeKernel
     //  of the cell centres
     scalar support_;
     scalarField H_;
-    //- 1/H_c^2: the weights multiply (the support of a ball, max(H_c, H_p),
-    //  is min(1/H_c^2, 1/H_p^2) in these terms)
-    scalarField invH2_;
     point binOrigin_;
     scalar binSize_;
     label nBins_[3];
@@ -83,24 +80,36 @@ class solidVolumeKernel
         return refIdentity_ ? x : refOffset_ + point(cmptMultiply(refScale_, x));
     }
 
-    //- The cells' data in the kernel's frame, one array per quantity
-    //  (centre x, y, z and volume; 1/H_c^2 is invH2_): the weights' loop
-    //  gathers them by the candidates' indices, so a ball holds only those
-    std::vector<double> cellX_, cellY_, cellZ_, cellV_;
+    //- The cells' data in the kernel's frame, one array per quantity:
+    //  centre x, y, z, 1/H_c^2 (the weights multiply: the support of a
+    //  ball, max(H_c, H_p), is min(1/H_c^2, 1/H_p^2) in these terms) and
+    //  volume. The weights' loop gathers them by the candidates' indices, so
+    //  a ball holds only those. One more entry, the padding's cell (index
+    //  nCells: volume 0, so its weight is exactly 0)
+    std::vector<double> cellX_, cellY_, cellZ_, cellInvH2_, cellV_;
 
-    //- A ball's candidate cells (a view into the flat list, or a scan)
+    //- The lists are padded with the padding's cell to a multiple of padTo
+    //  (the avx512 loop takes 16 per iteration: no scalar remainder)
+    static constexpr std::size_t padTo = 16;
+    static std::size_t padded(std::size_t m) { return (m + padTo - 1)/padTo*padTo; }
+    //- scanScratch_'s cells padded; their count before
+    std::size_t padScratch() const;
+
+    //- A ball's candidate cells (a view into the flat list, or a scan):
+    //  size cells, then the padding to `padded`
     struct candidateView
     {
         const label* cells;
         std::size_t size;
+        std::size_t padded;
     };
 
     // Per particle (by id): the cells within its support plus a skin
     // around the position it had then (anchor_), so that a ball that moved
     // less than the skin weighs only those, in the order of the bin scan
     // (the same sums as a full scan). One flat list for all balls: ball i's
-    // slot is candCells_[candStart_[i] ...], candSize_[i] used of
-    // candCapacity_[i]; a list that outgrows its slot moves to the end
+    // slot is candCells_[candStart_[i] ...], candSize_[i] cells (and their
+    // padding) in candCapacity_[i]; a list that outgrows its slot moves to the end
     // (candWaste_ counts the slots left behind; sync() compacts)
     dem::IdOrder order_;
     std::vector<label> candCells_;
@@ -115,7 +124,7 @@ class solidVolumeKernel
 
     candidateView kept(std::size_t i) const
     {
-        return {candCells_.data() + candStart_[i], std::size_t(candSize_[i])};
+        return {candCells_.data() + candStart_[i], std::size_t(candSize_[i]), padded(candSize_[i])};
     }
 
     //- The flat list in the order of from (from[i]: ball i's slot before;
