@@ -301,6 +301,14 @@ add_test(NAME app.poroDemFoam.parallelMeshDarcy
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelMeshDarcy "${tutorials}/undrainedTriaxial" "${scratch}/parallelMeshDarcy")
 set_tests_properties(app.poroDemFoam.parallelMeshDarcy PROPERTIES TIMEOUT 400
     PASS_REGULAR_EXPRESSION "parallelMeshDarcy: all checks passed")
+# Specimen generation over the ranks (specimenCoeffs distributed yes): the
+# undrainedTriaxial specimen serial and on 2 ranks, twice; the same balls and
+# radii, identical 2-rank runs, a packing like the serial one (tolerances in
+# the script); distributed no on 2 ranks gives the serial specimen exactly.
+add_test(NAME app.poroDemFoam.parallelGeneration
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foam/parallelGeneration "${tutorials}/undrainedTriaxial" "${scratch}/parallelGeneration")
+set_tests_properties(app.poroDemFoam.parallelGeneration PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "parallelGeneration: all checks passed")
 
 # cyclic2
 # Issue 21, the plate servo with stiff water (tests/foam/cyclicStiffWater):

@@ -306,7 +306,8 @@ void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact,
 }
 
 
-demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world)
+demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world,
+                    const lab::GenerationRanks& generationRanks)
 {
     demScene scene;
     checkEntries(demProperties, {"FoamFile", "gravity", "neighbourSearch", "particles",
@@ -384,14 +385,20 @@ demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::W
             }
             Info<< endl;
         };
-        scene.generation = guarded(particles, [&] { return lab::generateSpecimen(*scene.cell, spec, progress); });
+        // distributed yes: over the ranks of a parallel run (another specimen per rank count)
+        const bool distributed = spec.distributed && generationRanks;
+        if (distributed) Info<< "  distributed over " << label(Pstream::nProcs()) << " ranks" << nl;
+        scene.generation = guarded(particles, [&] {
+            return lab::generateSpecimen(*scene.cell, spec, progress, distributed ? generationRanks : lab::GenerationRanks());
+        });
         scene.generated = true;
         Info<< "Specimen: " << label(scene.generation.nParticles) << " balls, packed void ratio "
             << scene.generation.packedVoidRatio << ", relaxed in " << label(scene.generation.relaxSteps)
             << " steps to unbalanced-force ratio " << scene.generation.unbalancedForceRatio
             << "; grown in " << label(scene.generation.growthSteps) << " steps, friction at the end "
             << scene.generation.finalGenerationFriction << ", mean wall stress "
-            << scene.generation.meanWallStress << " Pa" << nl;
+            << scene.generation.meanWallStress << " Pa; relaxation ended "
+            << lab::relaxationEndName(scene.generation.relaxationEnd) << nl;
     }
     else
     {

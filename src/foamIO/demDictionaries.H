@@ -130,7 +130,10 @@ void readWalls(const dictionary& dict, const dem::ContactModel& defaultContact,
 //- Everything in demProperties. The time step is set (and checked) from
 //  controlDict's deltaT before a specimen is generated and checked again
 //  with the final particles.
-demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world);
+//  A parallel run passes `generationRanks`: a specimen with
+//  `distributed yes` is then generated over the ranks (lab::GenerationRanks).
+demScene buildWorld(const dictionary& demProperties, const Time& runTime, dem::World& world,
+                    const lab::GenerationRanks& generationRanks = {});
 
 //- Set the DEM time step from controlDict's deltaT, checking the stability
 //  limit (demProperties: forceTimeStep yes overrides the check).

@@ -47,7 +47,8 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     const dictionary& c = particles.subDict("specimenCoeffs");
     checkEntries(c, {"ballDiameter", "packedVoidRatio", "nParticles", "radiusFactor",
         "seed", "growthSteps", "maxRelaxSteps", "relaxTolerance", "velocityResetInterval",
-        "generationFriction", "generationRolling", "generationWallRolling", "growth", "generationStress"});
+        "generationFriction", "generationRolling", "generationWallRolling", "growth", "generationStress",
+        "relaxStagnationWindow", "relaxStagnationFraction", "distributed"});
     // Counts are read signed: a negative one would wrap to a huge size_t
     lab::SpecimenSpec s;
     s.density = particles.get<scalar>("density");
@@ -59,6 +60,8 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
     s.growthSteps = readCountOrDefault(c, "growthSteps", label(s.growthSteps), 0);
     s.maxRelaxSteps = readCountOrDefault(c, "maxRelaxSteps", label(s.maxRelaxSteps), 0);
     s.relaxTolerance = c.getOrDefault<scalar>("relaxTolerance", s.relaxTolerance);
+    s.relaxStagnationWindow = readCountOrDefault(c, "relaxStagnationWindow", label(s.relaxStagnationWindow), 0);
+    s.relaxStagnationFraction = c.getOrDefault<scalar>("relaxStagnationFraction", s.relaxStagnationFraction);
     s.velocityResetInterval = readCountOrDefault(c, "velocityResetInterval", label(s.velocityResetInterval), 0);
     // Low friction while the balls grow (0.05 unless given) lets them
     // rearrange before they jam, so consolidation starts from a state near
@@ -101,6 +104,7 @@ lab::SpecimenSpec readSpecimenSpec(const dictionary& particles)
         FatalIOErrorInFunction(c)
             << "generationStress is used by growth frictionDecrease only (growth is linear)" << exit(FatalIOError);
     }
+    s.distributed = c.getOrDefault<bool>("distributed", s.distributed);
     s.generationRolling = c.getOrDefault<bool>("generationRolling", s.generationRolling);
     s.generationWallRolling = c.getOrDefault<bool>("generationWallRolling", s.generationWallRolling);
     return s;

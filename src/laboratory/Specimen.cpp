@@ -20,9 +20,21 @@
 //    2 (growth + max displacement) since the last build reaches the skin:
 //    a pair's gap shrinks by at most that much, so no contact is missed.
 // 3. Relaxation: DEM steps until the unbalanced-force ratio is below
-//    relaxTolerance (checked every few steps) or maxRelaxSteps. A specimen
+//    relaxTolerance (checked every 20 steps) or maxRelaxSteps. A specimen
 //    that is not jammed at full size (few contacts, balls drifting: the
-//    ratio stays near 1) relaxes for maxRelaxSteps.
+//    ratio stays near 1) relaxes for maxRelaxSteps. With
+//    relaxStagnationWindow W > 0 it also stops once the smallest ratio of
+//    the last W steps is not relaxStagnationFraction below the smallest one
+//    before them: the loose specimens of 10^5-10^6 balls (e 0.87) fall to
+//    0.1-0.15 in 2000-4000 steps and then wander there until maxRelaxSteps
+//    (83 % of the steps of a 10^6-ball generation; doc/parallel.md).
+// Distributed (GenerationRanks, Specimen.hpp): the insertion is the serial
+// one on every rank; growth and relaxation go through the distributed step
+// (every ball has the same radius: each rank sets its ghosts' radii as their
+// owners do), the list criterion of the growth is decided over all ranks (a
+// build is collective; the reference positions are taken after it, on the
+// rank that owns the ball then), the ratio and the wall stresses are sums
+// over the ranks; at the end every rank gets the whole specimen back.
 //    growth frictionDecrease replaces the linear schedule by YADE's
 //    triaxial compaction (Chareyre's REFD, "radius expansion with friction
 //    decrease": TriaxialStressController's internalCompaction and the
@@ -59,6 +71,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -184,6 +197,11 @@ void validate(const SpecimenSpec& s)
     if (s.radiusFactor < 1.0 && s.growthSteps == 0)
         dem::fail("specimen: growthSteps must be at least 1 when radiusFactor < 1 (got 0)");
     if (!(s.relaxTolerance >= 0.0)) dem::fail("specimen: relaxTolerance must be >= 0, got ", s.relaxTolerance);
+    if (s.relaxStagnationWindow % relaxCheckInterval != 0)
+        dem::fail("specimen: relaxStagnationWindow must be a multiple of ", relaxCheckInterval,
+                  " steps (the interval of the unbalanced-force checks), got ", s.relaxStagnationWindow);
+    if (!(s.relaxStagnationFraction > 0.0 && s.relaxStagnationFraction < 1.0))
+        dem::fail("specimen: relaxStagnationFraction must be in (0, 1), got ", s.relaxStagnationFraction);
     if (!std::isfinite(s.generationFriction))
         dem::fail("specimen: generationFriction must be finite (< 0 for the contact law's), got ", s.generationFriction);
     if (s.growth == GrowthProcedure::frictionDecrease)
@@ -254,10 +272,110 @@ private:
     double sumP_ = 0.0;
 };
 
+// The relaxation's stagnation rule (SpecimenSpec::relaxStagnationWindow):
+// fed the ratio of every check (relaxCheckInterval steps apart, the first at
+// the start of the relaxation), it stops once the smallest ratio of the last
+// `window` checks is not `fraction` below the smallest one before them.
+// window 0: never.
+class Stagnation
+{
+public:
+    Stagnation(std::size_t window, double fraction) : window_(window), fraction_(fraction) {}
+
+    bool stops(double ratio)
+    {
+        if (window_ == 0) return false;
+        ratios_.push_back(ratio);
+        if (ratios_.size() <= window_) return false;
+        const auto recent = ratios_.end() - static_cast<std::ptrdiff_t>(window_);
+        bestBefore_ = std::min(bestBefore_, *(recent - 1));
+        return *std::min_element(recent, ratios_.end()) > (1.0 - fraction_)*bestBefore_;
+    }
+
+private:
+    std::size_t window_;
+    double fraction_;
+    std::vector<double> ratios_;
+    double bestBefore_ = std::numeric_limits<double>::infinity();
+};
+
 double meanWallStress(const TriaxialCell& cell)
 {
     return (cell.axialContactStress() + 2.0*cell.radialContactStress())/3.0;
 }
+
+void put(std::vector<double>& b, const dem::Vec3& a) { b.insert(b.end(), {a.x(), a.y(), a.z()}); }
+dem::Vec3 vec(const double* q) { return dem::Vec3(q[0], q[1], q[2]); }
+dem::ParticleId idOf(double x) { return static_cast<dem::ParticleId>(x); }
+
+// After a distributed generation: the whole specimen on every rank, in id
+// order (every rank's owned balls, gathered), with the contact histories of
+// their rows and wall contacts, which the next build of the list carries
+// (as after a migration). Every value is its owner's: the same bits on every
+// rank.
+void gatherWhole(dem::World& world, const dem::Communicator& comm)
+{
+    // id, x, v, omega, r, rho, force, torque; a, b, shear, rolling
+    constexpr std::size_t ballSize = 18, historySize = 8;
+    dem::Particles& p = world.particles;
+    dem::NeighbourList& list = world.neighbours();
+    const dem::HistoryById h = list.historyById(p);
+    std::vector<double> balls, pairs, wallPairs;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        balls.push_back(static_cast<double>(p.id[i]));
+        put(balls, p.x[i]); put(balls, p.v[i]); put(balls, p.omega[i]);
+        balls.insert(balls.end(), {p.radius[i], p.density[i]});
+        put(balls, p.force[i]); put(balls, p.torque[i]);
+    }
+    for (const auto& pr : h.pairs)
+    {
+        pairs.insert(pairs.end(), {static_cast<double>(pr.a), static_cast<double>(pr.b)});
+        put(pairs, pr.history.shear); put(pairs, pr.history.rolling);
+    }
+    for (const auto& wp : h.wallPairs)
+    {
+        wallPairs.insert(wallPairs.end(), {static_cast<double>(wp.particle), static_cast<double>(wp.wall)});
+        put(wallPairs, wp.history.shear); put(wallPairs, wp.history.rolling);
+    }
+    comm.gather(balls);
+    comm.gather(pairs);
+    comm.gather(wallPairs);
+
+    p.removeGhosts();
+    p.keepOwned(std::vector<bool>(p.size(), false));
+    const std::size_t m = balls.size()/ballSize;
+    std::vector<std::size_t> order(m);
+    for (std::size_t k = 0; k < m; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return balls[a*ballSize] < balls[b*ballSize];
+    });
+    for (const std::size_t k : order)
+    {
+        const double* q = &balls[k*ballSize];
+        const std::size_t i = p.addWithId(idOf(q[0]), vec(q + 1), q[10], q[11], vec(q + 4), vec(q + 7));
+        p.force[i] = vec(q + 12);
+        p.torque[i] = vec(q + 15);
+    }
+    dem::HistoryById all;
+    for (std::size_t k = 0; k < pairs.size(); k += historySize)
+        all.pairs.push_back({idOf(pairs[k]), idOf(pairs[k + 1]), {vec(&pairs[k + 2]), vec(&pairs[k + 5])}});
+    for (std::size_t k = 0; k < wallPairs.size(); k += historySize)
+        all.wallPairs.push_back({idOf(wallPairs[k]), static_cast<dem::Index>(wallPairs[k + 1]),
+                                 {vec(&wallPairs[k + 2]), vec(&wallPairs[k + 5])}});
+    list.carryHistory(std::move(all));
+}
+}
+
+const char* relaxationEndName(RelaxationEnd e)
+{
+    switch (e)
+    {
+        case RelaxationEnd::tolerance: return "below relaxTolerance";
+        case RelaxationEnd::stagnation: return "on stagnation (relaxStagnationWindow)";
+        case RelaxationEnd::maxSteps: break;
+    }
+    return "at maxRelaxSteps";
 }
 
 std::size_t ballNumber(const CellGeometry& cell, double ballDiameter, double voidRatio)
@@ -286,7 +404,8 @@ double voidRatioOf(const CellGeometry& cell, double ballDiameter, std::size_t n)
 }
 
 GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
-                                  const std::function<void(const GenerationProgress&)>& progress)
+                                  const std::function<void(const GenerationProgress&)>& progress,
+                                  const GenerationRanks& ranks)
 {
     validate(spec);
     dem::World& world = cell.world();
@@ -394,14 +513,55 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
     dem::NeighbourList& list = world.neighbours();
     const double skin = list.skin();
     const dem::ParticleId firstId = p.id.empty() ? 0 : *std::min_element(p.id.begin(), p.id.end());
+
+    // Distributed (Specimen.hpp): each rank keeps the balls of its box, whose
+    // ghosts' radii it sets as their owners do (the same for every ball).
+    const std::unique_ptr<dem::DomainCommunicator> comm = ranks ? ranks(world) : nullptr;
+    struct RestoreCommunicator
+    {
+        dem::World& world;
+        const dem::Communicator* previous;
+        ~RestoreCommunicator() { world.setCommunicator(previous); }
+    } restoreCommunicator{world, world.communicator()};
+    if (comm)
+    {
+        comm->distribute(world);
+        world.setCommunicator(comm.get());
+    }
+
     std::vector<dem::Vec3> xRef(n);
     double growthSinceBuild = 0.0;
-    auto markBuild = [&]() {
-        list.invalidate();
-        for (std::size_t i = 0; i < n; ++i) xRef[static_cast<std::size_t>(p.id[i] - firstId)] = p.x[i];
+    auto recordBuild = [&]() {
+        for (std::size_t i = 0; i < p.size(); ++i) xRef[static_cast<std::size_t>(p.id[i] - firstId)] = p.x[i];
         growthSinceBuild = 0.0;
     };
+    // Serial: the list builds in the next step, at these positions. Distributed:
+    // the ranks build together, when any one asks (migrate), and particles
+    // move between ranks: the positions are taken right after the build.
+    auto markBuild = [&]() {
+        list.invalidate();
+        if (!comm) recordBuild();
+    };
+    std::size_t buildsSeen = list.builds();
+    auto growthStep = [&]() {
+        if (!comm) { world.step(); return; }
+        // World::step(Communicator&) with recordBuild after a build
+        comm->migrate(world);
+        world.updateNeighbours();
+        if (list.builds() != buildsSeen) { buildsSeen = list.builds(); recordBuild(); }
+        comm->exchangeGhostPositions(world);
+        world.resetForces();
+        world.contactForces();
+        world.externalForces();
+        comm->returnGhostForces(world);
+        comm->sumWallForces(world);
+        world.controlWalls();
+        world.integrate();
+        world.advanceTime();
+    };
+    auto step = [&]() { if (comm) world.step(*comm); else world.step(); };
     markBuild();
+    recordBuild();  // (distributed: the positions the first build will see)
 
     double radiusNow = rr;
     const std::size_t growthSteps = spec.radiusFactor < 1.0 ? spec.growthSteps : 0;
@@ -424,43 +584,54 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
             radiusNext = last ? r : rr + (r - rr)*static_cast<double>(k)/static_cast<double>(growthSteps);
         }
         if (last)
-            for (std::size_t i = 0; i < n; ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
+            for (std::size_t i = 0; i < p.sizeWithGhosts(); ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
         else
-            for (std::size_t i = 0; i < n; ++i) setRadiusKeepingMass(i, radiusNext);
+            for (std::size_t i = 0; i < p.sizeWithGhosts(); ++i) setRadiusKeepingMass(i, radiusNext);
         growthSinceBuild += std::max(0.0, radiusNext - radiusNow);
         radiusNow = radiusNext;
 
         double maxDisp2 = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < p.size(); ++i)
             maxDisp2 = std::max(maxDisp2, (p.x[i] - xRef[static_cast<std::size_t>(p.id[i] - firstId)]).squaredNorm());
         if (2.0*(growthSinceBuild + std::sqrt(maxDisp2)) >= skin) markBuild();
 
-        world.step();
+        growthStep();
         if (servo && refd.afterStep()) world.particleContact.mu = refd.mu();
         if ((spec.velocityResetInterval > 0 && k % spec.velocityResetInterval == 0) || last)
-            for (std::size_t i = 0; i < n; ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
+            for (std::size_t i = 0; i < p.size(); ++i) { p.v[i].setZero(); p.omega[i].setZero(); }
         if (progress && k % progressInterval == 0) progress({"growth", k, servo ? 0 : growthSteps, 0.0});
     }
     report.growthSteps = k;
     // From here the radii are fixed and the list's own criterion is exact.
     if (growthSteps == 0)
-        for (std::size_t i = 0; i < n; ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
+        for (std::size_t i = 0; i < p.sizeWithGhosts(); ++i) { p.density[i] = spec.density; p.setRadius(i, r); }
     list.invalidate();
 
     // 3. Relaxation, walls fixed. The ratio needs the forces of one step.
-    if (growthSteps == 0) { world.step(); ++report.relaxSteps; }
-    report.unbalancedForceRatio = unbalancedForceRatio(world);
+    if (growthSteps == 0) { step(); ++report.relaxSteps; }
+    // (distributed: the ratio's contacts with the ghosts at the state reached)
+    auto ratio = [&]() {
+        if (comm) comm->exchangeGhostPositions(world);
+        return unbalancedForceRatio(world);
+    };
+    report.unbalancedForceRatio = ratio();
+    Stagnation stagnation(spec.relaxStagnationWindow/relaxCheckInterval, spec.relaxStagnationFraction);
+    bool stagnated = false;
     while (report.unbalancedForceRatio >= spec.relaxTolerance && report.relaxSteps < spec.maxRelaxSteps)
     {
+        if ((stagnated = stagnation.stops(report.unbalancedForceRatio))) break;
         const std::size_t steps = std::min(relaxCheckInterval, spec.maxRelaxSteps - report.relaxSteps);
-        world.run(steps);
+        for (std::size_t s = 0; s < steps; ++s) step();
         report.relaxSteps += steps;
-        report.unbalancedForceRatio = unbalancedForceRatio(world);
+        report.unbalancedForceRatio = ratio();
         if (progress && report.relaxSteps % progressInterval == 0)
             progress({"relaxation", report.relaxSteps, spec.maxRelaxSteps, report.unbalancedForceRatio});
     }
+    report.relaxationEnd = report.unbalancedForceRatio < spec.relaxTolerance ? RelaxationEnd::tolerance
+                           : stagnated ? RelaxationEnd::stagnation : RelaxationEnd::maxSteps;
     report.finalGenerationFriction = world.particleContact.mu;
     report.meanWallStress = meanWallStress(cell);
+    if (comm) gatherWhole(world, *comm);
     return report;
 }
 }

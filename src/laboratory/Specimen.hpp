@@ -5,10 +5,12 @@
 // full size with relaxation, walls fixed. Seeded: a case is reproducible.
 #pragma once
 
+#include "dem/DomainCommunicator.hpp"
 #include "laboratory/TriaxialCell.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 
 namespace lab
 {
@@ -31,6 +33,15 @@ struct SpecimenSpec
     std::size_t growthSteps = 4000;     // steps over which radii grow back
     std::size_t maxRelaxSteps = 20000;  // relaxation after growth (at most)
     double relaxTolerance = 1e-2;       // stop relaxing below this unbalanced-force ratio
+    // Stagnation (off unless relaxStagnationWindow > 0): the relaxation also
+    // stops once the smallest ratio of its last relaxStagnationWindow steps
+    // is not relaxStagnationFraction below the smallest one before them
+    // (a loose packing whose ratio has settled at 0.1-0.4: large specimens
+    // spent 83 % of their steps there, Specimen.cpp). Off by default: the
+    // small specimens of the tutorials and cases end at maxRelaxSteps too,
+    // and stay as they were.
+    std::size_t relaxStagnationWindow = 0;   // [steps], a multiple of 20 (the check interval)
+    double relaxStagnationFraction = 0.1;
     // Growth quench: velocities and spins are zeroed every this many growth
     // steps and once at the end of growth (0: only at the end).
     std::size_t velocityResetInterval = 100;
@@ -60,6 +71,11 @@ struct SpecimenSpec
     // size: the packing then ends near its jamming point at the packed void
     // ratio, with the friction it needed (a packing looser than the law's
     // friction can hold stays a gas, as with linear growth; Specimen.cpp).
+    // For poroDemFoam -parallel: generate over the ranks (GenerationRanks,
+    // below; another specimen for each rank count) instead of the same
+    // serial specimen on every rank (the default: a parallel run starts from
+    // the serial run's specimen). Ignored in a serial run.
+    bool distributed = false;
     GrowthProcedure growth = GrowthProcedure::linear;
     double generationStress = 0.0;  // [Pa], > 0 with frictionDecrease
 };
@@ -70,6 +86,15 @@ std::size_t ballNumber(const CellGeometry& cell, double ballDiameter, double voi
 // Void ratio of n balls filling the whole cell.
 double voidRatioOf(const CellGeometry& cell, double ballDiameter, std::size_t n);
 
+// Why the relaxation ended
+enum class RelaxationEnd
+{
+    tolerance,    // ratio below relaxTolerance
+    stagnation,   // the ratio stopped falling (relaxStagnationWindow)
+    maxSteps      // maxRelaxSteps reached
+};
+const char* relaxationEndName(RelaxationEnd e);
+
 struct GenerationReport
 {
     std::size_t nParticles = 0;
@@ -77,6 +102,7 @@ struct GenerationReport
     std::size_t insertionAttempts = 0;
     std::size_t relaxSteps = 0;
     double unbalancedForceRatio = 0.0;
+    RelaxationEnd relaxationEnd = RelaxationEnd::tolerance;
     std::size_t growthSteps = 0;          // steps of the growth (frictionDecrease: as it took)
     double finalGenerationFriction = 0.0; // ball-ball mu at the end of growth and relaxation
     double meanWallStress = 0.0;          // (sigma_a + 2 sigma_r)/3 on the fixed walls at the end [Pa]
@@ -104,6 +130,16 @@ struct GenerationProgress
     double unbalancedForceRatio;
 };
 constexpr std::size_t progressInterval = 500;
+// A generation distributed over the ranks of a parallel run: called on every
+// rank once the balls are inserted (the same set everywhere), it returns the
+// communicator (its boxes splitting the inserted set) through whose
+// distributed step the balls grow and relax; at the end every rank holds the
+// whole specimen again (in id order, contact histories included), to be
+// distributed as any whole set. Deterministic for a seed and a rank count;
+// another rank count gives another specimen (round-off, grown chaotically).
+// Empty: serial (the same specimen on every rank, whatever their number).
+using GenerationRanks = std::function<std::unique_ptr<dem::DomainCommunicator>(const dem::World&)>;
 GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
-                                  const std::function<void(const GenerationProgress&)>& progress = {});
+                                  const std::function<void(const GenerationProgress&)>& progress = {},
+                                  const GenerationRanks& ranks = {});
 }

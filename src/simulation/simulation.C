@@ -321,7 +321,18 @@ void simulation::readScene()
         Info<< "No mesh in constant/polyMesh: particles are written as text only" << nl;
     }
 
-    scene_ = demIO::buildWorld(demProperties_, runTime_, world_);
+    // A specimen may be generated over the ranks (specimenCoeffs distributed
+    // yes): the transport exists before the scene, the generation's boxes
+    // split the balls as inserted.
+    lab::GenerationRanks generationRanks;
+    if (Pstream::parRun() && model.parallel)
+    {
+        transport_.reset(new pstreamTransport);
+        generationRanks = [this](const dem::World& w) {
+            return std::make_unique<dem::DomainCommunicator>(*transport_, readDemDecomposition(runTime_, w));
+        };
+    }
+    scene_ = demIO::buildWorld(demProperties_, runTime_, world_, generationRanks);
     demIO::setTimeStep(demProperties_, runTime_, world_, scene_.restartTimeStep);
     // A restart keeps the time it wrote (17 digits), not the directory name's.
     if (!scene_.restarted) world_.setTime(runTime_.value());
@@ -342,7 +353,7 @@ void simulation::distributeScene()
             << " version: run poroDemFoam without -parallel (in parallel: couplingModel none)"
             << exit(FatalError);
     }
-    transport_.reset(new pstreamTransport);
+    if (!transport_) transport_.reset(new pstreamTransport);
     auto comm = std::make_unique<dem::DomainCommunicator>(*transport_, readDemDecomposition(runTime_, world_));
     demIO::guarded(demProperties_, [&] { comm->distribute(world_); });
     world_.setCommunicator(comm.get());
