@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checks of tests/foam/parallelGeneration (its header): the specimens as
-generated (<case>/0/uniform, processor0/0/uniform: every rank writes the
-whole state) and one step later (6e-06)."""
+generated (<case>/0/uniform; processor*/0/uniform: each rank writes its
+part of the state, joined here) and one step later (6e-06)."""
+import glob
 import math
 import re
 import sys
@@ -17,21 +18,32 @@ def check(ok, what):
         failures.append(what)
 
 
+def parts(case, parallel, time="0"):
+    """The time directories holding the state: the case's, or every processor's (its part)."""
+    if not parallel:
+        return [f"{work}/{case}/{time}"]
+    return sorted(glob.glob(f"{work}/{case}/processor[0-9]*/{time}"))
+
+
 def state(case, parallel, time="0"):
-    d = f"{work}/{case}/processor0/{time}" if parallel else f"{work}/{case}/{time}"
+    dirs = parts(case, parallel, time)
     balls = {}
-    with open(f"{d}/uniform/demParticles.dat") as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            v = line.split()
-            balls[int(v[0])] = v[1:]   # the text as written: exact comparisons
-    return balls, d
+    for d in dirs:
+        with open(f"{d}/uniform/demParticles.dat") as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                v = line.split()
+                balls[int(v[0])] = v[1:]   # the text as written: exact comparisons
+    return balls, dirs
 
 
-def raw(d, name):
-    with open(f"{d}/uniform/{name}") as f:
-        return [l for l in f if not l.startswith("# poroDEM particle states, time")]
+def raw(dirs, name):
+    lines = []
+    for d in dirs:
+        with open(f"{d}/uniform/{name}") as f:
+            lines += [l for l in f if not l.startswith("# poroDEM particle states, time")]
+    return lines
 
 
 def specimen_line(case):
