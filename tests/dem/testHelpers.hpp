@@ -2,6 +2,7 @@
 // number source and the analytic linear spring-dashpot impact.
 #pragma once
 
+#include "dem/Walls.hpp"
 #include "dem/World.hpp"
 
 #include <cmath>
@@ -87,6 +88,20 @@ inline std::unique_ptr<dem::World> columnScene(double R)
     world->addWall<dem::PlaneWall>("floor", dem::Vec3::Zero(), dem::Vec3::UnitZ(), m);
     world->addWall<dem::CylinderWall>("cell", dem::Vec3::Zero(), dem::Vec3::UnitZ(), R,
                                       dem::CylinderWall::Side::inside, m);
+    return world;
+}
+
+// The column scene with a lid just above the column moving down at 1 m/s
+// (position = offset along -z), the list's skin 0.2 rMean, a sort every 5
+// steps: the scene of the restart tests.
+inline std::unique_ptr<dem::World> liddedColumnScene(double R, double rMean)
+{
+    auto world = columnScene(R);
+    const dem::ContactModel& m = world->particleContact;
+    auto& lid = world->addWall<dem::PlaneWall>("lid", dem::Vec3(0.0, 0.0, 0.097), -dem::Vec3::UnitZ(), m);
+    lid.setController(std::make_shared<dem::ConstantRate>(1.0));
+    world->neighbours().setSkin(0.2*rMean);
+    world->neighbours().setSortInterval(5);
     return world;
 }
 

@@ -44,12 +44,7 @@ constexpr int before = 300, after = 300;
 
 std::unique_ptr<dem::World> makeScene()
 {
-    auto world = demTest::columnScene(R);
-    const dem::ContactModel& m = world->particleContact;
-    auto& lid = world->addWall<dem::PlaneWall>("lid", Vec3(0.0, 0.0, 0.097), -Vec3::UnitZ(), m);
-    lid.setController(std::make_shared<dem::ConstantRate>(1.0));
-    world->neighbours().setSkin(0.2*rMean);
-    world->neighbours().setSortInterval(5);
+    auto world = demTest::liddedColumnScene(R, rMean);
     world->setTimeStep(2.0e-5);
     return world;
 }

@@ -48,14 +48,7 @@ constexpr double density = 2500.0;
 // The scene without particles: what the input (a case's dictionaries) sets up.
 std::unique_ptr<dem::World> makeScene()
 {
-    auto world = demTest::columnScene(R);
-    const dem::ContactModel& m = world->particleContact;
-    // A lid just above the column moving down at 1 m/s (position = offset along -z).
-    auto& lid = world->addWall<dem::PlaneWall>("lid", Vec3(0.0, 0.0, 0.097), -Vec3::UnitZ(), m);
-    lid.setController(std::make_shared<dem::ConstantRate>(1.0));
-    world->neighbours().setSkin(0.2*rMean);
-    world->neighbours().setSortInterval(5);
-    return world;
+    return demTest::liddedColumnScene(R, rMean);
 }
 
 std::unique_ptr<dem::World> makeColumn()
