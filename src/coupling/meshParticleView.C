@@ -124,7 +124,10 @@ void meshParticleView::build(const dem::Particles& owned, const scalar reach)
         return;
     }
 
-    // (rank, record) of every particle received, sorted by id
+    // (rank, record) of every particle received, in rank order and each
+    // owner's storage order: the DEM's spatial sort, so that neighbouring
+    // balls map to neighbouring cells one after the other (sorted by id,
+    // the kernel's gathers and the deposit's scatter jumped through memory)
     struct record { dem::ParticleId id; label rank; label k; };
     std::vector<record> all;
     forAll(recv, r)
@@ -134,7 +137,6 @@ void meshParticleView::build(const dem::Particles& owned, const scalar reach)
             all.push_back({dem::ParticleId(recv[r][k]), r, k});
         }
     }
-    std::sort(all.begin(), all.end(), [](const record& a, const record& b) { return a.id < b.id; });
 
     particles_ = dem::Particles();
     for (auto& s : receivedIndex_) s.clear();

@@ -10,8 +10,9 @@ Description
     owner sends its particles to every rank whose part of the mesh (its
     points' bounding box) lies within `reach` of the centre: the kernel's
     support, so that a ball next to a processor boundary deposits into the
-    neighbour's cells too. The view holds them sorted by id (the same order
-    whatever the decomposition).
+    neighbour's cells too. The view holds them in rank order and, from
+    each rank, in its storage order (the DEM's spatial sort: neighbouring
+    balls map to neighbouring cells one after the other).
     - sumOverCopies: per view particle, the sum over all ranks holding it
       (the kernel's normalisation over cells of several ranks), summed by
       the owner in rank order and sent back: the same bits on every rank.
