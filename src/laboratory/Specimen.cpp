@@ -65,6 +65,7 @@
 // the balls grow; the walls' laws are restored at the end too).
 // Gravity is whatever the caller set (the paper has none).
 #include "laboratory/Specimen.hpp"
+#include "laboratory/SpecimenGather.hpp"
 #include "dem/SphereGeometry.hpp"
 #include "laboratory/Measurements.hpp"
 #include "dem/Error.hpp"
@@ -304,67 +305,6 @@ double meanWallStress(const TriaxialCell& cell)
     return (cell.axialContactStress() + 2.0*cell.radialContactStress())/3.0;
 }
 
-void put(std::vector<double>& b, const dem::Vec3& a) { b.insert(b.end(), {a.x(), a.y(), a.z()}); }
-dem::Vec3 vec(const double* q) { return dem::Vec3(q[0], q[1], q[2]); }
-dem::ParticleId idOf(double x) { return static_cast<dem::ParticleId>(x); }
-
-// After a distributed generation: the whole specimen on every rank, in id
-// order (every rank's owned balls, gathered), with the contact histories of
-// their rows and wall contacts, which the next build of the list carries
-// (as after a migration). Every value is its owner's: the same bits on every
-// rank.
-void gatherWhole(dem::World& world, const dem::Communicator& comm)
-{
-    // id, x, v, omega, r, rho, force, torque; a, b, shear, rolling
-    constexpr std::size_t ballSize = 18, historySize = 8;
-    dem::Particles& p = world.particles;
-    dem::NeighbourList& list = world.neighbours();
-    const dem::HistoryById h = list.historyById(p);
-    std::vector<double> balls, pairs, wallPairs;
-    for (std::size_t i = 0; i < p.size(); ++i)
-    {
-        balls.push_back(static_cast<double>(p.id[i]));
-        put(balls, p.x[i]); put(balls, p.v[i]); put(balls, p.omega[i]);
-        balls.insert(balls.end(), {p.radius[i], p.density[i]});
-        put(balls, p.force[i]); put(balls, p.torque[i]);
-    }
-    for (const auto& pr : h.pairs)
-    {
-        pairs.insert(pairs.end(), {static_cast<double>(pr.a), static_cast<double>(pr.b)});
-        put(pairs, pr.history.shear); put(pairs, pr.history.rolling);
-    }
-    for (const auto& wp : h.wallPairs)
-    {
-        wallPairs.insert(wallPairs.end(), {static_cast<double>(wp.particle), static_cast<double>(wp.wall)});
-        put(wallPairs, wp.history.shear); put(wallPairs, wp.history.rolling);
-    }
-    comm.gather(balls);
-    comm.gather(pairs);
-    comm.gather(wallPairs);
-
-    p.removeGhosts();
-    p.keepOwned(std::vector<bool>(p.size(), false));
-    const std::size_t m = balls.size()/ballSize;
-    std::vector<std::size_t> order(m);
-    for (std::size_t k = 0; k < m; ++k) order[k] = k;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return balls[a*ballSize] < balls[b*ballSize];
-    });
-    for (const std::size_t k : order)
-    {
-        const double* q = &balls[k*ballSize];
-        const std::size_t i = p.addWithId(idOf(q[0]), vec(q + 1), q[10], q[11], vec(q + 4), vec(q + 7));
-        p.force[i] = vec(q + 12);
-        p.torque[i] = vec(q + 15);
-    }
-    dem::HistoryById all;
-    for (std::size_t k = 0; k < pairs.size(); k += historySize)
-        all.pairs.push_back({idOf(pairs[k]), idOf(pairs[k + 1]), {vec(&pairs[k + 2]), vec(&pairs[k + 5])}});
-    for (std::size_t k = 0; k < wallPairs.size(); k += historySize)
-        all.wallPairs.push_back({idOf(wallPairs[k]), static_cast<dem::Index>(wallPairs[k + 1]),
-                                 {vec(&wallPairs[k + 2]), vec(&wallPairs[k + 5])}});
-    list.carryHistory(std::move(all));
-}
 }
 
 const char* relaxationEndName(RelaxationEnd e)
@@ -631,7 +571,7 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
                            : stagnated ? RelaxationEnd::stagnation : RelaxationEnd::maxSteps;
     report.finalGenerationFriction = world.particleContact.mu;
     report.meanWallStress = meanWallStress(cell);
-    if (comm) gatherWhole(world, *comm);
+    if (comm) gatherWholeSpecimen(world, *comm);
     return report;
 }
 }
