@@ -113,8 +113,18 @@ void World::step()
 
 void World::step(Communicator& c)
 {
+    migrateAndUpdateNeighbours(c);
+    stepAfterNeighbours(c);
+}
+
+void World::migrateAndUpdateNeighbours(Communicator& c)
+{
     c.migrate(*this);
     updateNeighbours();
+}
+
+void World::stepAfterNeighbours(Communicator& c)
+{
     c.exchangeGhostPositions(*this);
     resetForces();
     contactForces();

@@ -109,6 +109,10 @@ public:
     // step() with the communication points of a distributed run between its
     // phases (Communicator.hpp; poroDem::simulation::step() adds the coupling).
     void step(Communicator& c);
+    // The two halves of step(c): the migration and the list's update, then
+    // the rest (a caller that acts on a fresh build in between calls both)
+    void migrateAndUpdateNeighbours(Communicator& c);
+    void stepAfterNeighbours(Communicator& c);
 
     // The phases of step(), in its order:
     // 1. the neighbour list (may reorder particles; history follows the ids);

@@ -486,18 +486,9 @@ GenerationReport generateSpecimen(TriaxialCell& cell, const SpecimenSpec& spec,
     auto growthStep = [&]() {
         if (!comm) { world.step(); return; }
         // World::step(Communicator&) with recordBuild after a build
-        comm->migrate(world);
-        world.updateNeighbours();
+        world.migrateAndUpdateNeighbours(*comm);
         if (list.builds() != buildsSeen) { buildsSeen = list.builds(); recordBuild(); }
-        comm->exchangeGhostPositions(world);
-        world.resetForces();
-        world.contactForces();
-        world.externalForces();
-        comm->returnGhostForces(world);
-        comm->sumWallForces(world);
-        world.controlWalls();
-        world.integrate();
-        world.advanceTime();
+        world.stepAfterNeighbours(*comm);
     };
     auto step = [&]() { if (comm) world.step(*comm); else world.step(); };
     markBuild();
